@@ -1,0 +1,45 @@
+"""armkit: robot manipulators from DH tables to VAL programs.
+
+``import armkit`` is fast: it loads numpy only. Sub-modules load when first used, and
+neither matplotlib nor sympy is imported until a plotting or symbolic function runs.
+
+>>> import armkit
+>>> robot = armkit.models.get("planar2")
+>>> robot.n
+2
+"""
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+__version__ = "0.1.0"
+
+_SUBMODULES = {
+    "errors", "units", "spatial", "model", "models", "kinematics", "dynamics",
+    "trajectory", "metrics", "controller", "val", "aml", "store", "plot", "cli",
+}
+_LAZY = {
+    "Robot": ("armkit.model.robot", "Robot"),
+    "load_robot": ("armkit.model.files", "load_robot"),
+    "simulate": ("armkit.dynamics.simulate", "simulate"),
+}
+
+__all__ = ["__version__", "Robot", "load_robot", "simulate", *sorted(_SUBMODULES)]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        mod, attr = _LAZY[name]
+        value = getattr(importlib.import_module(mod), attr)
+        globals()[name] = value
+        return value
+    if name in _SUBMODULES:
+        module = importlib.import_module(f"armkit.{name}")
+        globals()[name] = module
+        return module
+    raise AttributeError(f"module 'armkit' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

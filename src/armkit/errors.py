@@ -1,0 +1,143 @@
+"""The whole armkit exception tree, in one file.
+
+Two families:
+
+* **Bad input** (wrong shape, NaN, unknown name, invalid parameter) raises at once a
+  subclass of :class:`ArmkitInputError`, which is also a :class:`ValueError`. The message
+  says what was expected and what arrived.
+* **A problem with no solution** (unreachable target, joint limit, singularity, a run-time
+  fault of a program) is *not* an exception: it is reported in a result record with
+  ``ok``, ``status`` and ``raise_if_failed()``. ``raise_if_failed()`` raises
+  :class:`NoSolutionError` (or a subclass) carrying the record.
+
+>>> from armkit.errors import ShapeError
+>>> issubclass(ShapeError, ValueError)
+True
+"""
+from __future__ import annotations
+
+from typing import Any
+
+
+class ArmkitError(Exception):
+    """Base class of every armkit exception."""
+
+
+# --------------------------------------------------------------------------- bad input
+class ArmkitInputError(ArmkitError, ValueError):
+    """Bad input: the call itself is wrong. Subclass of ``ValueError``."""
+
+
+class ShapeError(ArmkitInputError):
+    """An array has the wrong shape."""
+
+
+class NonFiniteError(ArmkitInputError):
+    """An array holds NaN or infinity where finite numbers are needed."""
+
+
+class UnknownNameError(ArmkitInputError, KeyError):
+    """A name (robot, configuration label, instruction, ...) is not known.
+
+    Also a ``KeyError`` so that mapping-style lookups behave as expected.
+    """
+
+    def __str__(self) -> str:  # KeyError would quote the message
+        return str(self.args[0]) if self.args else ""
+
+
+class ParameterError(ArmkitInputError):
+    """A parameter is out of its valid range or inconsistent with the others."""
+
+
+class DHTableError(ArmkitInputError):
+    """A Denavit-Hartenberg table is malformed (unknown joint type, missing field, ...)."""
+
+
+class RobotFileError(ArmkitInputError):
+    """A robot file cannot be read: bad syntax, missing units, wrong fields."""
+
+
+class NoClosedFormError(ArmkitInputError):
+    """``ik_all`` was called on a robot for which armkit has no closed-form solver."""
+
+
+class TrajectoryError(ArmkitInputError):
+    """Trajectory parameters are inconsistent (for example an LSPB velocity out of range)."""
+
+
+class ValError(ArmkitInputError):
+    """An error in a VAL (or AML) program.
+
+    Raised for errors found before any motion (syntax, undefined names, wrong
+    arguments). A run-time fault is returned in the run result's ``.error`` instead.
+
+    Attributes
+    ----------
+    line, column : int
+        1-based position of the fault in the source (0 when unknown).
+    reason : str
+        The cause, without the position.
+    """
+
+    def __init__(self, reason: str, line: int = 0, column: int = 0, *,
+                 program: str | None = None) -> None:
+        self.reason = reason
+        self.line = int(line)
+        self.column = int(column)
+        self.program = program
+        where = f"line {self.line}, col {self.column}: " if self.line else ""
+        super().__init__(f"{where}{reason}")
+
+
+class AmlError(ValError):
+    """An error in an AML program (same fields as :class:`ValError`)."""
+
+
+class CellError(ArmkitInputError):
+    """A work-cell file or store is malformed, damaged, or not an armkit cell."""
+
+
+# ----------------------------------------------------------------------- no solution
+class NoSolutionError(ArmkitError):
+    """Raised by ``raise_if_failed()`` on a result that did not succeed.
+
+    Attributes
+    ----------
+    result : object
+        The failed result record.
+    """
+
+    def __init__(self, message: str, result: Any = None) -> None:
+        super().__init__(message)
+        self.result = result
+
+
+class IKFailedError(NoSolutionError):
+    """An inverse-kinematics result is not ok."""
+
+
+class PlanningError(NoSolutionError):
+    """A motion plan (for example a Cartesian line) failed."""
+
+
+class RunFailedError(NoSolutionError):
+    """A VAL/AML run ended with a run-time fault."""
+
+
+class ControllerFault(ArmkitError):
+    """A run-time fault inside the simulated controller (unreachable, limit, collision,
+    timeout). The interpreter turns it into a failed ``RunResult``; users rarely see it."""
+
+    def __init__(self, reason: str, kind: str = "fault") -> None:
+        super().__init__(reason)
+        self.reason = reason
+        self.kind = kind
+
+
+__all__ = [
+    "ArmkitError", "ArmkitInputError", "ShapeError", "NonFiniteError", "UnknownNameError",
+    "ParameterError", "DHTableError", "RobotFileError", "NoClosedFormError",
+    "TrajectoryError", "ValError", "AmlError", "CellError", "NoSolutionError",
+    "IKFailedError", "PlanningError", "RunFailedError", "ControllerFault",
+]
