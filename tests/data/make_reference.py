@@ -61,7 +61,7 @@ def _fmt(x: Any, ind: int) -> str:
     if isinstance(x, dict):
         if not x:
             return "{}"
-        items = [f'{pad} {json.dumps(k)}: {_fmt(v, ind + 1)}' for k, v in x.items()]
+        items = [f"{pad} {json.dumps(k)}: {_fmt(v, ind + 1)}" for k, v in x.items()]
         return "{\n" + ",\n".join(items) + "\n" + pad + "}"
     if isinstance(x, list):
         if all(not isinstance(v, (list, dict)) for v in x):
@@ -146,16 +146,22 @@ def dump_model(robot: Any, constructor: str, notes: list[str]) -> dict[str, Any]
 
 
 COMMON_NOTES = [
-    "Per link, keys are rtb's names: a, alpha, d, theta (constant part), offset, qlim [lo, hi],"
-    " m (mass), r (centre of mass in the link frame), I (3x3 inertia about the centre of mass,"
-    " link-frame axes), Jm (motor inertia), G (gear ratio, may be negative), B (viscous friction,"
-    " motor side), Tc ([Tc+, Tc-] Coulomb friction, motor side: Tc[0] applies when qd > 0,"
-    " Tc[1] when qd < 0).  armkit's Robot.from_dh names: m->mass, r->com, I->inertia.",
+    (
+        "Per link, keys are rtb's names: a, alpha, d, theta (constant part), offset, qlim [lo, hi],"
+        " m (mass), r (centre of mass in the link frame), I (3x3 inertia about the centre of mass,"
+        " link-frame axes), Jm (motor inertia), G (gear ratio, may be negative), B (viscous friction,"
+        " motor side), Tc ([Tc+, Tc-] Coulomb friction, motor side: Tc[0] applies when qd > 0,"
+        " Tc[1] when qd < 0).  armkit's Robot.from_dh names: m->mass, r->com, I->inertia."
+    ),
     "Revolute joint: theta = q + offset; prismatic joint: d = q + offset.",
-    "rtb's joint torque: tau = rigid-body RNE + G^2 Jm qdd + G^2 B qd + |G| Tc(sign qd)"
-    " (Coulomb term 0 when qd == 0).",
-    "fkine: T = base . A1 ... An . tool.  gravity is the gravitational acceleration in the"
-    " world frame.",
+    (
+        "rtb's joint torque: tau = rigid-body RNE + G^2 Jm qdd + G^2 B qd + |G| Tc(sign qd)"
+        " (Coulomb term 0 when qd == 0)."
+    ),
+    (
+        "fkine: T = base . A1 ... An . tool.  gravity is the gravitational acceleration in the"
+        " world frame."
+    ),
 ]
 
 
@@ -173,8 +179,10 @@ def models() -> dict[str, Any]:
             + [
                 "Standard DH: A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i).",
                 "Includes the pedestal: d1 = 26.45 in = 0.67183 m (the MATLAB toolbox had d1 = 0).",
-                "Link 1 has m = 0 and I = diag(0, 0.35, 0) (only the term about the joint-1 axis,"
-                " which is link 1's y axis since alpha1 = 90 deg); it is not a physical inertia.",
+                (
+                    "Link 1 has m = 0 and I = diag(0, 0.35, 0) (only the term about the joint-1 axis,"
+                    " which is link 1's y axis since alpha1 = 90 deg); it is not a physical inertia."
+                ),
                 "Poses: qr = ready (arm vertical), qz = zero, qn = nominal, qs = stretched.",
             ],
         ),
@@ -187,10 +195,14 @@ def models() -> dict[str, Any]:
             "roboticstoolbox.models.DH.Panda()",
             COMMON_NOTES
             + [
-                "MODIFIED DH (Craig): A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i); the"
-                " a and alpha stored in link i are a_{i-1} and alpha_{i-1}.",
-                "d7 = 0.107 m is the flange.  tool = Tz(0.103) Rz(-pi/4) (rtb: transl(0, 0, 0.103)"
-                " @ trotz(-pi/4)), the gripper centre; rtb's fkine and jacob0 include it.",
+                (
+                    "MODIFIED DH (Craig): A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i); the"
+                    " a and alpha stored in link i are a_{i-1} and alpha_{i-1}."
+                ),
+                (
+                    "d7 = 0.107 m is the flange.  tool = Tz(0.103) Rz(-pi/4) (rtb: transl(0, 0, 0.103)"
+                    " @ trotz(-pi/4)), the gripper centre; rtb's fkine and jacob0 include it."
+                ),
                 "No motor model: Jm = 0, G = 1, B = 0, Tc = 0 on every link.",
             ],
         ),
@@ -369,8 +381,10 @@ def jacobian_set(robot: Any, dump: dict, Q: np.ndarray, seed: int) -> dict:
     return {
         "meta": meta(f"{robot.name}: geometric Jacobian jacob0(q) from rtb", seed),
         "notes": [
-            "J has shape (6, n), rows (vx, vy, vz, wx, wy, wz) in the base/world frame, for the"
-            " origin of the end-effector frame (tool transform included; identity for PUMA).",
+            (
+                "J has shape (6, n), rows (vx, vy, vz, wx, wy, wz) in the base/world frame, for the"
+                " origin of the end-effector frame (tool transform included; identity for PUMA)."
+            ),
             "q are the same configurations as in puma560_fk.json.",
         ],
         "q": Q,
@@ -457,13 +471,17 @@ def dynamics_set(robot: Any, dump: dict, seed: int, count: int) -> dict:
         ),
         "gravity": GRAVITY,
         "notes": [
-            "rigid: rtb robot.nofriction(coulomb=True, viscous=True) with every link.Jm = 0:"
-            " pure rigid-body Newton-Euler.  tau = rne(q, qd, qdd, gravity), M = inertia(q),"
-            " g = gravload(q, gravity) = rne(q, 0, 0) (torque that holds the arm still),"
-            " c = rne(q, qd, 0, gravity=0) = C(q, qd) qd.",
-            "with_motor_and_friction: rtb's robot as shipped: tau = rigid + G^2 Jm qdd + G^2 B qd"
-            " + |G| Tc(sign qd); M includes G^2 Jm on the diagonal; g equals the rigid g;"
-            " c = rne(q, qd, 0, gravity=0) includes viscous and Coulomb friction.",
+            (
+                "rigid: rtb robot.nofriction(coulomb=True, viscous=True) with every link.Jm = 0:"
+                " pure rigid-body Newton-Euler.  tau = rne(q, qd, qdd, gravity), M = inertia(q),"
+                " g = gravload(q, gravity) = rne(q, 0, 0) (torque that holds the arm still),"
+                " c = rne(q, qd, 0, gravity=0) = C(q, qd) qd."
+            ),
+            (
+                "with_motor_and_friction: rtb's robot as shipped: tau = rigid + G^2 Jm qdd + G^2 B qd"
+                " + |G| Tc(sign qd); M includes G^2 Jm on the diagonal; g equals the rigid g;"
+                " c = rne(q, qd, 0, gravity=0) includes viscous and Coulomb friction."
+            ),
             "tau = M qdd + c + g holds in each set (up to rounding).",
         ],
         "q": Q,
@@ -544,16 +562,24 @@ def ikine_set(robot: Any, seed: int, count: int) -> dict:
         },
         "configs": CONFIGS,
         "notes": [
-            "T = fkine(q_true) with q_true uniform in qlim; the last two cases are unreachable"
-            " (q_true null): one beyond the reach, one inside the shoulder-offset cylinder.",
-            "solutions[cfg].q is rtb's answer (null entries = NaN = no solution); rtb ignores"
-            " joint limits; angles are wrapped by rtb (first three to [-pi, pi), wrist from"
-            " ZYZ Euler angles), so compare modulo 2 pi.",
-            "configs_matching_q_true: the config strings whose solution equals q_true modulo"
-            " 2 pi (within 1e-6 rad): rtb's label of the configuration q_true is in.",
+            (
+                "T = fkine(q_true) with q_true uniform in qlim; the last two cases are unreachable"
+                " (q_true null): one beyond the reach, one inside the shoulder-offset cylinder."
+            ),
+            (
+                "solutions[cfg].q is rtb's answer (null entries = NaN = no solution); rtb ignores"
+                " joint limits; angles are wrapped by rtb (first three to [-pi, pi), wrist from"
+                " ZYZ Euler angles), so compare modulo 2 pi."
+            ),
+            (
+                "configs_matching_q_true: the config strings whose solution equals q_true modulo"
+                " 2 pi (within 1e-6 rad): rtb's label of the configuration q_true is in."
+            ),
             "fk_max_abs_err = max |fkine(q_sol) - T| over the 16 entries.",
-            "within_qlim_mod_2pi: every joint of the solution, shifted by some multiple of"
-            " 2 pi, lies inside qlim (null when there is no solution).",
+            (
+                "within_qlim_mod_2pi: every joint of the solution, shifted by some multiple of"
+                " 2 pi, lies inside qlim (null when there is no solution)."
+            ),
         ],
         "cases": cases,
     }
@@ -621,8 +647,10 @@ def scurve_set(seed: int) -> dict:
         jk = rng.uniform(5.0, 100.0, n)
         dist = rng.uniform(-3.0, 3.0, n)
         tr = solve(dist, v, a, jk)
-        indep = [solve(dist[i : i + 1], v[i : i + 1], a[i : i + 1], jk[i : i + 1]).duration
-                 for i in range(n)]
+        indep = [
+            solve(dist[i : i + 1], v[i : i + 1], a[i : i + 1], jk[i : i + 1]).duration
+            for i in range(n)
+        ]
         multi.append(
             {
                 "distance": dist,
@@ -643,16 +671,22 @@ def scurve_set(seed: int) -> dict:
             " zero velocity/acceleration, target velocity/acceleration 0",
         ),
         "notes": [
-            "single: 1-DOF moves from 0 to distance with |qd| <= vmax, |qdd| <= amax,"
-            " |jerk| <= jmax; duration is ruckig's minimum time; sample_* are ruckig's"
-            " trajectory.at_time at 11 evenly spaced times from 0 to duration (a time-optimal"
-            " rest-to-rest profile is unique, so the samples are comparable).",
-            "kind 'short': distance = 0.2 vmax^2/amax, vmax is not reached; kind 'amax not"
-            " reached': jmax = amax^2/(2 vmax) and distance = 3 vmax sqrt(vmax/jmax), amax is"
-            " not reached but vmax is (a cruise phase exists).",
-            "multi: 6-DOF time-synchronised moves; duration = ruckig's synchronised duration"
-            " (for rest-to-rest this equals max of the independent minimum durations);"
-            " per-DOF profiles of the non-limiting DOFs are not unique and are not stored.",
+            (
+                "single: 1-DOF moves from 0 to distance with |qd| <= vmax, |qdd| <= amax,"
+                " |jerk| <= jmax; duration is ruckig's minimum time; sample_* are ruckig's"
+                " trajectory.at_time at 11 evenly spaced times from 0 to duration (a time-optimal"
+                " rest-to-rest profile is unique, so the samples are comparable)."
+            ),
+            (
+                "kind 'short': distance = 0.2 vmax^2/amax, vmax is not reached; kind 'amax not"
+                " reached': jmax = amax^2/(2 vmax) and distance = 3 vmax sqrt(vmax/jmax), amax is"
+                " not reached but vmax is (a cruise phase exists)."
+            ),
+            (
+                "multi: 6-DOF time-synchronised moves; duration = ruckig's synchronised duration"
+                " (for rest-to-rest this equals max of the independent minimum durations);"
+                " per-DOF profiles of the non-limiting DOFs are not unique and are not stored."
+            ),
             "profile: ruckig's profile label for the 1-DOF move (informational).",
         ],
         "single": single,
@@ -668,7 +702,9 @@ def main() -> None:
     puma, puma_dump = ms["puma560"]
     panda, panda_dump = ms["panda"]
 
-    pfk = fk_set(puma, puma_dump, 560, 50, ["PUMA 560: base and tool are identity, so T == T_no_tool."])
+    pfk = fk_set(
+        puma, puma_dump, 560, 50, ["PUMA 560: base and tool are identity, so T == T_no_tool."]
+    )
     write_json(HERE / "puma560_fk.json", pfk)
     write_json(
         HERE / "panda_fk.json",
@@ -678,16 +714,23 @@ def main() -> None:
             7,
             50,
             [
-                "Panda (modified DH): T includes tool = Tz(0.103) Rz(-pi/4) as rtb applies it;"
-                " T_no_tool ends at frame 7 (the flange, d7 = 0.107)."
+                (
+                    "Panda (modified DH): T includes tool = Tz(0.103) Rz(-pi/4) as rtb applies it;"
+                    " T_no_tool ends at frame 7 (the flange, d7 = 0.107)."
+                )
             ],
         ),
     )
     if "stanford" in ms:
         st, st_dump = ms["stanford"]
-        write_json(HERE / "stanford_fk.json", fk_set(st, st_dump, 1969, 50, ["Stanford arm: joint 3 prismatic."]))
+        write_json(
+            HERE / "stanford_fk.json",
+            fk_set(st, st_dump, 1969, 50, ["Stanford arm: joint 3 prismatic."]),
+        )
 
-    write_json(HERE / "puma560_jacobian.json", jacobian_set(puma, puma_dump, np.asarray(pfk["q"]), 560))
+    write_json(
+        HERE / "puma560_jacobian.json", jacobian_set(puma, puma_dump, np.asarray(pfk["q"]), 560)
+    )
     write_json(HERE / "puma560_dynamics.json", dynamics_set(puma, puma_dump, 5600, 50))
     write_json(HERE / "panda_dynamics.json", dynamics_set(panda, panda_dump, 77, 30))
     write_json(HERE / "puma560_ikine_a.json", ikine_set(puma, 56, 20))
