@@ -1,0 +1,66 @@
+"""The ``armkit`` command line. Each sub-command lives in its own module of this package
+and exposes ``register(subparsers)``; :func:`main` finds them all.
+
+Conventions: lengths in metres unless ``--mm``, angles in radians unless ``--deg``;
+``--json`` prints machine-readable output on standard output; exit status 0 on success,
+2 on bad input, 1 on a problem that has no solution.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import pkgutil
+import sys
+from typing import Sequence
+
+from armkit.errors import ArmkitInputError, NoSolutionError
+
+EXIT_OK, EXIT_NO_SOLUTION, EXIT_BAD_INPUT = 0, 1, 2
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # argparse exits 2 on bad input, as we want
+        self.print_usage(sys.stderr)
+        self.exit(EXIT_BAD_INPUT, f"armkit: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The top-level parser with every sub-command registered."""
+    import armkit
+
+    parser = _Parser(prog="armkit", description="armkit: robot manipulators from DH tables to "
+                     "VAL programs. Lengths in metres unless --mm, angles in radians unless "
+                     "--deg.")
+    parser.add_argument("--version", action="version", version=f"armkit {armkit.__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
+        if info.name.startswith("_"):
+            continue
+        mod = importlib.import_module(f"{__name__}.{info.name}")
+        register = getattr(mod, "register", None)
+        if register is not None:
+            register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return EXIT_BAD_INPUT
+    try:
+        return int(args.func(args) or 0)
+    except NoSolutionError as e:
+        print(f"armkit: no solution: {e}", file=sys.stderr)
+        return EXIT_NO_SOLUTION
+    except ArmkitInputError as e:
+        print(f"armkit: error: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except BrokenPipeError:  # pragma: no cover
+        return EXIT_OK
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

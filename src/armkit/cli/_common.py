@@ -1,0 +1,97 @@
+"""Helpers shared by the sub-commands: unit flags, number parsing, JSON output."""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from typing import Any, Sequence
+
+import numpy as np
+
+from armkit.errors import ParameterError
+
+
+def add_unit_flags(p: argparse.ArgumentParser, *, json_flag: bool = True) -> None:
+    """Add ``--deg``, ``--mm`` and (optionally) ``--json``."""
+    p.add_argument("--deg", action="store_true", help="angles in degrees (default radians)")
+    p.add_argument("--mm", action="store_true", help="lengths in millimetres (default metres)")
+    if json_flag:
+        p.add_argument("--json", action="store_true", help="print JSON on standard output")
+
+
+def numbers(values: Sequence[str], what: str) -> np.ndarray:
+    """Parse command-line numbers; a clear error names the bad one."""
+    out = []
+    for v in values:
+        try:
+            x = float(v)
+        except ValueError:
+            raise ParameterError(f"{what}: expected a number, got {v!r}") from None
+        if not math.isfinite(x):
+            raise ParameterError(f"{what}: expected a finite number, got {v!r}")
+        out.append(x)
+    return np.array(out)
+
+
+def joints_in(robot: Any, values: Sequence[str], args: argparse.Namespace) -> np.ndarray:
+    """Joint values from the command line in SI: --deg converts revolute joints, --mm
+    converts prismatic joints."""
+    q = numbers(values, "joint values")
+    if q.shape != (robot.n,):
+        raise ParameterError(f"{robot.name} has {robot.n} joints; got {q.size} joint values")
+    for i, lk in enumerate(robot.links):
+        if lk.revolute and args.deg:
+            q[i] = math.radians(q[i])
+        elif not lk.revolute and args.mm:
+            q[i] *= 1e-3
+    return q
+
+
+def joints_out(robot: Any, q: np.ndarray, args: argparse.Namespace) -> list[float]:
+    """Joint values for display, in the units the flags ask for."""
+    out = []
+    for x, lk in zip(np.asarray(q, dtype=float), robot.links):
+        if lk.revolute:
+            out.append(math.degrees(x) if args.deg else float(x))
+        else:
+            out.append(x * 1e3 if args.mm else float(x))
+    return out
+
+
+def pose_out(T: np.ndarray, args: argparse.Namespace) -> dict[str, Any]:
+    """A 4x4 pose as position (m or mm), RPY and ZYZ (rad or deg), and the matrix."""
+    from armkit.spatial import r2rpy, r2zyz
+
+    L = 1e3 if args.mm else 1.0
+    A = 180.0 / math.pi if args.deg else 1.0
+    M = np.array(T, dtype=float)
+    M[:3, 3] *= L
+    return {"position": (T[:3, 3] * L).tolist(), "rpy": (r2rpy(T[:3, :3]) * A).tolist(),
+            "zyz": (r2zyz(T[:3, :3]) * A).tolist(), "matrix": M.tolist()}
+
+
+def print_json(obj: Any) -> None:
+    """Print ``obj`` as JSON (numpy arrays and scalars converted)."""
+    def default(o: Any) -> Any:
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        if isinstance(o, (np.floating, np.integer, np.bool_)):
+            return o.item()
+        if isinstance(o, (set, frozenset)):
+            return sorted(o)
+        return str(o)
+
+    print(json.dumps(obj, indent=2, default=default))
+
+
+def get_robot(name: str) -> Any:
+    """A zoo robot by name, or a robot file by path (.yaml/.yml/.toml)."""
+    import os
+
+    if name.lower().endswith((".yaml", ".yml", ".toml")) or os.sep in name:
+        from armkit.model.files import load_robot
+
+        return load_robot(name)
+    from armkit.models import get
+
+    return get(name)

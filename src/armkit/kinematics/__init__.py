@@ -1,0 +1,1 @@
+"""Kinematics: forward (numeric, batched, symbolic), Jacobian, inverse (closed form and numeric)."""

@@ -1,0 +1,73 @@
+"""The model zoo: ready robots, each kept as a robot file in ``armkit/models/data``.
+
+>>> from armkit import models
+>>> "puma560" in models.names()
+True
+>>> models.get("puma560").n
+6
+"""
+from __future__ import annotations
+
+import functools
+import os
+from typing import TYPE_CHECKING
+
+from armkit.errors import UnknownNameError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from armkit.model.robot import Robot
+
+_DATA = os.path.join(os.path.dirname(__file__), "data")
+
+#: zoo order: the notes' arms first, then the industrial ones
+_ORDER = ("planar2", "cartesian3", "cylindrical3", "spherical3", "scara", "elbow3",
+          "elbow3_offset", "puma560", "stanford", "panda")
+
+
+def names() -> list[str]:
+    """The zoo's robot names.
+
+    >>> names()[:3]
+    ['planar2', 'cartesian3', 'cylindrical3']
+    """
+    extra = sorted(f[:-5] for f in os.listdir(_DATA) if f.endswith(".yaml")
+                   and f[:-5] not in _ORDER)
+    return [n for n in _ORDER if os.path.exists(os.path.join(_DATA, n + ".yaml"))] + extra
+
+
+@functools.lru_cache(maxsize=None)
+def _load(name: str) -> "Robot":
+    from armkit.model.files import load_robot
+
+    return load_robot(os.path.join(_DATA, name + ".yaml"))
+
+
+def get(name: str) -> "Robot":
+    """The zoo robot ``name`` (case-insensitive; ``-`` and ``_`` alike). Robots are frozen,
+    so the same object is shared between calls.
+
+    >>> get("PUMA560").name
+    'puma560'
+    >>> get("r2d2")
+    Traceback (most recent call last):
+    ...
+    armkit.errors.UnknownNameError: unknown robot 'r2d2'; the zoo has: planar2, cartesian3, cylindrical3, spherical3, scara, elbow3, elbow3_offset, puma560, stanford, panda
+    """
+    if not isinstance(name, str):
+        raise UnknownNameError(f"robot name must be a string, got {name!r}")
+    key = name.strip().lower().replace("-", "_")
+    if key not in names():
+        raise UnknownNameError(f"unknown robot {name!r}; the zoo has: {', '.join(names())}")
+    return _load(key)
+
+
+def describe() -> list[tuple[str, int, str, str]]:
+    """(name, n, joint types, description) for every zoo robot.
+
+    >>> describe()[0][:3]
+    ('planar2', 2, 'RR')
+    """
+    return [(r.name, r.n, r.joint_types, r.description) for r in map(get, names())]
+
+
+__all__ = ["names", "get", "describe"]

@@ -1,0 +1,60 @@
+"""Input checks shared by the trajectory builders (validate once, at the public boundary)."""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from armkit.errors import NonFiniteError, ParameterError, ShapeError
+
+
+def joints(q0: Any, qf: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Start and end positions as float64 arrays of one shape (scalar or any shape)."""
+    a = np.asarray(q0, dtype=np.float64)
+    b = np.asarray(qf, dtype=np.float64)
+    if a.shape != b.shape:
+        raise ShapeError(
+            f"q0 and qf must have the same shape (one entry per joint); got q0 of shape "
+            f"{a.shape} and qf of shape {b.shape}")
+    if not math.isfinite(float(a.sum()) + float(b.sum())):
+        raise NonFiniteError(f"q0 and qf must be finite; got q0={a.tolist()}, qf={b.tolist()}")
+    return a, b
+
+
+def per_joint(value: Any, shape: tuple[int, ...], name: str) -> np.ndarray:
+    """A scalar or an array of the joints' shape, broadcast to that shape (float64)."""
+    v = np.asarray(value, dtype=np.float64)
+    if v.shape != shape:
+        try:
+            v = np.broadcast_to(v, shape)
+        except ValueError:
+            raise ShapeError(
+                f"{name} must be a scalar or have the joints' shape {shape}; "
+                f"got shape {v.shape}") from None
+    if not math.isfinite(float(v.sum())):
+        raise NonFiniteError(f"{name} must be finite; got {v.tolist()}")
+    return v
+
+
+def positive_limit(value: Any, shape: tuple[int, ...], name: str) -> np.ndarray:
+    """A strictly positive finite limit (scalar or per joint)."""
+    if value is None:
+        raise ParameterError(f"{name} is required (a positive number or one per joint)")
+    v = per_joint(value, shape, name)
+    if not np.all(v > 0):
+        raise ParameterError(f"{name} must be > 0; got {v.tolist()}")
+    return v
+
+
+def duration(tf: Any, name: str = "tf") -> float:
+    """A finite, strictly positive duration (scalar)."""
+    try:
+        value = float(tf)
+    except (TypeError, ValueError):
+        raise ParameterError(f"{name} must be a positive number of seconds; got {tf!r}") from None
+    if not math.isfinite(value):
+        raise NonFiniteError(f"{name} must be finite; got {value}")
+    if value <= 0.0:
+        raise ParameterError(f"{name} must be > 0; got {value}")
+    return value
