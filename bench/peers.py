@@ -83,6 +83,164 @@ def load_peer_model(name: str) -> dict[str, Any]:
     return json.loads((PEER_MODELS / f"{name}.json").read_text())
 
 
+def _rot_x(t: float) -> Any:
+    import numpy as np
+
+    c, s = math.cos(t), math.sin(t)
+    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+
+
+def _rot_z(t: float) -> Any:
+    import numpy as np
+
+    c, s = math.cos(t), math.sin(t)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+def _trans(x: float, y: float, z: float) -> Any:
+    import numpy as np
+
+    T = np.eye(4)
+    T[:3, 3] = (x, y, z)
+    return T
+
+
+def dh_split(dump: dict[str, Any]) -> list[tuple[Any, Any]]:
+    """Each DH link of a peer_models dump as (pre, post) 4x4 arrays: A_i = pre Rz/Tz(q) post.
+
+    standard R: pre = I, post = Rz(offset) Tz(d) Tx(a) Rx(alpha); standard P: pre = Rz(theta),
+    post = Tz(offset) Tx(a) Rx(alpha); modified R: pre = Rx(alpha) Tx(a), post = Rz(offset)
+    Tz(d); modified P: pre = Rx(alpha) Tx(a) Rz(theta), post = Tz(offset).
+    """
+    import numpy as np
+
+    out = []
+    mdh = dump["convention"] == "modified"
+    for L in dump["links"]:
+        a, al, d, th, off = L["a"], L["alpha"], L["d"], L["theta"], L["offset"]
+        rev = L["joint"] == "R"
+        if mdh:
+            pre = _rot_x(al) @ _trans(a, 0, 0) @ (np.eye(4) if rev else _rot_z(th))
+            post = _rot_z(off) @ _trans(0, 0, d) if rev else _trans(0, 0, off)
+        else:
+            pre = np.eye(4) if rev else _rot_z(th)
+            motion_post = _rot_z(off) @ _trans(0, 0, d) if rev else _trans(0, 0, off)
+            post = motion_post @ _trans(a, 0, 0) @ _rot_x(al)
+        out.append((pre, post))
+    return out
+
+
+def _urdf_origin(T: Any) -> str:
+    R = T[:3, :3]
+    cp = math.hypot(R[0, 0], R[1, 0])
+    if cp > 1e-12:
+        roll, pitch, yaw = (
+            math.atan2(R[2, 1], R[2, 2]),
+            math.atan2(-R[2, 0], cp),
+            math.atan2(R[1, 0], R[0, 0]),
+        )
+    else:  # pitch = +-pi/2: put the whole rotation about z into yaw
+        roll, pitch, yaw = 0.0, math.copysign(math.pi / 2, -R[2, 0]), math.atan2(-R[0, 1], R[1, 1])
+    xyz = " ".join(repr(float(v)) for v in T[:3, 3])
+    return f'<origin xyz="{xyz}" rpy="{float(roll)!r} {float(pitch)!r} {float(yaw)!r}"/>'
+
+
+def urdf_from_dump(dump: dict[str, Any], *, name: str | None = None) -> str:
+    """A URDF string with the same kinematics and rigid-body inertias as a peer_models dump.
+
+    Links ``base``, ``link1`` ... ``linkN``, ``tool``; joints ``joint1`` ... ``jointN``
+    (revolute/prismatic about z, limits from qlim) and a fixed ``tool_joint`` carrying the
+    tool transform.  The base transform is the origin of ``joint1``.  No motor inertia or
+    friction.  For peers that read URDF (pytracik, ikpy, pinocchio.buildModelFromXML).
+    Checked: pinocchio from this URDF matches the tests/data fk files to 8e-16 and the
+    rigid inverse dynamics to 3e-14; pytracik.fk matches to 8e-16.
+    """
+    import numpy as np
+
+    parts = [f'<robot name="{name or dump["name"].replace(" ", "_")}">', '<link name="base"/>']
+    prev_post = np.asarray(dump["base"], float)
+    for i, ((pre, post), L) in enumerate(zip(dh_split(dump), dump["links"]), start=1):
+        R = post[:3, :3]
+        com = [float(v) for v in R @ np.asarray(L["r"], float) + post[:3, 3]]
+        inertia = (R @ np.asarray(L["I"], float) @ R.T).tolist()
+        ixx, ixy, ixz, iyy, iyz, izz = (
+            inertia[j][k] for j, k in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
+        )
+        parts.append(
+            f'<link name="link{i}"><inertial><origin xyz="{com[0]!r} {com[1]!r} {com[2]!r}" rpy="0 0 0"/>'
+            f'<mass value="{L["m"]!r}"/><inertia ixx="{ixx!r}" ixy="{ixy!r}" ixz="{ixz!r}" iyy="{iyy!r}"'
+            f' iyz="{iyz!r}" izz="{izz!r}"/></inertial></link>'
+        )
+        kind = "revolute" if L["joint"] == "R" else "prismatic"
+        lo, hi = L["qlim"]
+        parts.append(
+            f'<joint name="joint{i}" type="{kind}"><parent link="{"base" if i == 1 else f"link{i - 1}"}"/>'
+            f'<child link="link{i}"/>{_urdf_origin(prev_post @ pre)}<axis xyz="0 0 1"/>'
+            f'<limit lower="{lo!r}" upper="{hi!r}" effort="1000" velocity="10"/></joint>'
+        )
+        prev_post = post
+    n = len(dump["links"])
+    parts.append('<link name="tool"/>')
+    parts.append(
+        f'<joint name="tool_joint" type="fixed"><parent link="link{n}"/><child link="tool"/>'
+        f"{_urdf_origin(prev_post @ np.asarray(dump['tool'], float))}</joint>"
+    )
+    parts.append("</robot>")
+    return "\n".join(parts) + "\n"
+
+
+def tracik_solver(dump: dict[str, Any], *, timeout: float = 0.005, eps: float = 1e-6) -> Any:
+    """A pytracik.TRAC_IK solver (SolveType.Speed) for a peer_models dump, base -> tool."""
+    import pytracik
+
+    urdf = urdf_from_dump(dump)
+    return pytracik.TRAC_IK("base", "tool", urdf, timeout, eps, pytracik.SolveType.Speed)
+
+
+def tracik_solve(solver: Any, T: Any, q0: Any) -> tuple[bool, Any]:
+    """Solve T (4x4) with pytracik from q0; returns (ok, q).
+
+    pytracik.ik(solver, q0, x, y, z, qx, qy, qz, qw) returns [status, q_1 ... q_n]
+    (quaternion scalar-last; status 1 means solved).
+    """
+    import numpy as np
+    import pytracik
+    from scipy.spatial.transform import Rotation
+
+    x, y, z = (float(v) for v in T[:3, 3])
+    qx, qy, qz, qw = (float(v) for v in Rotation.from_matrix(T[:3, :3]).as_quat())
+    out = np.asarray(pytracik.ik(solver, np.asarray(q0, float), x, y, z, qx, qy, qz, qw))
+    return bool(out[0] > 0), out[1:]
+
+
+def ikpy_chain(dump: dict[str, Any]) -> Any:
+    """An ikpy Chain for a peer_models dump (links: origin, joint1..jointN, tool_joint).
+
+    ikpy's joint vectors have n + 2 entries: pad q as ``np.r_[0, q, 0]``.  For a full pose
+    use ``chain.inverse_kinematics_frame(T, initial_position=..., orientation_mode="all")``
+    (the default solves for position only).  Checked: forward_kinematics matches rtb's
+    fkine to 2e-16 for the PUMA 560, Panda and Stanford dumps.
+    """
+    import tempfile
+    import warnings
+
+    import ikpy.chain
+    import numpy as np
+
+    with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as f:
+        f.write(urdf_from_dump(dump))
+        path = f.name
+    n = len(dump["links"])
+    mask = np.r_[False, np.ones(n, bool), False].tolist()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        chain = ikpy.chain.Chain.from_urdf_file(
+            path, base_elements=["base"], active_links_mask=mask, symbolic=False
+        )
+    Path(path).unlink()
+    return chain
+
+
 def timeit_us(
     fn: Callable[[], Any],
     *,
