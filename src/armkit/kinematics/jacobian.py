@@ -1,0 +1,69 @@
+"""The geometric Jacobian of the tool point, batched.
+
+Rows are (vx, vy, vz, wx, wy, wz): the linear velocity of the tool point and the angular
+velocity of the tool, for unit joint rates. For a revolute joint i with axis z and origin o
+(frame i-1 for standard DH, frame i for modified DH), the column is (z x (p - o), z); for a
+prismatic joint it is (z, 0). ``frame="tool"`` expresses both parts in the tool frame.
+
+>>> import numpy as np
+>>> from armkit.models import get
+>>> J = jacobian(get("planar2"), [0.0, np.pi / 2])
+>>> J[:2].round(12) + 0.0      # the notes' 2x2 J: [[-s1 - s12, -s12], [c1 + c12, c12]]
+array([[-1., -1.],
+       [ 1.,  0.]])
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from armkit.errors import ParameterError
+from armkit.kinematics.check import check_q
+from armkit.kinematics.fk import link_matrices
+
+if TYPE_CHECKING:  # pragma: no cover
+    from armkit.model.robot import Robot
+
+
+def joint_axes(robot: "Robot", q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Joint axes z (..., n, 3), their origins o (..., n, 3) and the tool pose (..., 4, 4),
+    all in the world frame, for validated q (..., n)."""
+    A = link_matrices(robot, q)
+    n = robot.n
+    frames = np.empty(q.shape[:-1] + (n + 1, 4, 4))
+    frames[..., 0, :, :] = robot.base
+    for i in range(n):
+        frames[..., i + 1, :, :] = frames[..., i, :, :] @ A[..., i, :, :]
+    T = frames[..., n, :, :] @ robot.tool
+    sel = frames[..., 1:, :, :] if robot.convention == "modified" else frames[..., :-1, :, :]
+    return sel[..., :3, 2], sel[..., :3, 3], T
+
+
+def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
+    """Geometric Jacobian of the tool point.
+
+    Parameters
+    ----------
+    robot : Robot
+    q : array_like, shape (n,) or (N, n)
+    frame : {"base", "tool"}
+        Express the velocities in the world (base) frame or in the tool frame.
+
+    Returns
+    -------
+    ndarray, shape (6, n) or (N, 6, n)
+    """
+    if frame not in ("base", "tool"):
+        raise ParameterError(f"frame must be 'base' or 'tool', got {frame!r}")
+    qa = check_q(robot, q)
+    z, o, T = joint_axes(robot, qa)
+    p = T[..., None, :3, 3]
+    prism = robot._p.prismatic.astype(bool)
+    lin = np.where(prism[:, None], z, np.cross(z, p - o))
+    ang = np.where(prism[:, None], 0.0, z)
+    J = np.concatenate([np.swapaxes(lin, -1, -2), np.swapaxes(ang, -1, -2)], axis=-2)
+    if frame == "tool":
+        Rt = np.swapaxes(T[..., :3, :3], -1, -2)
+        J = np.concatenate([Rt @ J[..., :3, :], Rt @ J[..., 3:, :]], axis=-2)
+    return J
