@@ -1,0 +1,100 @@
+"""``armkit robots``, ``armkit show ROBOT`` and ``armkit fk ROBOT q1 ... qn``."""
+from __future__ import annotations
+
+import argparse
+import math
+from typing import Any
+
+from armkit.cli._common import (add_unit_flags, get_robot, joints_in, pose_out, print_json)
+
+
+def _robots(args: argparse.Namespace) -> int:
+    from armkit import models
+
+    rows = models.describe()
+    if args.json:
+        print_json([{"name": n, "joints": k, "types": t, "description": d}
+                    for n, k, t, d in rows])
+        return 0
+    w = max(len(r[0]) for r in rows)
+    for name, n, types, desc in rows:
+        print(f"{name:<{w}}  {n}  {types:<7}  {desc}")
+    return 0
+
+
+def _show(args: argparse.Namespace) -> int:
+    robot = get_robot(args.robot)
+    if args.json:
+        from armkit.model.files import robot_to_dict
+
+        print_json(robot_to_dict(robot, length="mm" if args.mm else "m",
+                                 angle="deg" if args.deg else "rad"))
+        return 0
+    print(robot.describe(deg=True))
+    ready = ", ".join(f"{math.degrees(x) if lk.revolute else x:g}"
+                      for x, lk in zip(robot.pose("ready"), robot.links))
+    print(f"ready pose: [{ready}] (deg for revolute joints, m for prismatic)")
+    return 0
+
+
+def _fk(args: argparse.Namespace) -> int:
+    robot = get_robot(args.robot)
+    if args.symbolic:
+        fks = robot.fk_symbolic()
+        if args.json:
+            import sympy as sp
+
+            print_json({"A": [str(m.tolist()) for m in fks.A], "T": str(fks.T.tolist()),
+                        "latex": fks.latex(), "shorthand": {str(k): str(v) for k, v
+                                                             in fks.shorthand.items()}})
+        else:
+            print(fks)
+        if not args.q:
+            return 0
+    if not args.q:
+        from armkit.errors import ParameterError
+
+        raise ParameterError(f"fk needs {robot.n} joint values for {robot.name} (or --symbolic)")
+    q = joints_in(robot, args.q, args)
+    T = robot.fk(q)
+    out: dict[str, Any] = pose_out(T, args)
+    out["robot"] = robot.name
+    out["within_limits"] = bool(robot.within_limits(q))
+    if args.json:
+        print_json(out)
+        return 0
+    L = "mm" if args.mm else "m"
+    A = "deg" if args.deg else "rad"
+    print(f"T_base_tool of {robot.name}:")
+    for row in out["matrix"]:
+        print("  [" + "  ".join(f"{v:10.6f}" for v in row) + " ]")
+    print(f"position ({L}): " + ", ".join(f"{v:.6f}" for v in out["position"]))
+    print(f"RPY ({A}):      " + ", ".join(f"{v:.6f}" for v in out["rpy"]))
+    print(f"ZYZ o,a,t ({A}): " + ", ".join(f"{v:.6f}" for v in out["zyz"]))
+    if not out["within_limits"]:
+        print("note: q is outside the joint limits")
+    return 0
+
+
+def register(sub: Any) -> None:
+    """Add the ``robots``, ``show`` and ``fk`` sub-commands."""
+    p = sub.add_parser("robots", help="list the model zoo",
+                       description="List the robots of the model zoo.")
+    p.add_argument("--json", action="store_true", help="print JSON on standard output")
+    p.set_defaults(func=_robots)
+
+    p = sub.add_parser("show", help="show a robot's DH table and limits",
+                       description="Show a robot's DH table, limits and ready pose.")
+    p.add_argument("robot", help="zoo name or robot file (.yaml/.toml)")
+    add_unit_flags(p)
+    p.set_defaults(func=_show)
+
+    p = sub.add_parser("fk", help="forward kinematics",
+                       description="Forward kinematics T = base A1 ... An tool. Joint values "
+                       "in radians (revolute) and metres (prismatic) unless --deg / --mm.")
+    p.add_argument("robot", help="zoo name or robot file")
+    p.add_argument("q", nargs="*", help="joint values q1 ... qn")
+    p.add_argument("--symbolic", action="store_true",
+                   help="print the symbolic A matrices and T in the notes' shorthand")
+    add_unit_flags(p)
+    p.set_defaults(func=_fk)
