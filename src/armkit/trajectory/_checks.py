@@ -9,21 +9,26 @@ import numpy as np
 from armkit.errors import NonFiniteError, ParameterError, ShapeError
 
 
-def joints(q0: Any, qf: Any) -> tuple[np.ndarray, np.ndarray]:
-    """Start and end positions as float64 arrays of one shape (scalar or any shape)."""
+def joints(q0: Any, qf: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Start, end (float64 arrays of one shape, scalar or any) and the displacement qf - q0."""
     a = np.asarray(q0, dtype=np.float64)
     b = np.asarray(qf, dtype=np.float64)
     if a.shape != b.shape:
         raise ShapeError(
             f"q0 and qf must have the same shape (one entry per joint); got q0 of shape "
             f"{a.shape} and qf of shape {b.shape}")
-    if not math.isfinite(float(a.sum()) + float(b.sum())):
+    h = b - a
+    if not math.isfinite(float(h.sum())):    # NaN or infinity anywhere in a or b shows here
         raise NonFiniteError(f"q0 and qf must be finite; got q0={a.tolist()}, qf={b.tolist()}")
-    return a, b
+    return a, b, h
 
 
-def per_joint(value: Any, shape: tuple[int, ...], name: str) -> np.ndarray:
-    """A scalar or an array of the joints' shape, broadcast to that shape (float64)."""
+def per_joint(value: Any, shape: tuple[int, ...], name: str) -> Any:
+    """A scalar (returned as a float) or an array of the joints' shape (float64)."""
+    if type(value) is float or type(value) is int:
+        if not math.isfinite(value):
+            raise NonFiniteError(f"{name} must be finite; got {value}")
+        return float(value)
     v = np.asarray(value, dtype=np.float64)
     if v.shape != shape:
         try:
@@ -37,11 +42,15 @@ def per_joint(value: Any, shape: tuple[int, ...], name: str) -> np.ndarray:
     return v
 
 
-def positive_limit(value: Any, shape: tuple[int, ...], name: str) -> np.ndarray:
-    """A strictly positive finite limit (scalar or per joint)."""
+def positive_limit(value: Any, shape: tuple[int, ...], name: str) -> Any:
+    """A strictly positive finite limit: a float, or an array of the joints' shape."""
     if value is None:
         raise ParameterError(f"{name} is required (a positive number or one per joint)")
     v = per_joint(value, shape, name)
+    if type(v) is float:
+        if not v > 0:
+            raise ParameterError(f"{name} must be > 0; got {v}")
+        return v
     if not np.all(v > 0):
         raise ParameterError(f"{name} must be > 0; got {v.tolist()}")
     return v

@@ -48,16 +48,40 @@ class Peaks:
     jerk: np.ndarray
 
 
+_FACTORS: dict[tuple[int, int], np.ndarray] = {}
+
+
+def _stack_matrix(orders: tuple[int, ...], P: int) -> np.ndarray:
+    """M (P * len(orders), P) with (M @ c)[m * len(orders) + i] = m-th coefficient of the
+    orders[i]-th derivative of the polynomial c."""
+    key = (orders, P)
+    M = _STACKS.get(key)
+    if M is None:
+        n = len(orders)
+        M = np.zeros((P, n, P))
+        for i, k in enumerate(orders):
+            for m in range(P - k):
+                M[m, i, m + k] = math.perm(m + k, k)
+        M = _STACKS[key] = M.reshape(P * n, P)
+    return M
+
+
+_STACKS: dict[tuple[tuple[int, ...], int], np.ndarray] = {}
+
+
 def _derivative(c: np.ndarray, k: int) -> np.ndarray:
     """Coefficients (S, P - k, J) of the k-th time derivative of (S, P, J) coefficients."""
     P = c.shape[1]
     if k >= P:
         return np.zeros((c.shape[0], 1, c.shape[2]))
-    p = np.arange(k, P, dtype=np.float64)
-    fac = np.ones_like(p)
-    for i in range(k):
-        fac *= p - i
-    return c[:, k:, :] * fac[None, :, None]
+    fac = _FACTORS.get((k, P))
+    if fac is None:
+        p = np.arange(k, P, dtype=np.float64)
+        fac = np.ones_like(p)
+        for i in range(k):
+            fac *= p - i
+        fac = _FACTORS[(k, P)] = fac[None, :, None]
+    return c[:, k:, :] * fac
 
 
 class Trajectory:
@@ -91,7 +115,7 @@ class Trajectory:
         self._shape = shape
         self.kind = kind
         self._extra = extra or {}
-        self._d: dict[int, np.ndarray] = {}
+        self._d: dict[tuple[int, ...], np.ndarray] = {}
         self.duration = float(breaks[-1])
 
     # ------------------------------------------------------------------ description
@@ -151,10 +175,7 @@ class Trajectory:
 
     # ------------------------------------------------------------------ evaluation
     def _dc(self, k: int) -> np.ndarray:
-        d = self._d.get(k)
-        if d is None:
-            d = self._d[k] = self._c if k == 0 else _derivative(self._c, k)
-        return d
+        return self._c if k == 0 else _derivative(self._c, k)
 
     def _eval(self, t: Any, orders: tuple[int, ...]) -> list[np.ndarray]:
         ta = np.asarray(t, dtype=np.float64)
@@ -162,28 +183,51 @@ class Trajectory:
         x = ta.reshape(-1)
         if not math.isfinite(float(x.sum())):
             raise NonFiniteError(f"times must be finite; got {ta.tolist()}")
-        x = np.clip(x, 0.0, self.duration)
+        x = np.minimum(np.maximum(x, 0.0), self.duration)
         S, P, J = self._c.shape
+        K = x.shape[0]
+        cuts = None
+        idx = None
         if S > 1:
-            idx = np.searchsorted(self._breaks[1:-1], x, side="right")
-            x = x - self._breaks[idx]
-        V = np.empty((x.shape[0], P))
-        V[:, 0] = 1.0
-        if P > 1:
-            V[:, 1] = x
-            for p in range(2, P):
-                np.multiply(V[:, p - 1], x, out=V[:, p])
-        out = []
-        oshape = tshape + self._shape
-        for k in orders:
-            d = self._dc(k)
-            n = d.shape[1]
-            if S == 1:
-                r = V[:, :n] @ d[0]
+            b = self._breaks
+            if S <= 16 and (K < 2 or bool(np.all(x[1:] >= x[:-1]))):
+                cuts = np.concatenate(([0], np.searchsorted(x, b[1:-1], side="left"), [K]))
+                x = x - np.repeat(b[:-1], np.diff(cuts))
             else:
-                r = np.einsum("kp,kpj->kj", V[:, :n], d[idx])
-            out.append(r.reshape(oshape))
-        return out
+                idx = np.searchsorted(b[1:-1], x, side="right")
+                x = x - b[idx]
+        V = np.empty((P, K))
+        V[0] = 1.0
+        if P > 1:
+            V[1] = x
+            for p in range(2, P):
+                np.multiply(V[p - 1], x, out=V[p])
+        d = self._stack(orders)                   # (S, P, len(orders) * J)
+        if S == 1:
+            r = V.T @ d[0]
+        elif cuts is not None:
+            r = np.empty((K, d.shape[2]))
+            cl = cuts.tolist()
+            for s in range(S):
+                lo, hi = cl[s], cl[s + 1]
+                if hi > lo:
+                    np.matmul(V[:, lo:hi].T, d[s], out=r[lo:hi])
+        else:
+            r = np.einsum("pk,kpj->kj", V, d.take(idx, axis=0))
+        oshape = tshape + self._shape
+        return [r[:, i * J:(i + 1) * J].reshape(oshape) for i in range(len(orders))]
+
+    def _stack(self, orders: tuple[int, ...]) -> np.ndarray:
+        """Coefficients of the requested derivatives side by side: (S, P, len(orders) * J)."""
+        d = self._d.get(orders)
+        if d is None:
+            S, P, J = self._c.shape
+            if orders == (0,):
+                d = self._c
+            else:
+                d = (_stack_matrix(orders, P) @ self._c).reshape(S, P, len(orders) * J)
+            self._d[orders] = d
+        return d
 
     def __call__(self, t: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position, velocity and acceleration at times ``t``.
@@ -286,9 +330,10 @@ class Trajectory:
 
 
 def _make(breaks: np.ndarray, coefficients: np.ndarray, shape: tuple[int, ...], kind: str,
-          extra: dict[str, Any] | None = None) -> Trajectory:
-    """Build from shared knots (S + 1,) and coefficients (S, P, J), dropping empty pieces."""
-    if coefficients.shape[0] > 1:
+          extra: dict[str, Any] | None = None, *, clean: bool = False) -> Trajectory:
+    """Build from shared knots (S + 1,) and coefficients (S, P, J), dropping empty pieces
+    (``clean=True``: the caller guarantees there are none)."""
+    if not clean and coefficients.shape[0] > 1:
         h = np.diff(breaks)
         keep = h > 1e-12 * max(1.0, float(breaks[-1]))
         if not keep.all():
@@ -327,11 +372,15 @@ def _from_joint_pieces(breaks: np.ndarray, coefficients: np.ndarray, shape: tupl
     u = u[np.append(True, np.diff(u) > 1e-12 * max(1.0, dur))]
     u[-1] = dur
     starts = u[:-1]
-    S, P = coefficients.shape[1], coefficients.shape[2]
-    out = np.empty((starts.size, P, J))
+    P = coefficients.shape[2]
+    U = starts.size
+    idx = np.empty((J, U), dtype=np.intp)
     for j in range(J):
-        idx = np.searchsorted(breaks[j, 1:-1], starts, side="right")
-        out[:, :, j] = _shift(coefficients[j, idx], starts - breaks[j, idx])
+        idx[j] = np.searchsorted(breaks[j, 1:-1], starts, side="right")
+    rows = np.arange(J)[:, None]
+    delta = starts[None, :] - breaks[rows, idx]                      # (J, U)
+    shifted = _shift(coefficients[rows, idx].reshape(J * U, P), delta.reshape(-1))
+    out = np.ascontiguousarray(np.moveaxis(shifted.reshape(J, U, P), 0, 2))
     return _make(u, out, shape, kind, extra)
 
 
@@ -382,14 +431,15 @@ def concatenate(trajectories: Iterable[Trajectory], *, atol: float = 1e-9) -> Tr
 
 
 def _scaled(breaks: np.ndarray, s_coef: np.ndarray, q0: np.ndarray, h: np.ndarray,
-            kind: str, extra: dict[str, Any] | None = None) -> Trajectory:
+            kind: str, extra: dict[str, Any] | None = None, *, clean: bool = False
+            ) -> Trajectory:
     """Every joint follows one normalised profile: q_j(t) = q0_j + h_j s(t).
 
     ``s_coef`` (S, P) are the coefficients of s; ``h`` the joints' displacements.
     """
-    c = s_coef[:, :, None] * h.reshape(1, 1, -1)
-    c[:, 0, :] += q0.reshape(1, -1)
-    return _make(breaks, c, q0.shape, kind, extra)
+    c = np.multiply.outer(s_coef, h.reshape(-1))
+    c[:, 0, :] += q0.reshape(-1)
+    return _make(breaks, c, q0.shape, kind, extra, clean=clean)
 
 
 def _joint_label(shape: tuple[int, ...], flat_index: int) -> str:

@@ -6,7 +6,7 @@ from typing import Any
 import numpy as np
 
 from armkit.trajectory import _checks
-from armkit.trajectory._core import Trajectory, _make
+from armkit.trajectory._core import Trajectory, _make, _scaled
 
 
 def cubic(q0: Any, qf: Any, tf: float, *, v0: Any = 0.0, vf: Any = 0.0) -> Trajectory:
@@ -39,14 +39,13 @@ def cubic(q0: Any, qf: Any, tf: float, *, v0: Any = 0.0, vf: Any = 0.0) -> Traje
     >>> traj([1, 2, 3, 4])[0].round(2).tolist()
     [34.68, 45.84, 59.16, 70.32]
     """
-    a, b = _checks.joints(q0, qf)
+    a, b, h = _checks.joints(q0, qf)
     T = _checks.duration(tf)
     va = _checks.per_joint(v0, a.shape, "v0")
     vb = _checks.per_joint(vf, a.shape, "vf")
-    h = b - a
     c = np.empty((1, 4, a.size))
     c[0, 0] = a.reshape(-1)
-    c[0, 1] = va.reshape(-1)
+    c[0, 1] = np.reshape(va, -1)
     c[0, 2] = (3.0 * h / T**2 - (2.0 * va + vb) / T).reshape(-1)
     c[0, 3] = (-2.0 * h / T**3 + (va + vb) / T**2).reshape(-1)
     return _make(np.array([0.0, T]), c, a.shape, "cubic")
@@ -78,19 +77,23 @@ def quintic(q0: Any, qf: Any, tf: float, *, v0: Any = 0.0, vf: Any = 0.0,
     >>> traj.coefficients.round(4).tolist()
     [30.0, 0.0, 2.5, 1.6, -0.58, 0.0464]
     """
-    a, b = _checks.joints(q0, qf)
+    a, b, h = _checks.joints(q0, qf)
     T = _checks.duration(tf)
     shape = a.shape
     va = _checks.per_joint(v0, shape, "v0")
     vb = _checks.per_joint(vf, shape, "vf")
     aa = _checks.per_joint(a0, shape, "a0")
     ab = _checks.per_joint(af, shape, "af")
-    h = b - a
     T2 = T * T
+    if (type(va) is float and type(vb) is float and type(aa) is float
+                     and type(ab) is float and va == vb == aa == ab == 0.0):
+        # rest to rest: every joint follows q0 + h s(t), s = 10 u^3 - 15 u^4 + 6 u^5
+        s = np.array([[0.0, 0.0, 0.0, 10.0 / (T2 * T), -15.0 / (T2 * T2), 6.0 / (T2 * T2 * T)]])
+        return _scaled(np.array([0.0, T]), s, a, h, "quintic")
     c = np.empty((1, 6, a.size))
     c[0, 0] = a.reshape(-1)
-    c[0, 1] = va.reshape(-1)
-    c[0, 2] = 0.5 * aa.reshape(-1)
+    c[0, 1] = np.reshape(va, -1)
+    c[0, 2] = np.reshape(0.5 * aa, -1)
     c[0, 3] = ((20.0 * h - (8.0 * vb + 12.0 * va) * T - (3.0 * aa - ab) * T2)
                / (2.0 * T2 * T)).reshape(-1)
     c[0, 4] = ((-30.0 * h + (14.0 * vb + 16.0 * va) * T + (3.0 * aa - 2.0 * ab) * T2)
@@ -127,7 +130,7 @@ def cubic_time(q0: Any, qf: Any, *, amax: Any, vmax: Any = None) -> np.ndarray |
     >>> round(cubic_time(30.0, 75.0, amax=10.8), 6)    # Example 5.1 peaks at 10.8 deg/s^2
     5.0
     """
-    a, b = _checks.joints(q0, qf)
+    a, b, h = _checks.joints(q0, qf)
     acc = _checks.positive_limit(amax, a.shape, "amax")
     h = np.abs(b - a)
     tf = np.sqrt(6.0 * h / acc)

@@ -1,0 +1,174 @@
+"""Jerk-limited, minimum-time rest-to-rest motion: the seven-segment S-curve.
+
+Beyond the notes. The jerk takes the values +j, 0, -j, 0, -j, 0, +j over seven phases of
+durations t_j, t_a, t_j, t_v, t_j, t_a, t_j: ramp the acceleration up, hold it at its peak,
+ramp it down to cruise, cruise, then the mirror image. When the move is too short for
+``vmax`` there is no cruise (t_v = 0); when it is also too short for ``amax`` there is no
+constant-acceleration phase (t_a = 0). For rest-to-rest moves this profile is time-optimal
+(the same duration as ruckig's, see the tests).
+"""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from armkit.errors import ParameterError
+from armkit.trajectory import _checks
+from armkit.trajectory._core import Trajectory, _from_joint_pieces, _scaled
+from armkit.trajectory.lspb import SYNC_MODES
+
+
+def _phase_times(D: float, V: float, A: float, J: float) -> tuple[float, float, float]:
+    """(t_j, t_a, t_v) of the minimum-time profile covering distance D >= 0."""
+    if D <= 0.0:
+        return 0.0, 0.0, 0.0
+    if V * J >= A * A:            # amax is reached on the way to vmax
+        tj = A / J
+        ta = V / A - tj
+    else:                         # vmax is reached before amax
+        tj = math.sqrt(V / J)
+        ta = 0.0
+    reach = V * (2.0 * tj + ta)   # distance to speed up to vmax and slow down again
+    if reach <= D:
+        return tj, ta, (D - reach) / V
+    tj = (D / (2.0 * J)) ** (1.0 / 3.0)
+    if J * tj <= A:               # neither vmax nor amax reached
+        return tj, 0.0, 0.0
+    tj = A / J                    # amax reached, vmax not
+    v = 0.5 * A * (-tj + math.sqrt(tj * tj + 4.0 * D / A))
+    return tj, max(v / A - tj, 0.0), 0.0
+
+
+def _pieces(D: float, V: float, A: float, J: float) -> tuple[list[float], list[list[float]]]:
+    """Knots and cubic coefficients (at most 7 x 4) of the profile from 0 to D.
+
+    Empty phases are left out (the first piece is always kept).
+    """
+    tj, ta, tv = _phase_times(D, V, A, J)
+    durations = (tj, ta, tj, tv, tj, ta, tj)
+    jerks = (J, 0.0, -J, 0.0, -J, 0.0, J)
+    p = v = a = 0.0
+    t = 0.0
+    knots = [0.0]
+    coef = []
+    tiny = 1e-12 * (4.0 * tj + 2.0 * ta + tv)
+    for h, j in zip(durations, jerks):
+        if h <= tiny and coef:
+            continue
+        coef.append([p, v, 0.5 * a, j / 6.0])
+        p += h * (v + h * (0.5 * a + h * j / 6.0))
+        v += h * (a + 0.5 * h * j)
+        a += h * j
+        t += h
+        knots.append(t)
+    return knots, coef
+
+
+def _limits(a: np.ndarray, vmax: Any, amax: Any, jmax: Any) -> tuple[Any, Any, Any]:
+    return (_checks.positive_limit(vmax, a.shape, "vmax"),
+            _checks.positive_limit(amax, a.shape, "amax"),
+            _checks.positive_limit(jmax, a.shape, "jmax"))
+
+
+def scurve_time(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any) -> np.ndarray | float:
+    """Minimum duration of each joint's jerk-limited rest-to-rest move.
+
+    Parameters
+    ----------
+    q0, qf : float or array_like
+        Start and end positions.
+    vmax, amax, jmax : float or array_like
+        Velocity, acceleration and jerk limits (> 0), scalar or one per joint.
+
+    Returns
+    -------
+    float or ndarray, joint shape
+
+    Examples
+    --------
+    >>> scurve_time(0.0, 10.0, vmax=2.0, amax=1.0, jmax=1.0)   # 10/2 + 2/1 + 1/1
+    8.0
+    """
+    a, b, h = _checks.joints(q0, qf)
+    V, A, J = _limits(a, vmax, amax, jmax)
+    D = np.abs(h).reshape(-1)
+    out = np.empty(D.size)
+    Vf, Af, Jf = (np.broadcast_to(L, a.shape).reshape(-1).tolist() for L in (V, A, J))
+    for i, (d, v, ac, j) in enumerate(zip(D.tolist(), Vf, Af, Jf)):
+        tj, ta, tv = _phase_times(d, v, ac, j)
+        out[i] = 4.0 * tj + 2.0 * ta + tv
+    return float(out[0]) if not a.shape else out.reshape(a.shape)
+
+
+def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
+           sync: str = "normalized") -> Trajectory:
+    """Seven-segment jerk-limited minimum-time rest-to-rest move.
+
+    Parameters
+    ----------
+    q0, qf : float or array_like, shape (n,)
+        Start and end positions.
+    vmax, amax, jmax : float or array_like
+        Velocity, acceleration and jerk limits (> 0), scalar or one per joint.
+    sync : {"normalized", "none"}
+        ``"normalized"`` (default): all joints start and stop together on a straight line in
+        joint space, each running a scaled copy of the profile of the most constrained joint.
+        ``"none"``: every joint runs its own minimum-time profile, then holds.
+
+    Returns
+    -------
+    Trajectory
+        Cubic pieces; velocity and acceleration are continuous, jerk is piecewise constant.
+
+    Examples
+    --------
+    >>> traj = scurve(0.0, 10.0, vmax=2.0, amax=1.0, jmax=1.0)
+    >>> traj.duration
+    8.0
+    >>> [round(float(x), 6) for x in traj(4.0)]     # mid-cruise: 5 units, 2 units/s
+    [5.0, 2.0, 0.0]
+    """
+    a, b, h = _checks.joints(q0, qf)
+    V, A, J = _limits(a, vmax, amax, jmax)
+    if sync not in SYNC_MODES:
+        raise ParameterError(f"sync must be one of {SYNC_MODES}; got {sync!r}")
+    D = np.abs(h)
+    if sync == "normalized" or a.size == 1:
+        if type(V) is float and type(A) is float and type(J) is float:
+            Dmax = float(D.max()) if D.size else 0.0
+            if Dmax == 0.0:
+                return _scaled(np.array([0.0, 0.0]), np.zeros((1, 1)), a, h, "scurve")
+            limits = (V / Dmax, A / Dmax, J / Dmax)
+        else:
+            moving = D > 0
+            if not moving.any():
+                return _scaled(np.array([0.0, 0.0]), np.zeros((1, 1)), a, h, "scurve")
+            Dm = D[moving]
+            limits = tuple(float(np.min(np.broadcast_to(L, D.shape)[moving] / Dm))
+                           for L in (V, A, J))
+        knots, coef = _pieces(1.0, *limits)
+        return _scaled(np.array(knots), np.array(coef), a, h, "scurve", clean=True)
+    n = a.size
+    Vf, Af, Jf = (np.broadcast_to(L, a.shape).reshape(-1).tolist() for L in (V, A, J))
+    per = [_pieces(d, v, ac, j) for d, v, ac, j in zip(D.reshape(-1).tolist(), Vf, Af, Jf)]
+    total = max(k[-1] for k, _ in per)
+    S = max(len(cf) for _, cf in per) + 1
+    knots = np.zeros((n, S + 1))
+    c = np.zeros((n, S, 4))
+    a_flat, h_flat = a.reshape(-1), h.reshape(-1)
+    sig = np.sign(h_flat)
+    for i, (k, cf) in enumerate(per):
+        m = len(cf)
+        pad = S - 1 - m                     # empty pieces at the start keep the shapes equal
+        knots[i, pad:pad + m + 1] = k
+        knots[i, S] = total
+        c[i, pad:pad + m] = np.asarray(cf) * sig[i]
+        c[i, :pad] = c[i, pad]
+        c[i, :S - 1, 0] += a_flat[i]
+        c[i, S - 1, 0] = a_flat[i] + h_flat[i]
+    return _from_joint_pieces(knots, c, a.shape, "scurve")
+
+
+__all__ = ["scurve", "scurve_time"]
