@@ -33,6 +33,10 @@ soak: $(STAMP)
 bench: $(BENCH_STAMP)
 	$(BENCH_PY) bench/run_all.py
 
+docs: $(STAMP)
+	$(PY) -m pip install --quiet -e '.[dev,docs]'
+	$(PY) -m mkdocs build --strict --site-dir site
+
 lint: $(STAMP)
 	$(VENV)/bin/ruff check src tests
 	$(VENV)/bin/mypy src/armkit
