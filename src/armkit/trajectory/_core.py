@@ -370,6 +370,8 @@ def _from_joint_pieces(breaks: np.ndarray, coefficients: np.ndarray, shape: tupl
     dur = float(breaks[0, -1])
     u = np.unique(breaks)
     u = u[np.append(True, np.diff(u) > 1e-12 * max(1.0, dur))]
+    if u.size < 2:
+        u = np.array([0.0, dur])
     u[-1] = dur
     starts = u[:-1]
     P = coefficients.shape[2]
