@@ -27,6 +27,10 @@ if TYPE_CHECKING:  # pragma: no cover
     from armkit.kinematics.ik.result import IKResult
 
 
+#: armkit.kinematics.fk.fk, bound by Robot.fk on first use (kinematics is the layer above)
+_FK: list[Any] = [None]
+
+
 def _matrix(x: object, name: str) -> np.ndarray:
     from armkit.spatial import check_transform
 
@@ -247,9 +251,12 @@ class Robot:
         -------
         ndarray, shape (4, 4) or (N, 4, 4)
         """
-        from armkit.kinematics.fk import fk
+        f = _FK[0]
+        if f is None:  # bind once: a function-level import costs ~0.6 us per call
+            from armkit.kinematics.fk import fk as f
 
-        return fk(self, q)
+            _FK[0] = f
+        return f(self, q)
 
     def link_poses(self, q: object) -> np.ndarray:
         """Base frame then each link frame: shape (n + 1, 4, 4) (or (N, n + 1, 4, 4)); no tool.
