@@ -1,0 +1,229 @@
+"""The work cell: one SQLite file holding robots, locations, paths, frames, programs,
+recordings and runs (see :mod:`armkit.store`).
+
+>>> import os, tempfile
+>>> import numpy as np
+>>> from armkit.store import open as open_cell
+>>> cell = open_cell(os.path.join(tempfile.mkdtemp(), "cell.db"))
+>>> cell.set_robot("planar2")
+>>> loc = cell.save_location("#HOME", joints=[0.0, 0.5])
+>>> cell.location("#home").joints.round(3).tolist()
+[0.0, 0.5]
+>>> cell.close()
+"""
+from __future__ import annotations
+
+import contextlib
+import os
+from typing import Any, Iterator, Mapping
+
+from armkit.errors import CellError, ParameterError, UnknownNameError
+from armkit.store import _units
+from armkit.store._common import check_name, dumps, loads, now, who
+from armkit.store._db import Database
+from armkit.store._history import HistoryMixin
+from armkit.store._locations import LocationsMixin
+
+#: the description keys the store keeps as the cell's setup (everything but these)
+_NOT_SETUP = ("armkit_cell", "robot", "units", "locations")
+
+
+class CellStore(LocationsMixin, HistoryMixin):
+    """An open work cell. Get one with :func:`armkit.store.open`.
+
+    Every method that changes the cell is one transaction; group several with
+    :meth:`transaction`. Values in and out are SI (m, rad, s).
+    """
+
+    def __init__(self, path: str | os.PathLike[str] = "armkit.db", *, create: bool = True,
+                 check: bool = True, timeout: float | None = None) -> None:
+        kw: dict[str, Any] = {} if timeout is None else {"timeout": timeout}
+        self._db = Database(path, create=create, check=check, **kw)
+        self.path = self._db.path
+        self._robots: dict[str, Any] = {}
+
+    # ------------------------------------------------------------------ lifetime
+    def close(self) -> None:
+        """Close the file."""
+        self._db.close()
+
+    def __enter__(self) -> "CellStore":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def __repr__(self) -> str:
+        return f"CellStore({self.path!r})"
+
+    @contextlib.contextmanager
+    def transaction(self) -> Iterator["CellStore"]:
+        """Group several changes into one transaction: all are kept, or none.
+
+        >>> import tempfile, os
+        >>> from armkit.store import open as open_cell
+        >>> cell = open_cell(os.path.join(tempfile.mkdtemp(), "c.db"))
+        >>> try:
+        ...     with cell.transaction():
+        ...         _ = cell.save_location("#A", joints=[0.0])
+        ...         raise RuntimeError("changed my mind")
+        ... except RuntimeError:
+        ...     pass
+        >>> cell.has_location("#A")
+        False
+        """
+        with self._db.write():
+            yield self
+
+    @property
+    def schema_version(self) -> int:
+        """The file's schema version."""
+        return self._db.version
+
+    # ------------------------------------------------------------------ meta
+    def _meta(self, key: str, default: Any = None) -> Any:
+        rows = self._db.query("SELECT value FROM meta WHERE key = ?", (key,))
+        return loads(rows[0][0]) if rows else default
+
+    def _set_meta(self, key: str, value: Any) -> None:
+        with self._db.write():
+            self._db.execute("INSERT INTO meta (key, value) VALUES (?, ?) ON CONFLICT(key) "
+                             "DO UPDATE SET value = excluded.value", (key, dumps(value)))
+
+    @property
+    def units(self) -> dict[str, str]:
+        """The units the file keeps its numbers in (``{"length": "mm", "angle": "deg"}``
+        unless set at init or by an import)."""
+        return _units.check_units(self._meta("units"), self.path)
+
+    def set_units(self, units: Mapping[str, str]) -> None:
+        """Change the file's units, converting every stored location and frame."""
+        new = _units.check_units(units, "units")
+        with self._db.write():
+            old = self.units
+            if old != new:
+                self._convert_units(old, new)
+            self._set_meta("units", new)
+
+    @property
+    def setup(self) -> dict[str, Any]:
+        """The rest of the cell description (inputs, gripper, parts, floor_z, wait_timeout,
+        ...) exactly as the YAML has it, in the cell's units."""
+        return dict(self._meta("setup", {}))
+
+    def set_setup(self, setup: Mapping[str, Any]) -> None:
+        """Replace the cell description's other sections (see :attr:`setup`)."""
+        if not isinstance(setup, Mapping):
+            raise CellError(f"setup: expected a mapping of description sections, got "
+                            f"{type(setup).__name__}")
+        bad = [k for k in setup if k in _NOT_SETUP]
+        if bad:
+            raise CellError(f"setup: {bad} are not setup sections (use set_robot, set_units, "
+                            f"save_location)")
+        self._set_meta("setup", {str(k): v for k, v in setup.items()})
+
+    # ------------------------------------------------------------------ robots
+    @property
+    def robot_name(self) -> str | None:
+        """The cell's robot: a zoo name or the name of a robot stored in the cell."""
+        return self._meta("robot")
+
+    def set_robot(self, robot: Any) -> None:
+        """Make ``robot`` the cell's robot: a zoo name, a robot file path, or a
+        :class:`~armkit.model.Robot` (whose file is then stored in the cell)."""
+        from armkit.model import Robot, load_robot
+
+        with self._db.write():
+            if isinstance(robot, str) and (robot.lower().endswith((".yaml", ".yml", ".toml"))
+                                           or os.sep in robot):
+                robot = load_robot(robot)
+            if isinstance(robot, Robot):
+                name = self.save_robot(robot)
+            elif isinstance(robot, str):
+                self.robot(robot)  # refuses an unknown name
+                name = robot
+            else:
+                raise ParameterError(f"robot: expected a zoo name, a robot file or a Robot, "
+                                     f"got {type(robot).__name__}")
+            self._set_meta("robot", name)
+
+    def save_robot(self, robot: Any, *, by: str | None = None) -> str:
+        """Store a robot's file in the cell under its name; returns the name."""
+        from armkit.model import Robot, robot_to_dict
+
+        if not isinstance(robot, Robot):
+            raise ParameterError(f"save_robot: expected a Robot, got {type(robot).__name__}")
+        name = check_name(robot.name or "", "robot")
+        import yaml
+
+        text = yaml.safe_dump(robot_to_dict(robot), sort_keys=False)
+        with self._db.write():
+            self._db.execute("INSERT INTO robots (name, file, saved_by, saved_at) VALUES "
+                             "(?, ?, ?, ?) ON CONFLICT(name) DO UPDATE SET file = "
+                             "excluded.file, saved_by = excluded.saved_by, saved_at = "
+                             "excluded.saved_at", (name, text, who(by), now()))
+        self._robots.pop(name.lower(), None)
+        return name
+
+    def robot_files(self) -> dict[str, str]:
+        """The robot files stored in the cell: name -> YAML text."""
+        return {n: f for n, f in self._db.query("SELECT name, file FROM robots ORDER BY name")}
+
+    def robot(self, name: str | None = None) -> Any:
+        """A robot by name (the cell's robot when ``name`` is None): a robot stored in the
+        cell first, else the zoo. Raises UnknownNameError for an unknown name."""
+        if name is None:
+            name = self.robot_name
+            if name is None:
+                raise UnknownNameError(f"cell {self.path} has no robot; set one with "
+                                       f"'armkit cell init --robot NAME' or set_robot()")
+        key = name.lower()
+        if key in self._robots:
+            return self._robots[key]
+        rows = self._db.query("SELECT file FROM robots WHERE name = ?", (name,))
+        if rows:
+            import yaml
+
+            from armkit.model import robot_from_dict
+
+            robot = robot_from_dict(yaml.safe_load(rows[0][0]), f"robot {name} in {self.path}")
+        else:
+            from armkit import models
+
+            if name not in models.names():
+                raise UnknownNameError(f"unknown robot {name!r}: not stored in {self.path} "
+                                       f"and not in the zoo ({', '.join(models.names())})")
+            robot = models.get(name)
+        self._robots[key] = robot
+        return robot
+
+    def _robot_or_none(self, name: str | None) -> Any:
+        if name is None and self.robot_name is None:
+            return None
+        return self.robot(name)
+
+    # ------------------------------------------------------------------ description
+    def description(self) -> dict[str, Any]:
+        """The cell as a cell description dict (issue-7 YAML format), ready for
+        ``armkit.controller.load_cell``: ``armkit_cell``, ``robot``, ``units``,
+        ``locations`` and the setup sections.
+
+        >>> import tempfile, os
+        >>> from armkit.store import open as open_cell
+        >>> cell = open_cell(os.path.join(tempfile.mkdtemp(), "c.db"))
+        >>> _ = cell.save_location("P1", trans=[0.5, 0.1, 0.2, 0.0, 3.141592653589793, 0.0])
+        >>> cell.description()["locations"]
+        {'P1': [500.0, 100.0, 200.0, 0.0, 180.0, 0.0]}
+        """
+        with self._db.read():
+            out: dict[str, Any] = {"armkit_cell": 1}
+            if self.robot_name is not None:
+                out["robot"] = self.robot_name
+            out["units"] = self.units
+            out["locations"] = {n: loads(v) for n, v in self._db.query(
+                "SELECT name, value FROM locations ORDER BY id")}
+            out.update(self.setup)
+        return out
+
+
+__all__ = ["CellStore"]
