@@ -1,93 +1,211 @@
 """Compiled forward-kinematics kernels (private). Scalar code, no allocation per link.
 
-The kernels compute the 3x4 upper part of T = base . A1 ... An . tool. A link's A matrix:
+The kernels compute T = base . A1 ... An . tool into a caller-supplied output and return
+whether every joint value was finite. A link's A matrix:
 
 * standard DH:  Rz(theta) Tz(d) Tx(a) Rx(alpha)
 * modified DH:  Rx(alpha) Tx(a) Rz(theta) Tz(d)   (row i holds a_{i-1}, alpha_{i-1})
+
+All of a robot's parameters travel in one packed float64 vector (see :func:`pack`), so a
+call passes three arrays: numba's dispatch cost grows with the argument count. The
+kernels are compiled eagerly for C-contiguous float64 arrays only (writable or read-only
+q); any other layout raises ``TypeError`` at dispatch, and the caller copies. The batch
+kernel that uses threads is compiled (or loaded from the on-disk cache) only when the
+first large batch arrives, so small calls never pay for the threading layer.
+
+Without numba (or with ``ARMKIT_NO_NUMBA=1``) the same functions run as plain Python; the
+public ``fk`` then uses the vectorised numpy path instead.
 """
 from __future__ import annotations
 
+from typing import Any, Callable
+
 import numpy as np
 
-from armkit._accel import njit, prange
+from armkit._accel import ENABLED, njit, prange
+
+# layout of the packed parameter vector
+_N, _MOD, _BASE_ID, _TOOL_ID = 0, 1, 2, 3
+_BASE = 4  # base, rows 0..2, 12 values row-major
+_TOOL = 16  # tool, rows 0..2, 12 values
+_LINKS = 28  # then per link: a, cos alpha, sin alpha, d, theta, offset, prismatic
+_STRIDE = 7
+
+#: below this many configurations the batch runs on one thread
+PARALLEL_MIN = 4096
+
+
+def pack(p: Any) -> np.ndarray:
+    """One float64 vector holding a KinematicParams (see the layout constants above)."""
+    n = p.a.shape[0]
+    P = np.zeros(_LINKS + _STRIDE * n)
+    P[_N] = n
+    P[_MOD] = 1.0 if p.modified else 0.0
+    P[_BASE_ID] = 1.0 if p.base_is_identity else 0.0
+    P[_TOOL_ID] = 1.0 if p.tool_is_identity else 0.0
+    P[_BASE:_BASE + 12] = np.asarray(p.base, dtype=np.float64)[:3].ravel()
+    P[_TOOL:_TOOL + 12] = np.asarray(p.tool, dtype=np.float64)[:3].ravel()
+    P[_LINKS:] = np.column_stack([p.a, p.ca, p.sa, p.d, p.theta, p.offset,
+                                  p.prismatic]).ravel()
+    return P
 
 
 @njit
-def _chain(q, a, ca, sa, d, theta, offset, prism, modified, base, tool, out):  # type: ignore
-    """Write T for one q (n,) into out (4, 4); return False if q is not finite."""
-    r00, r01, r02, r03 = base[0, 0], base[0, 1], base[0, 2], base[0, 3]
-    r10, r11, r12, r13 = base[1, 0], base[1, 1], base[1, 2], base[1, 3]
-    r20, r21, r22, r23 = base[2, 0], base[2, 1], base[2, 2], base[2, 3]
+def _chain(q, s, P):  # type: ignore[no-untyped-def]
+    """T for the joint values q[s:s+n] (q flat); returns (finite, T rows 0..2 as 12 floats).
+
+    The running transform is kept as its columns x (c0), y (c1), z (c2) and position p,
+    and each link is applied as its elementary factors (Rz(theta) is a plane rotation of
+    x and y, Rx(alpha) one of y and z, Tz(d) adds d z to p, Tx(a) adds a x), which takes
+    about two thirds of the flops of a general 3x4 product.
+    """
+    n = int(P[_N])
+    modified = P[_MOD] > 0.5
+    if P[_BASE_ID] > 0.5:
+        x0, x1, x2 = 1.0, 0.0, 0.0
+        y0, y1, y2 = 0.0, 1.0, 0.0
+        z0, z1, z2 = 0.0, 0.0, 1.0
+        p0, p1, p2 = 0.0, 0.0, 0.0
+    else:
+        b = _BASE
+        x0, y0, z0, p0 = P[b], P[b + 1], P[b + 2], P[b + 3]
+        x1, y1, z1, p1 = P[b + 4], P[b + 5], P[b + 6], P[b + 7]
+        x2, y2, z2, p2 = P[b + 8], P[b + 9], P[b + 10], P[b + 11]
     finite = True
-    for i in range(q.shape[0]):
-        qi = q[i]
-        if qi - qi != 0.0:
+    for i in range(n):
+        j = _LINKS + _STRIDE * i
+        qi = q[s + i]
+        if qi - qi != 0.0:  # NaN or infinity
             finite = False
-        if prism[i] > 0.5:
-            th = theta[i]
-            di = d[i] + qi + offset[i]
+        if P[j + 6] > 0.5:  # prismatic
+            th = P[j + 4]
+            di = P[j + 3] + qi + P[j + 5]
         else:
-            th = theta[i] + qi + offset[i]
-            di = d[i]
+            th = P[j + 4] + qi + P[j + 5]
+            di = P[j + 3]
         ct = np.cos(th)
         st = np.sin(th)
-        cai = ca[i]
-        sai = sa[i]
-        ai = a[i]
-        if modified:
-            m00, m01, m02, m03 = ct, -st, 0.0, ai
-            m10, m11, m12, m13 = st * cai, ct * cai, -sai, -sai * di
-            m20, m21, m22, m23 = st * sai, ct * sai, cai, cai * di
-        else:
-            m00, m01, m02, m03 = ct, -st * cai, st * sai, ai * ct
-            m10, m11, m12, m13 = st, ct * cai, -ct * sai, ai * st
-            m20, m21, m22, m23 = 0.0, sai, cai, di
-        n00 = r00 * m00 + r01 * m10 + r02 * m20
-        n01 = r00 * m01 + r01 * m11 + r02 * m21
-        n02 = r00 * m02 + r01 * m12 + r02 * m22
-        n03 = r00 * m03 + r01 * m13 + r02 * m23 + r03
-        n10 = r10 * m00 + r11 * m10 + r12 * m20
-        n11 = r10 * m01 + r11 * m11 + r12 * m21
-        n12 = r10 * m02 + r11 * m12 + r12 * m22
-        n13 = r10 * m03 + r11 * m13 + r12 * m23 + r13
-        n20 = r20 * m00 + r21 * m10 + r22 * m20
-        n21 = r20 * m01 + r21 * m11 + r22 * m21
-        n22 = r20 * m02 + r21 * m12 + r22 * m22
-        n23 = r20 * m03 + r21 * m13 + r22 * m23 + r23
-        r00, r01, r02, r03 = n00, n01, n02, n03
-        r10, r11, r12, r13 = n10, n11, n12, n13
-        r20, r21, r22, r23 = n20, n21, n22, n23
-    for i in range(3):
-        if i == 0:
-            x0, x1, x2, x3 = r00, r01, r02, r03
-        elif i == 1:
-            x0, x1, x2, x3 = r10, r11, r12, r13
-        else:
-            x0, x1, x2, x3 = r20, r21, r22, r23
-        for j in range(4):
-            out[i, j] = x0 * tool[0, j] + x1 * tool[1, j] + x2 * tool[2, j]
-        out[i, 3] += x3
-    out[3, 0] = 0.0
-    out[3, 1] = 0.0
-    out[3, 2] = 0.0
-    out[3, 3] = 1.0
-    return finite
+        ai = P[j]
+        ca = P[j + 1]
+        sa = P[j + 2]
+        twist = sa != 0.0 or ca != 1.0
+        if modified:  # Rx(alpha) Tx(a) Rz(theta) Tz(d)
+            if twist:
+                y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
+                y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
+                y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+            p0 += ai * x0
+            p1 += ai * x1
+            p2 += ai * x2
+            x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
+            x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
+            x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
+            p0 += di * z0
+            p1 += di * z1
+            p2 += di * z2
+        else:  # Rz(theta) Tz(d) Tx(a) Rx(alpha)
+            x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
+            x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
+            x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
+            p0 += di * z0 + ai * x0
+            p1 += di * z1 + ai * x1
+            p2 += di * z2 + ai * x2
+            if twist:
+                y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
+                y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
+                y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+    if P[_TOOL_ID] < 0.5:
+        t = _TOOL
+        t00, t01, t02, t03 = P[t], P[t + 1], P[t + 2], P[t + 3]
+        t10, t11, t12, t13 = P[t + 4], P[t + 5], P[t + 6], P[t + 7]
+        t20, t21, t22, t23 = P[t + 8], P[t + 9], P[t + 10], P[t + 11]
+        x0, y0, z0, p0 = (x0 * t00 + y0 * t10 + z0 * t20, x0 * t01 + y0 * t11 + z0 * t21,
+                          x0 * t02 + y0 * t12 + z0 * t22, x0 * t03 + y0 * t13 + z0 * t23 + p0)
+        x1, y1, z1, p1 = (x1 * t00 + y1 * t10 + z1 * t20, x1 * t01 + y1 * t11 + z1 * t21,
+                          x1 * t02 + y1 * t12 + z1 * t22, x1 * t03 + y1 * t13 + z1 * t23 + p1)
+        x2, y2, z2, p2 = (x2 * t00 + y2 * t10 + z2 * t20, x2 * t01 + y2 * t11 + z2 * t21,
+                          x2 * t02 + y2 * t12 + z2 * t22, x2 * t03 + y2 * t13 + z2 * t23 + p2)
+    return finite, (x0, y0, z0, p0, x1, y1, z1, p1, x2, y2, z2, p2)
 
 
 @njit
-def fk_one(q, a, ca, sa, d, theta, offset, prism, modified, base, tool):  # type: ignore
-    """T (4, 4) for one q (n,), and whether q was finite."""
-    out = np.empty((4, 4))
-    ok = _chain(q, a, ca, sa, d, theta, offset, prism, modified, base, tool, out)
-    return out, ok
+def _store(o, s, R):  # type: ignore[no-untyped-def]
+    """Write the 12 values R and the row (0, 0, 0, 1) as a 4x4 matrix into o[s:s+16]."""
+    for j in range(12):
+        o[s + j] = R[j]
+    o[s + 12] = 0.0
+    o[s + 13] = 0.0
+    o[s + 14] = 0.0
+    o[s + 15] = 1.0
 
 
-@njit(parallel=True)
-def fk_many(q, a, ca, sa, d, theta, offset, prism, modified, base, tool):  # type: ignore
-    """T (N, 4, 4) for q (N, n), and whether every q was finite."""
-    N = q.shape[0]
-    out = np.empty((N, 4, 4))
-    good = np.ones(N, dtype=np.bool_)
-    for k in prange(N):
-        good[k] = _chain(q[k], a, ca, sa, d, theta, offset, prism, modified, base, tool, out[k])
-    return out, good.all()
+def _signatures(ndim: int) -> list[Any]:
+    """Eager signatures: (q C-contiguous writable or read-only, P, out) -> status."""
+    if not ENABLED:
+        return []
+    from numba import types as nt
+
+    f8 = nt.float64
+    qs = [nt.Array(f8, ndim, "C"), nt.Array(f8, ndim, "C", readonly=True)]
+    return [nt.int64(q, nt.Array(f8, 1, "C"), nt.Array(f8, ndim + 1, "C")) for q in qs]
+
+
+def _eager(*sigs: Any, **kw: Any) -> Callable[[Callable[..., Any]], Any]:
+    return njit(list(sigs), **kw) if sigs else njit(**kw)
+
+
+# Status codes of the kernels: 0 valid (out holds T), 1 q holds NaN or infinity, 2 q has
+# the wrong number of joint values (out is then untouched).
+OK, NONFINITE, BAD_LENGTH = 0, 1, 2
+
+
+@_eager(*_signatures(1), nogil=False)
+def fk_one(q, P, out):  # type: ignore[no-untyped-def]
+    """T (4, 4) for q (n,) into out; returns a status code."""
+    if q.shape[0] != int(P[_N]):
+        return BAD_LENGTH
+    ok, R = _chain(q, 0, P)
+    _store(out.reshape(16), 0, R)
+    return OK if ok else NONFINITE
+
+
+@_eager(*_signatures(2), nogil=False)
+def fk_serial(Q, P, out):  # type: ignore[no-untyped-def]
+    """T (N, 4, 4) for Q (N, n) into out, on one thread; returns a status code."""
+    n = Q.shape[1]
+    if n != int(P[_N]):
+        return BAD_LENGTH
+    q = Q.reshape(Q.size)
+    o = out.reshape(out.size)
+    good = True
+    for k in range(Q.shape[0]):
+        ok, R = _chain(q, k * n, P)
+        _store(o, 16 * k, R)
+        good &= ok
+    return OK if good else NONFINITE
+
+
+def _fk_threads(Q, P, out):  # type: ignore[no-untyped-def]
+    """T (N, 4, 4) for Q (N, n) into out, rows spread over threads; returns a status."""
+    n = Q.shape[1]
+    if n != int(P[_N]):
+        return BAD_LENGTH
+    q = Q.reshape(Q.size)
+    o = out.reshape(out.size)
+    bad = 0
+    for k in prange(Q.shape[0]):
+        ok, R = _chain(q, k * n, P)
+        _store(o, 16 * k, R)
+        if not ok:
+            bad += 1
+    return OK if bad == 0 else NONFINITE
+
+
+_PARALLEL: list[Callable[..., Any]] = []
+
+
+def fk_parallel() -> Callable[..., Any]:
+    """The multi-threaded batch kernel, compiled or loaded from cache on first request."""
+    if not _PARALLEL:
+        _PARALLEL.append(_eager(*_signatures(2), parallel=True)(_fk_threads))
+    return _PARALLEL[0]

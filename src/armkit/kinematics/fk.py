@@ -10,12 +10,11 @@ array([2., 0., 0.])
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from armkit.errors import ParameterError, ShapeError
-from armkit.kinematics import _fk_kernels as K
 from armkit.kinematics.check import check_q, nonfinite
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -35,26 +34,87 @@ def fk(robot: "Robot", q: object) -> np.ndarray:
     -------
     ndarray, shape (4, 4) or (N, 4, 4)
     """
-    p = robot._p
-    # fast path: checks fused into the kernel (shape here, finiteness inside)
-    if type(q) is not np.ndarray or q.dtype != _F64:
-        try:
-            q = np.asarray(q, dtype=np.float64)
-        except (TypeError, ValueError):
-            raise ShapeError(f"q: expected {robot.n} joint values for {robot.name}, got "
-                             f"{q!r}") from None
-    if q.ndim == 1 and q.shape[0] == robot.n:
-        T, ok = K.fk_one(q, p.a, p.ca, p.sa, p.d, p.theta, p.offset, p.prismatic, p.modified,
-                         p.base, p.tool)
-    elif q.ndim == 2 and q.shape[1] == robot.n:
-        T, ok = K.fk_many(np.ascontiguousarray(q), p.a, p.ca, p.sa, p.d, p.theta, p.offset,
-                          p.prismatic, p.modified, p.base, p.tool)
-    else:
-        check_q(robot, q)  # raises with the standard message
-        raise AssertionError("unreachable")  # pragma: no cover
-    if not ok:
-        raise nonfinite("q", q)
-    return T
+    # hot path: a few type tests, one allocation, one compiled call. The length and
+    # finiteness checks are fused into the kernel, which returns 0 when q was valid; any
+    # other case (and the path without numba) goes to _fk_checked.
+    try:
+        P = robot._p._fk_packed
+    except AttributeError:
+        P = _packed(robot)
+    if type(q) is not np.ndarray or (q.dtype is not _F64 and q.dtype != _F64):
+        q = _as_q(robot, q)
+    if P is not None:
+        if q.ndim == 1:
+            out = np.empty((4, 4))
+            try:
+                status = _ONE(q, P, out)
+            except TypeError:  # not C-contiguous: the kernel is compiled for that only
+                status = _ONE(np.ascontiguousarray(q), P, out)
+            if not status:
+                return out
+        elif q.ndim == 2:
+            out = np.empty((q.shape[0], 4, 4))
+            kernel = _SERIAL if q.shape[0] < _PARALLEL_MIN else _parallel()
+            try:
+                status = kernel(q, P, out)
+            except TypeError:
+                status = kernel(np.ascontiguousarray(q), P, out)
+            if not status:
+                return out
+    return _fk_checked(robot, q)
+
+
+# --- private helpers of fk: lazy kernel loading, packed parameters, numpy path ----------
+def _load_kernels(q: np.ndarray, P: np.ndarray, out: np.ndarray) -> int:
+    """Stand-in for the kernels until the first call: import numba and the kernels."""
+    global _ONE, _SERIAL, _PARALLEL_MIN
+    from armkit.kinematics import _fk_kernels as K
+
+    _ONE, _SERIAL, _PARALLEL_MIN = K.fk_one, K.fk_serial, K.PARALLEL_MIN
+    return int(K.fk_one(q, P, out) if q.ndim == 1 else K.fk_serial(q, P, out))
+
+
+_ONE: Any = _load_kernels
+_SERIAL: Any = _load_kernels
+_PARALLEL_MIN = 1 << 62  # until the kernels are loaded
+
+
+def _parallel() -> Any:
+    from armkit.kinematics import _fk_kernels as K
+
+    return K.fk_parallel()
+
+
+def _packed(robot: "Robot") -> "np.ndarray | None":
+    """The packed parameter vector of the kernels, cached on robot._p; None without numba."""
+    from armkit import _accel
+
+    P = None
+    if _accel.ENABLED:
+        from armkit.kinematics._fk_kernels import pack
+
+        P = pack(robot._p)  # left writable: numba's fast dispatch path needs that
+    object.__setattr__(robot._p, "_fk_packed", P)  # a cache on a frozen private record
+    return P
+
+
+def _as_q(robot: "Robot", q: object) -> np.ndarray:
+    try:
+        return np.asarray(q, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ShapeError(f"q: expected {robot.n} joint values for {robot.name}, got "
+                         f"{q!r}") from None
+
+
+def _fk_checked(robot: "Robot", q: np.ndarray) -> np.ndarray:
+    """fk in vectorised numpy after the full checks: the path without numba, and the one
+    that raises ShapeError / NonFiniteError for what the kernels rejected."""
+    q = check_q(robot, q)
+    A = link_matrices(robot, q)
+    T = np.broadcast_to(robot.base, q.shape[:-1] + (4, 4))
+    for i in range(robot.n):
+        T = T @ A[..., i, :, :]
+    return T @ robot.tool
 
 
 def link_matrices(robot: "Robot", q: np.ndarray) -> np.ndarray:
