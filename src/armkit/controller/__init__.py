@@ -1,0 +1,22 @@
+"""The simulated robot controller: motions planned and checked, gripper, I/O, parts, cell.
+
+VAL and AML programs drive a :class:`Controller`; a :class:`Cell` (YAML, see
+``docs/cell.md``) predefines locations, scripts the inputs and places the parts.
+
+>>> from armkit.models import get
+>>> from armkit.controller import Controller
+>>> ctl = Controller(get("puma560"), {"inputs": {12: [{"at": 1.0, "on": True}]}})
+>>> ctl.wait_input(12), ctl.time
+(True, 1.0)
+"""
+from armkit.controller.cell import (
+    Cell, GripperSpec, InputSpec, Location, PartSpec, load_cell,
+)
+from armkit.controller.controller import Controller, Event, Reaction, SampleRecord
+from armkit.controller.gripper import GripperState
+from armkit.controller.parts import PartState
+
+__all__ = [
+    "Controller", "Cell", "load_cell", "Event", "Reaction", "SampleRecord", "GripperState",
+    "PartState", "Location", "InputSpec", "GripperSpec", "PartSpec",
+]

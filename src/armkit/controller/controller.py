@@ -1,0 +1,877 @@
+"""The simulated robot controller that VAL and AML programs drive.
+
+Time is simulated and advances in ticks of ``sample_dt`` seconds (the controller's clock):
+every motion, delay, wait and immediate gripper action lasts a whole number of ticks, and
+the trajectory record holds one sample per tick. Nothing ever sleeps in real time.
+
+Each motion is planned, then checked (reach, joint limits, speed, floor) before it starts;
+a violation raises :class:`armkit.errors.ControllerFault` and leaves the controller exactly
+as it was. See ``docs/cell.md`` and ``notes/controller_api.md``.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable, Mapping
+
+import numpy as np
+
+from armkit.controller.cell import Cell, load_cell
+from armkit.controller.gripper import Gripper, GripperAction, GripperState
+from armkit.controller.io import Signals
+from armkit.controller.motion import (
+    Motion, check_floor, check_limits, joint_motion, timed_motion, via_motion,
+)
+from armkit.controller.parts import Parts, PartState
+from armkit.errors import ControllerFault, NonFiniteError, ParameterError, ShapeError
+from armkit.spatial import check_transform, pose_error
+
+NOMINAL_TOOL_SPEED = 0.5     # m/s: straight-line speed at SPEED 100 before SPEED v MMPS
+NOMINAL_TURN_SPEED = 1.0     # rad/s: reorientation rate at SPEED 100 (then joint-limited)
+CONFIG_PAIRS = (("LEFTY", "RIGHTY"), ("ABOVE", "BELOW"), ("FLIP", "NOFLIP"))
+
+
+@dataclass(frozen=True)
+class Event:
+    """One entry of the controller's log.
+
+    Attributes
+    ----------
+    time : float
+        Simulated time (s).
+    line : int
+        Program line given by :meth:`Controller.context` (0 when none).
+    instruction : str
+    message : str
+    """
+
+    time: float
+    line: int
+    instruction: str
+    message: str
+
+
+@dataclass(frozen=True)
+class Reaction:
+    """A watched input made its transition (see :meth:`Controller.watch`).
+
+    Attributes
+    ----------
+    port : int
+    on : bool
+        The state it went into.
+    time : float
+        When the controller noticed it (a tick time, s).
+    immediate : bool
+        True for a REACTI watch (the motion in progress was stopped).
+    """
+
+    port: int
+    on: bool
+    time: float
+    immediate: bool
+
+
+@dataclass(frozen=True)
+class SampleRecord:
+    """The sampled trajectory of a run: one row per controller tick.
+
+    Attributes
+    ----------
+    t : ndarray, shape (K,)
+    q, qd : ndarray, shape (K, n)
+    """
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.t.size)
+
+
+class _Watch:
+    __slots__ = ("on", "immediate", "callback", "last")
+
+    def __init__(self, on: bool, immediate: bool, callback: Callable[[Reaction], Any] | None,
+                 last: bool) -> None:
+        self.on, self.immediate, self.callback, self.last = on, immediate, callback, last
+
+
+def _percent(value: object, name: str, *, upper: float | None = None) -> float:
+    try:
+        v = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise ParameterError(f"{name}: expected a number (percent), got {value!r}") from None
+    if not math.isfinite(v) or v <= 0 or (upper is not None and v > upper):
+        rng = f"in (0, {upper:g}]" if upper is not None else "> 0"
+        raise ParameterError(f"{name}: expected a percentage {rng}, got {value!r}")
+    return v
+
+
+class Controller:
+    """A simulated robot controller in a work cell.
+
+    Parameters
+    ----------
+    robot : Robot
+    cell : Cell, mapping, YAML path or None
+        The work cell (see :func:`armkit.controller.load_cell`); None for an empty cell.
+    speed : float
+        Monitor speed, percent (scales every motion, as VAL's monitor ``SPEED``).
+    sample_dt : float
+        Controller tick (s): motion durations round up to it; one sample per tick.
+    max_time : float
+        Time budget (s of simulated time): an operation that would end later faults with
+        kind ``"time_budget"`` (a runaway loop cannot run forever).
+    q0 : array_like, shape (n,), optional
+        Starting joints (default: the robot's ``ready`` pose).
+    grasp_angle_tol : float
+        Largest angle (rad) between the tool's and a part's z axes for a pick.
+
+    Examples
+    --------
+    >>> from armkit.models import get
+    >>> ctl = Controller(get("puma560"))
+    >>> ctl.move(("joints", [0.3, 1.2, -1.6, 0.0, 0.5, 0.0]))
+    >>> ctl.q.round(3).tolist(), round(ctl.time, 2)
+    ([0.3, 1.2, -1.6, 0.0, 0.5, 0.0], 0.59)
+    """
+
+    def __init__(self, robot: Any, cell: Any = None, *, speed: float = 100.0,
+                 sample_dt: float = 0.01, max_time: float = 3600.0, q0: object = None,
+                 grasp_angle_tol: float = math.radians(15.0)) -> None:
+        self.robot = robot
+        self.cell: Cell = Cell() if cell is None else load_cell(cell)
+        self._monitor = _percent(speed, "monitor speed")
+        try:
+            dt = float(sample_dt)
+        except (TypeError, ValueError):
+            dt = float("nan")
+        if not (math.isfinite(dt) and dt > 0):
+            raise ParameterError(f"sample_dt: expected a time > 0 (s), got {sample_dt!r}")
+        self._dt = dt
+        mt = float(max_time)
+        if not (mt > 0):
+            raise ParameterError(f"max_time: expected a time > 0 (s), got {max_time!r}")
+        self._max_ticks = int(math.floor(mt / dt + 1e-9)) if math.isfinite(mt) else 2**62
+        q = robot.poses["ready"] if q0 is None else q0
+        self._q = self._joints(q, "q0").copy()
+        self._tick = 0
+        self._program_speed = 100.0
+        self._tool_speed: float | None = None
+        self._accel = (100.0, 100.0)
+        self._config_request: frozenset[str] = frozenset()
+        self._tool = np.eye(4) if self.cell.tool is None else self.cell.tool.copy()
+        self._base = np.eye(4) if self.cell.base is None else self.cell.base.copy()
+        self._arm = self._fold()
+        self._pose: np.ndarray | None = None
+        self._line, self._instruction = 0, ""
+        self.log: list[Event] = []
+        poses = {k: v.value for k, v in self.cell.locations.items() if v.kind == "pose"}
+        self._parts = Parts(self.cell.parts, poses, angle_tol=grasp_angle_tol)
+        self._signals = Signals(self.cell.inputs, self._parts)
+        self._gripper = Gripper(self.cell.gripper)
+        self._watches: dict[int, _Watch] = {}
+        self._reactions: list[Reaction] = []
+        self._callbacks: list[tuple[Callable[[Reaction], Any], Reaction]] = []
+        self._chunks: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = [
+            (np.zeros(1, dtype=np.int64), self._q[None].copy(), np.zeros((1, robot.n)))]
+        self._record: SampleRecord | None = None
+
+    # ================================================================== state
+    @property
+    def q(self) -> np.ndarray:
+        """Current joints, shape (n,) (a copy)."""
+        return self._q.copy()
+
+    @property
+    def pose(self) -> np.ndarray:
+        """Current tool pose in the world, (4, 4): BASE . fk(q) . TOOL."""
+        if self._pose is None:
+            self._pose = self._arm.fk(self._q)
+        return self._pose.copy()
+
+    @property
+    def time(self) -> float:
+        """Simulated time (s)."""
+        return self._tick * self._dt
+
+    @property
+    def sample_dt(self) -> float:
+        """The controller tick (s)."""
+        return self._dt
+
+    @property
+    def max_time(self) -> float:
+        """The time budget (s)."""
+        return self._max_ticks * self._dt
+
+    @property
+    def gripper(self) -> GripperState:
+        """The gripper's state."""
+        return self._gripper.state()
+
+    @property
+    def outputs(self) -> dict[int, bool]:
+        """Output lines that have been set: port -> state."""
+        return dict(sorted(self._signals.outputs.items()))
+
+    @property
+    def config(self) -> frozenset[str]:
+        """Configuration labels of the current joints (``robot.config_of``)."""
+        return frozenset(self.robot.config_of(self._q))
+
+    @property
+    def requested_config(self) -> frozenset[str]:
+        """Labels requested for the next joint-interpolated motion (empty when none)."""
+        return self._config_request
+
+    @property
+    def parts(self) -> dict[str, PartState]:
+        """Every part of the cell: name -> :class:`PartState`."""
+        return self._parts.states(self.pose, self.time)
+
+    @property
+    def locations(self) -> dict[str, np.ndarray]:
+        """The cell's locations in SI: name -> (4, 4) pose or (n,) joints."""
+        return self.cell.values(self.robot.joint_types)
+
+    @property
+    def speed(self) -> float:
+        """The program speed, percent."""
+        return self._program_speed
+
+    @property
+    def monitor_speed(self) -> float:
+        """The monitor speed, percent."""
+        return self._monitor
+
+    @property
+    def tool(self) -> np.ndarray:
+        """The TOOL transform (4, 4)."""
+        return self._tool.copy()
+
+    @property
+    def base(self) -> np.ndarray:
+        """The BASE transform (4, 4)."""
+        return self._base.copy()
+
+    @property
+    def samples(self) -> SampleRecord:
+        """The trajectory record so far (one sample per tick, from time 0)."""
+        if self._record is None:
+            ticks = np.concatenate([c[0] for c in self._chunks])
+            self._record = SampleRecord(ticks * self._dt,
+                                        np.concatenate([c[1] for c in self._chunks]),
+                                        np.concatenate([c[2] for c in self._chunks]))
+        return self._record
+
+    def snapshot(self) -> dict[str, Any]:
+        """The state as plain values: q, pose, time, gripper, outputs, parts, config.
+
+        >>> from armkit.models import get
+        >>> sorted(Controller(get("puma560")).snapshot())
+        ['config', 'gripper', 'outputs', 'parts', 'pose', 'q', 'time']
+        """
+        try:
+            config = sorted(self.config)
+        except Exception:          # a robot without configuration labels
+            config = []
+        return {"q": self.q, "pose": self.pose, "time": self.time, "gripper": self.gripper,
+                "outputs": self.outputs, "parts": self.parts, "config": config}
+
+    # ================================================================== settings
+    def set_speed(self, percent: float, *, always: bool = False) -> None:
+        """Program speed: percent of each joint's ``qd_max`` and ``qdd_max`` (times the
+        monitor speed / 100). It holds until changed (``always`` is accepted: same meaning).
+        A motion whose resulting fraction exceeds 1 faults with kind ``"speed"``.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560"), speed=50)
+        >>> ctl.set_speed(50); ctl.speed_fraction
+        0.25
+        """
+        self._program_speed = _percent(percent, "SPEED")
+        self._log(f"speed {self._program_speed:g}%")
+
+    def set_monitor_speed(self, percent: float) -> None:
+        """The monitor speed, percent (the VAL monitor's ``SPEED``)."""
+        self._monitor = _percent(percent, "monitor speed")
+
+    @property
+    def speed_fraction(self) -> float:
+        """Fraction of the joints' rated speed and acceleration used by joint motions."""
+        return self._program_speed / 100.0 * self._monitor / 100.0
+
+    def set_tool_speed(self, mps: float) -> None:
+        """Linear tool speed (m/s) of straight-line motions (VAL ``SPEED v MMPS``), scaled by
+        the monitor speed; reorientation stays within the joints' limits."""
+        v = float(mps)
+        if not (math.isfinite(v) and v > 0):
+            raise ParameterError(f"tool speed: expected a speed > 0 (m/s), got {mps!r}")
+        self._tool_speed = v
+        self._log(f"tool speed {v * 1e3:g} mm/s")
+
+    def set_accel(self, accel_percent: float, decel_percent: float | None = None) -> None:
+        """Acceleration and deceleration, percent of the rated ones (at most 100). The
+        profiles are symmetric, so the smaller of the two is used for both."""
+        a = _percent(accel_percent, "ACCEL", upper=100.0)
+        d = a if decel_percent is None else _percent(decel_percent, "ACCEL decel", upper=100.0)
+        self._accel = (a, d)
+
+    def request_config(self, labels: object) -> None:
+        """Ask for configuration labels (LEFTY/RIGHTY, ABOVE/BELOW, FLIP/NOFLIP) at the next
+        joint-interpolated motion to a transformation. A later request replaces the earlier
+        label of the same pair."""
+        from armkit.kinematics.ik.labels import OPPOSITE, parse_config
+
+        new = parse_config(labels)
+        keep = {lab for lab in self._config_request if OPPOSITE.get(lab) not in new}
+        self._config_request = frozenset(keep | new)
+        self._log(f"configuration requested: {' '.join(sorted(self._config_request))}")
+
+    def set_tool(self, T: object) -> None:
+        """The TOOL transform (4, 4): the tool frame relative to the robot's last frame."""
+        self._retool(check_transform(T, "TOOL").copy(), self._base)
+        self._log("tool set")
+
+    def set_base(self, T: object) -> None:
+        """The BASE transform (4, 4): the robot's base frame in the world."""
+        self._retool(self._tool, check_transform(T, "BASE").copy())
+        self._log("base set")
+
+    def context(self, line: int, instruction: str) -> None:
+        """Name the program line now running (used in the log)."""
+        self._line, self._instruction = int(line), str(instruction)
+
+    # ================================================================== motion
+    def move(self, target: object, *, via: object = None) -> None:
+        """Joint-interpolated motion to ``target``, all joints finishing together.
+
+        Parameters
+        ----------
+        target : ndarray (4, 4) pose, ("pose", T), ("joints", q) or q (n,)
+            A transformation is solved by ``robot.ik`` near the current joints (in the
+            requested configuration, if any); a precision point is used as it is.
+        via : same forms, optional
+            A point passed through without stopping (cubic pieces, slowed to the limits).
+
+        Raises
+        ------
+        ControllerFault
+            kind ``"unreachable"``, ``"joint_limit"``, ``"singular"``, ``"speed"``,
+            ``"floor"`` or ``"time_budget"``; nothing has moved.
+        """
+        q1, used_request = self._target(target, "MOVE")
+        vmax, amax = self._limits()
+        if via is None:
+            m = joint_motion(self._q, q1, vmax, amax, self._dt)
+        else:
+            qv, _ = self._target(via, "MOVE VIA", consume=False)
+            m = via_motion(self._q, qv, q1, vmax, amax, self._dt)
+            check_limits(self.robot.qlim, m.q, "the move through the via point")
+        self._run(m, "move", consume_request=used_request)
+
+    def move_straight(self, T: object) -> None:
+        """Straight-line motion of the tool point to pose ``T`` (4, 4) at the tool speed,
+        orientation interpolated along the way (``trajectory.cartesian_line``).
+
+        A line that would need a change of configuration (a pending request that differs,
+        or a different configuration at the end) faults with kind ``"config"``.
+        """
+        from armkit.trajectory import cartesian_line
+
+        T1 = check_transform(T, "MOVES target")
+        T0 = self.pose
+        current = self.config
+        if self._config_request and not self._config_request <= current:
+            raise self._fault(f"a straight-line motion cannot change the configuration "
+                              f"({' '.join(sorted(current))} -> "
+                              f"{' '.join(sorted(self._config_request))}); use a joint "
+                              f"motion (MOVE) first", "config")
+        frac = self._check_speed()
+        dist, ang = (float(np.linalg.norm(e)) for e in pose_error(T0, T1))
+        v = (self._tool_speed if self._tool_speed is not None
+             else NOMINAL_TOOL_SPEED * self._program_speed / 100.0) * self._monitor / 100.0
+        duration = max(dist / v, ang / (NOMINAL_TURN_SPEED * frac), 0.0)
+        if duration == 0.0:
+            self._run(joint_motion(self._q, self._q, *self._limits(), self._dt), "line")
+            return
+        plan = cartesian_line(self._arm, T0, T1, duration=max(duration, self._dt),
+                              dt=self._dt, q0=self._q)
+        if not plan.ok:
+            failure = plan.failure
+            reason = getattr(failure, "reason", None) or str(failure)
+            kind = "singular" if "singular" in reason.lower() else (
+                "joint_limit" if "limit" in reason.lower() else "unreachable")
+            raise self._fault(f"straight line to {self._where(T1)}: {reason}", kind)
+        vmax, amax = self._limits()
+        m = timed_motion(plan.trajectory, vmax, amax, self._dt, "straight", self._q)
+        check_limits(self.robot.qlim, m.q, "the straight line")
+        if m.ticks:
+            end_cfg = frozenset(self.robot.config_of(m.q_end))
+            if end_cfg != current:
+                raise self._fault(f"the straight line to {self._where(T1)} would change the "
+                                  f"configuration ({' '.join(sorted(current))} -> "
+                                  f"{' '.join(sorted(end_cfg))})", "config")
+        self._run(m, "line")
+
+    def move_joints_delta(self, dq: Mapping[int, float]) -> None:
+        """Joint-interpolated move by increments: joint index (1-based) -> change (rad/m)."""
+        q1 = self._q.copy()
+        for j, d in dict(dq).items():
+            jj = self._joint_index(j)
+            dv = float(d)
+            if not math.isfinite(dv):
+                raise NonFiniteError(f"DMOVE: joint {j} increment must be finite, got {d!r}")
+            q1[jj] += dv
+        check_limits(self.robot.qlim, q1[None], "DMOVE")
+        self._run(joint_motion(self._q, q1, *self._limits(), self._dt), "joint move")
+
+    def drive(self, joint: int, change: float, speed_percent: float) -> None:
+        """Move one joint by ``change`` (rad or m) at ``speed_percent`` of its rated speed
+        and acceleration (times the monitor speed)."""
+        j = self._joint_index(joint)
+        sp = _percent(speed_percent, "DRIVE speed")
+        frac = sp / 100.0 * self._monitor / 100.0
+        if frac > 1.0 + 1e-12:
+            raise self._fault(f"DRIVE at {sp:g}% x monitor {self._monitor:g}% exceeds joint "
+                              f"{joint}'s rated speed", "speed")
+        q1 = self._q.copy()
+        q1[j] += float(change)
+        check_limits(self.robot.qlim, q1[None], "DRIVE")
+        vmax = self.robot.qd_max * frac
+        amax = self.robot.qdd_max * frac * min(self._accel) / 100.0
+        self._run(joint_motion(self._q, q1, vmax, amax, self._dt, "drive"), "drive")
+
+    def ready(self) -> None:
+        """Joint move to the robot's ``ready`` pose."""
+        self.move(("joints", self.robot.poses["ready"]))
+
+    def delay(self, seconds: float) -> None:
+        """Stand still for ``seconds`` (rounded up to ticks); a watched input can cut it short.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.delay(0.123); round(ctl.time, 2)
+        0.13
+        """
+        s = float(seconds)
+        if not (math.isfinite(s) and s >= 0):
+            raise ParameterError(f"DELAY: expected a time >= 0 (s), got {seconds!r}")
+        k = self._ticks(s)
+        self._budget(k, "DELAY")
+        stop = self._first_trigger(k)
+        self._hold(k if stop is None else stop)
+        self._log(f"delay {s:g} s" + ("" if stop is None else " (interrupted)"))
+        self._deliver()
+
+    # ================================================================== end effector
+    def open_gripper(self, immediate: bool = False) -> None:
+        """Open the fingers: at the start of the next motion, or now (then the gripper's
+        ``speed_s`` passes). A held part is released where it is."""
+        act = GripperAction(close=False)
+        if immediate:
+            self._gripper_now(act, self.cell.gripper.speed_s, "open")
+        else:
+            self._gripper.pending = act
+            self._log("open (at the next motion)")
+
+    def close_gripper(self, immediate: bool = False, *, gap: float | None = None,
+                      force: float | None = None) -> None:
+        """Close the fingers, to ``gap`` (m) or fully, with ``force`` (N) or the gripper's
+        ``max_force``: at the start of the next motion, or now. A part between the fingers
+        at its location is picked (see :meth:`armkit.controller.parts.Parts.pick`)."""
+        g = self.cell.gripper
+        if gap is not None:
+            gv = float(gap)
+            if not (math.isfinite(gv) and 0 <= gv <= g.max_gap):
+                raise ParameterError(f"CLOSE: gap must be between 0 and {g.max_gap * 1e3:g} "
+                                     f"mm, got {gv * 1e3:g} mm")
+            gap = gv
+        if force is not None:
+            fv = float(force)
+            if not (math.isfinite(fv) and fv > 0):
+                raise ParameterError(f"CLOSE: force must be > 0 (N), got {force!r}")
+            force = fv
+        act = GripperAction(close=True, gap=gap, force=force)
+        if immediate:
+            self._gripper_now(act, g.speed_s, "close")
+        else:
+            self._gripper.pending = act
+            self._log("close (at the next motion)")
+
+    def grasp(self, min_gap: float) -> bool:
+        """Close now; False when the fingers end below ``min_gap`` (m): nothing was gripped."""
+        self.close_gripper(True)
+        ok = self._gripper.gap >= float(min_gap) - 1e-12
+        self._log(f"grasp: gap {self._gripper.gap * 1e3:.1f} mm "
+                  f"{'>=' if ok else '<'} {float(min_gap) * 1e3:g} mm")
+        return ok
+
+    def center(self) -> None:
+        """Close slowly until contact (twice the gripper time); a gripped part is re-seated
+        with its grasp frame on the tool frame."""
+        self._gripper_now(GripperAction(close=True), 2 * self.cell.gripper.speed_s, "center")
+        if self._gripper.holding is not None:
+            self._parts.center(self._gripper.holding)
+
+    def relax(self) -> None:
+        """Both gripper valves off: no force; the fingers (and any part) stay where they are."""
+        g = self.cell.gripper
+        for s in (g.open_signal, g.close_signal):
+            if s is not None:
+                self._signals.set_output(s, False, self.time)
+        self._gripper.force = 0.0
+        self._gripper.relaxed = True
+        self._log("gripper relaxed")
+        self._scan_now()
+        self._deliver()
+
+    def operate_tool(self, rpm: float) -> None:
+        """Run a powered tool at ``rpm`` (0 stops it)."""
+        r = float(rpm)
+        if not math.isfinite(r):
+            raise NonFiniteError(f"OPERATE TOOL: rpm must be finite, got {rpm!r}")
+        self._gripper.tool_rpm = r
+        self._log(f"tool at {r:g} rpm")
+
+    # ================================================================== signals
+    def signal(self, n: int, on: bool) -> None:
+        """Set output ``n``. Turning on the cell's gripper open / close line opens / closes
+        the gripper at once (without waiting for the fingers)."""
+        port = self._port(n)
+        self._signals.set_output(port, bool(on), self.time)
+        self._log(f"output {port} {'on' if on else 'off'}")
+        g = self.cell.gripper
+        if on and port == g.open_signal:
+            self._actuate(GripperAction(close=False), valves=False)
+        elif on and port == g.close_signal:
+            self._actuate(GripperAction(close=True), valves=False)
+        self._scan_now()
+        self._deliver()
+
+    def input(self, n: int) -> bool:
+        """State of input ``n`` now (from the cell's script; off when not scripted)."""
+        return self._signals.input(self._port(n), self.time)
+
+    def wait_input(self, n: int, on: bool = True, *, timeout: float | None = None) -> bool:
+        """Advance simulated time until input ``n`` is ``on`` (True) or off (False).
+
+        Returns True when it is (at once if it already is), False when a watched input
+        interrupted the wait (see :meth:`watch`). After ``timeout`` seconds (default: the
+        cell's ``wait_timeout``) time stands at the deadline and ``ControllerFault`` of kind
+        ``"timeout"`` is raised; at the time budget, kind ``"time_budget"``.
+        """
+        port = self._port(n)
+        want = bool(on)
+        if self._signals.input(port, self.time) == want:
+            return True
+        limit = self.cell.wait_timeout if timeout is None else float(timeout)
+        if not (limit >= 0):
+            raise ParameterError(f"WAIT: timeout must be >= 0 (s), got {timeout!r}")
+        t0 = self.time
+        k_max = self._max_ticks - self._tick
+        by_timeout = math.isfinite(limit) and self._ticks(limit) <= k_max
+        k_limit = self._ticks(limit) if by_timeout else k_max
+        when = self._signals.first_state(port, want, t0, t0 + k_limit * self._dt)
+        k_reach = None if when is None else min(self._tick_after(when - t0), k_limit)
+        k = k_limit if k_reach is None else k_reach
+        state = "on" if want else "off"
+        stop = self._first_trigger(k)
+        if stop is not None and (k_reach is None or stop < k_reach):
+            self._hold(stop)
+            self._log(f"wait for input {port} {state}: interrupted by a reaction")
+            self._deliver()
+            return False
+        self._hold(k)
+        if k_reach is not None:
+            self._log(f"input {port} {state} after {k * self._dt:.2f} s of waiting")
+            self._deliver()
+            return True
+        if by_timeout:
+            raise self._fault(f"WAIT: input {port} did not turn {state} within "
+                              f"{limit:g} s (simulated)", "timeout")
+        raise self._fault(f"WAIT: input {port} did not turn {state} before the time budget "
+                          f"of {self.max_time:g} s ran out", "time_budget")
+
+    def watch(self, n: int, callback: Callable[[Reaction], Any] | None = None, *,
+              on: bool = True, immediate: bool = False) -> None:
+        """Watch input ``n`` for a transition into state ``on`` (REACT / REACTI).
+
+        The input must change after this call (an input already in the state must leave it
+        and come back). When it does, the watch is removed and a :class:`Reaction` is queued
+        (read it with :meth:`pop_reaction`); ``callback(reaction)``, if given, is called
+        when the operation that noticed it returns (an exception from it propagates).
+
+        ``immediate=False`` (REACT): a motion in progress completes first; a delay or a
+        wait is cut short at the transition. ``immediate=True`` (REACTI): a motion in
+        progress also stops at that tick, where the robot then stands.
+        """
+        port = self._port(n)
+        self._watches[port] = _Watch(bool(on), bool(immediate), callback,
+                                     self._signals.input(port, self.time))
+
+    def unwatch(self, n: int) -> None:
+        """Stop watching input ``n`` (IGNORE); no error when it was not watched."""
+        self._watches.pop(self._port(n), None)
+
+    def pop_reaction(self) -> Reaction | None:
+        """The earliest reaction not yet taken, or None."""
+        return self._reactions.pop(0) if self._reactions else None
+
+    @property
+    def reactions(self) -> list[Reaction]:
+        """Reactions noticed and not yet taken (earliest first)."""
+        return list(self._reactions)
+
+    # ================================================================== internals
+    def _log(self, message: str) -> None:
+        self.log.append(Event(self.time, self._line, self._instruction, message))
+
+    def _fault(self, reason: str, kind: str) -> ControllerFault:
+        self._log(f"fault ({kind}): {reason}")
+        return ControllerFault(reason, kind)
+
+    def _joints(self, q: object, name: str) -> np.ndarray:
+        a = np.asarray(q, dtype=np.float64)
+        if a.shape != (self.robot.n,):
+            raise ShapeError(f"{name}: expected {self.robot.n} joint values, got shape "
+                             f"{a.shape}")
+        if not np.isfinite(a).all():
+            raise NonFiniteError(f"{name}: joint values must be finite, got {a.tolist()}")
+        return a
+
+    def _joint_index(self, j: object) -> int:
+        try:
+            jj = int(j)  # type: ignore[call-overload]
+        except (TypeError, ValueError):
+            jj = 0
+        if not 1 <= jj <= self.robot.n:
+            raise ParameterError(f"joint number must be 1 .. {self.robot.n}, got {j!r}")
+        return jj - 1
+
+    def _port(self, n: object) -> int:
+        try:
+            p = int(n)  # type: ignore[call-overload]
+        except (TypeError, ValueError):
+            p = 0
+        if p < 1:
+            raise ParameterError(f"signal number must be a whole number >= 1, got {n!r}")
+        return p
+
+    def _ticks(self, seconds: float) -> int:
+        return max(0, int(math.ceil(seconds / self._dt - 1e-7)))
+
+    def _tick_after(self, seconds: float) -> int:
+        return self._ticks(seconds)
+
+    def _fold(self) -> Any:
+        r = self.robot
+        if np.array_equal(self._tool, np.eye(4)) and np.array_equal(self._base, np.eye(4)):
+            return r
+        return r.replace(base=self._base @ r.base, tool=r.tool @ self._tool)
+
+    def _retool(self, tool: np.ndarray, base: np.ndarray) -> None:
+        old = self.pose
+        self._tool, self._base = tool, base
+        self._arm = self._fold()
+        self._pose = None
+        self._parts.retool(old, self.pose)
+
+    def _where(self, T: np.ndarray) -> str:
+        x, y, z = T[:3, 3] * 1e3
+        return f"({x:.1f}, {y:.1f}, {z:.1f}) mm"
+
+    def _check_speed(self) -> float:
+        frac = self.speed_fraction
+        if frac > 1.0 + 1e-12:
+            raise self._fault(f"speed {self._program_speed:g}% x monitor {self._monitor:g}% "
+                              f"= {frac * 100:g}% of the rated joint speed; at most 100%",
+                              "speed")
+        return frac
+
+    def _limits(self) -> tuple[np.ndarray, np.ndarray]:
+        frac = self._check_speed()
+        return (self.robot.qd_max * frac,
+                self.robot.qdd_max * frac * min(self._accel) / 100.0)
+
+    def _target(self, target: object, what: str, *, consume: bool = True
+                ) -> tuple[np.ndarray, bool]:
+        """Joint vector for a motion target; True when it used the configuration request."""
+        kind, value = "pose", target
+        if isinstance(target, tuple) and len(target) == 2 and isinstance(target[0], str):
+            kind, value = target
+        arr = np.asarray(value, dtype=np.float64)
+        if kind == "joints" or (kind == "pose" and arr.ndim == 1):
+            q = self._joints(arr, f"{what} target")
+            check_limits(self.robot.qlim, q[None], f"{what} to the precision point")
+            return q, False
+        if kind != "pose":
+            raise ParameterError(f"{what}: target kind must be 'pose' or 'joints', got "
+                                 f"{kind!r}")
+        T = check_transform(arr, f"{what} target")
+        request = self._config_request or None
+        res = self._arm.ik(T, q0=self._q, config=request)
+        if not res.ok:
+            status = getattr(res.status, "name", str(res.status))
+            kind_ = {"OUT_OF_REACH": "unreachable", "JOINT_LIMITS": "joint_limit",
+                     "SINGULAR": "singular"}.get(status, "unreachable")
+            cfg = f" in configuration {' '.join(sorted(request))}" if request else ""
+            raise self._fault(f"{what}: {self._where(T)} cannot be reached{cfg}: "
+                              f"{res.message or status}", kind_)
+        return np.asarray(res.q, dtype=np.float64), bool(request)
+
+    def _budget(self, ticks: int, what: str) -> None:
+        if self._tick + ticks > self._max_ticks:
+            raise self._fault(f"{what} would end at {(self._tick + ticks) * self._dt:.2f} s, "
+                              f"past the time budget of {self.max_time:g} s", "time_budget")
+
+    def _run(self, m: Motion, what: str, *, consume_request: bool = False) -> None:
+        """Check a planned motion, then perform it (gripper action, samples, reactions)."""
+        check_floor(self._arm, m.q, self.cell.floor_z, f"the {what}")
+        self._budget(m.ticks, f"the {what}")
+        if consume_request:
+            self._config_request = frozenset()
+        if self._gripper.pending is not None:
+            act, self._gripper.pending = self._gripper.pending, None
+            self._actuate(act, valves=True)
+            self._scan_now()
+        planned = m.ticks
+        stop = self._first_trigger(m.ticks, immediate_only=True)
+        if stop is not None and stop < m.ticks:
+            m = m.truncated(stop)
+        t0 = self.time
+        self._append(m)
+        note = " (stopped by REACTI)" if m.ticks < planned else ""
+        self._log(f"{what} done in {self.time - t0:.2f} s{note}")
+        self._deliver()
+
+    def _append(self, m: Motion) -> None:
+        if m.ticks == 0:
+            return
+        ticks = np.arange(self._tick + 1, self._tick + m.ticks + 1, dtype=np.int64)
+        self._chunks.append((ticks, m.q, m.qd))
+        self._record = None
+        window0 = self._tick
+        self._tick += m.ticks
+        self._q = m.q_end.copy()
+        self._pose = None
+        self._scan(window0, self._tick)
+
+    def _hold(self, k: int) -> None:
+        if k <= 0:
+            return
+        ticks = np.arange(self._tick + 1, self._tick + k + 1, dtype=np.int64)
+        self._chunks.append((ticks, np.broadcast_to(self._q, (k, self.robot.n)),
+                             np.zeros((k, self.robot.n))))
+        self._record = None
+        window0 = self._tick
+        self._tick += k
+        self._scan(window0, self._tick)
+
+    def _first_trigger(self, k: int, *, immediate_only: bool = False) -> int | None:
+        """Ticks from now (within k) to the first transition of a watch, or None."""
+        if not self._watches or k <= 0:
+            return None
+        t0, t1 = self.time, self.time + k * self._dt
+        best: int | None = None
+        for port, w in self._watches.items():
+            if immediate_only and not w.immediate:
+                continue
+            last = w.last
+            for c in self._signals.changes(port, t0, t1):
+                st = self._signals.input(port, c)
+                if st != last:
+                    last = st
+                    if st == w.on:
+                        kk = max(1, self._tick_after(c - t0))
+                        best = kk if best is None else min(best, kk)
+                        break
+        return best
+
+    def _scan(self, tick0: int, tick1: int) -> None:
+        """Record transitions of watched inputs in (tick0, tick1] as reactions."""
+        if not self._watches:
+            return
+        t0, t1 = tick0 * self._dt, tick1 * self._dt
+        fired = []
+        for port, w in self._watches.items():
+            for c in self._signals.changes(port, t0, t1):
+                st = self._signals.input(port, c)
+                if st != w.last:
+                    w.last = st
+                    if st == w.on:
+                        when = (tick0 + max(1, self._tick_after(c - t0))) * self._dt
+                        fired.append(Reaction(port, w.on, min(when, t1), w.immediate))
+                        break
+            else:
+                w.last = self._signals.input(port, t1)
+        self._fire(fired)
+
+    def _scan_now(self) -> None:
+        """Transitions caused by something done at this instant (an output, a pick)."""
+        fired = []
+        for port, w in self._watches.items():
+            st = self._signals.input(port, self.time)
+            if st != w.last:
+                w.last = st
+                if st == w.on:
+                    fired.append(Reaction(port, w.on, self.time, w.immediate))
+        self._fire(fired)
+
+    def _fire(self, fired: list[Reaction]) -> None:
+        for r in fired:
+            w = self._watches.pop(r.port, None)
+            self._reactions.append(r)
+            if w is not None and w.callback is not None:
+                self._callbacks.append((w.callback, r))
+            self._log(f"reaction: input {r.port} {'on' if r.on else 'off'}")
+        self._reactions.sort(key=lambda r: r.time)
+
+    def _deliver(self) -> None:
+        """Call the callbacks of the reactions noticed by the operation now returning."""
+        while self._callbacks:
+            cb, r = self._callbacks.pop(0)
+            cb(r)
+
+    def _gripper_now(self, act: GripperAction, seconds: float, what: str) -> None:
+        k = self._ticks(seconds)
+        self._budget(k, what)
+        self._actuate(act, valves=True)
+        self._scan_now()
+        self._hold(k)
+        self._deliver()
+
+    def _actuate(self, act: GripperAction, *, valves: bool) -> None:
+        """Open or close the fingers now, picking or releasing a part."""
+        g, spec = self._gripper, self.cell.gripper
+        if valves:
+            for s, on in ((spec.open_signal, not act.close), (spec.close_signal, act.close)):
+                if s is not None:
+                    self._signals.set_output(s, on, self.time)
+        if not act.close:
+            held = g.holding
+            g.set_open()
+            if held is not None:
+                where = self._parts.release(held, self.pose)
+                self._log(f"released {held}" + (f" at {where}" if where else
+                                                 f" at {self._where(self.pose)}"))
+            else:
+                self._log("gripper open")
+            return
+        force = spec.max_force if act.force is None else act.force
+        target = 0.0 if act.gap is None else act.gap
+        if g.holding is not None:
+            g.set_closed(g.gap, force, g.holding)
+            return
+        name = self._parts.pick(self.pose, self.time, g.gap, target)
+        if name is None:
+            g.set_closed(target, force if target == 0.0 else 0.0, None)
+            self._log(f"gripper closed on nothing (gap {target * 1e3:.1f} mm)")
+        else:
+            g.set_closed(self._parts.width(name), force, name)
+            self._log(f"picked {name}")
+
+
+__all__ = ["Controller", "Event", "Reaction", "SampleRecord", "NOMINAL_TOOL_SPEED"]

@@ -1,0 +1,178 @@
+"""Motion planning for the controller: joint moves, via moves, straight lines, the checks.
+
+Every motion is sampled on the controller's clock (a tick every ``dt`` seconds): its
+duration is rounded up to whole ticks by slowing it down uniformly, which keeps it within
+its limits. A :class:`Motion` holds the samples at ticks 1..K (tick 0 is where it starts).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from armkit.errors import ControllerFault
+from armkit.trajectory import Trajectory, trapezoid, trapezoid_time, via
+
+LIMIT_TOL = 1e-9      # rad or m: slack on joint-limit checks (rounding of targets)
+
+
+@dataclass(frozen=True)
+class Motion:
+    """A planned motion, sampled on the controller clock.
+
+    Attributes
+    ----------
+    kind : str
+        ``"joint"``, ``"via"``, ``"straight"`` or ``"drive"``.
+    q, qd : ndarray, shape (K, n)
+        Joint positions and velocities at ticks 1..K after the start.
+    ticks : int
+        K; the motion lasts ``K * dt`` seconds.
+    q_end : ndarray, shape (n,)
+    """
+
+    kind: str
+    q: np.ndarray
+    qd: np.ndarray
+    ticks: int
+    q_end: np.ndarray
+
+    def truncated(self, k: int) -> "Motion":
+        """The first ``k`` ticks of this motion (a stop at tick ``k``, velocity zeroed)."""
+        q, qd = self.q[:k].copy(), self.qd[:k].copy()
+        if k:
+            qd[-1] = 0.0
+        end = q[-1].copy() if k else self.q_end * np.nan
+        return Motion(self.kind, q, qd, k, end)
+
+
+def sample(traj: Trajectory, duration: float, dt: float, kind: str, q0: np.ndarray) -> Motion:
+    """Sample ``traj`` stretched to last ``duration`` (>= its own), rounded up to ticks.
+
+    >>> from armkit.trajectory import trapezoid
+    >>> m = sample(trapezoid([0.0], [1.0], vmax=1.0, amax=1.0), 2.0, 0.3, "joint",
+    ...            np.zeros(1))
+    >>> m.ticks, m.q[-1].tolist(), m.qd[-1].tolist()
+    (7, [1.0], [0.0])
+    """
+    if duration <= 0.0 or traj.duration <= 0.0:
+        return Motion(kind, np.zeros((0, q0.size)), np.zeros((0, q0.size)), 0, q0.copy())
+    K = max(1, int(math.ceil(duration / dt - 1e-9)))
+    s = traj.duration / (K * dt)            # trajectory seconds per clock second
+    tau = np.arange(1, K + 1, dtype=np.float64) * (dt * s)
+    tau[-1] = traj.duration
+    q, qd, _ = traj(tau)
+    q = q.reshape(K, -1)
+    return Motion(kind, q, qd.reshape(K, -1) * s, K, q[-1].copy())
+
+
+def joint_motion(q0: np.ndarray, q1: np.ndarray, vmax: np.ndarray, amax: np.ndarray,
+                 dt: float, kind: str = "joint") -> Motion:
+    """Synchronised minimum-time move (all joints start and stop together).
+
+    >>> m = joint_motion(np.zeros(2), np.array([1.0, 0.5]), np.ones(2), np.ones(2), 0.01)
+    >>> m.ticks, m.q_end.tolist()
+    (200, [1.0, 0.5])
+    """
+    if np.array_equal(q0, q1):
+        return sample(trapezoid(q0, q1, vmax=vmax), 0.0, dt, kind, q0)
+    traj = trapezoid(q0, q1, vmax=vmax, amax=amax, sync="normalized")
+    return sample(traj, traj.duration, dt, kind, q0)
+
+
+def stretch_factor(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: float) -> float:
+    """How much slower ``traj`` must run for its sampled peaks to respect the limits."""
+    if traj.duration <= 0:
+        return 1.0
+    k = max(8, int(math.ceil(traj.duration / dt)) * 2)
+    t = np.linspace(0.0, traj.duration, k + 1)
+    _, qd, qdd = traj(t)
+    qd = qd.reshape(t.size, -1)
+    qdd = qdd.reshape(t.size, -1)
+    fv = float(np.max(np.abs(qd).max(axis=0) / vmax))
+    fa = float(np.max(np.abs(qdd).max(axis=0) / amax))
+    return max(1.0, fv, math.sqrt(fa))
+
+
+def via_motion(q0: np.ndarray, qv: np.ndarray, q1: np.ndarray, vmax: np.ndarray,
+               amax: np.ndarray, dt: float) -> Motion:
+    """A move through ``qv`` without stopping there (cubic pieces, heuristic via velocity),
+    slowed until every joint's speed and acceleration are within the limits.
+
+    >>> m = via_motion(np.zeros(1), np.ones(1), np.array([2.0]), np.ones(1), np.ones(1), 0.01)
+    >>> m.q_end.tolist(), bool(np.abs(m.qd).max() <= 1.0)
+    ([2.0], True)
+    """
+    pts = np.stack([q0, qv, q1])
+    seg = [float(np.max(np.atleast_1d(trapezoid_time(a, b, vmax=vmax, amax=amax))))
+           for a, b in ((q0, qv), (qv, q1))]
+    seg = [max(h, dt) for h in seg]
+    times = np.array([0.0, seg[0], seg[0] + seg[1]])
+    traj = via(pts, times)
+    f = stretch_factor(traj, vmax, amax, dt)
+    if f > 1.0:
+        traj = via(pts, times * f * (1 + 1e-6))
+    return sample(traj, traj.duration, dt, "via", q0)
+
+
+def timed_motion(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: float, kind: str,
+                 q0: np.ndarray) -> Motion:
+    """Sample a planned trajectory, slowed uniformly where it would exceed the limits."""
+    f = stretch_factor(traj, vmax, amax, dt)
+    return sample(traj, traj.duration * f * (1 + 1e-9), dt, kind, q0)
+
+
+# ------------------------------------------------------------------------------ checks
+def check_limits(qlim: np.ndarray, q: np.ndarray, what: str) -> None:
+    """Raise ``ControllerFault(kind="joint_limit")`` if any row of q leaves ``qlim``.
+
+    >>> check_limits(np.array([[-1.0, 1.0]]), np.array([[0.5], [1.5]]), "the move")
+    Traceback (most recent call last):
+    ...
+    armkit.errors.ControllerFault: the move: joint 1 would reach 1.5 (85.9 deg), outside [-1, 1] (57.3 deg)
+    """
+    q = np.atleast_2d(q)
+    lo, hi = qlim[:, 0] - LIMIT_TOL, qlim[:, 1] + LIMIT_TOL
+    bad = (q < lo) | (q > hi)
+    if bad.any():
+        k, j = np.argwhere(bad)[0]
+        v = float(q[k, j])
+        raise ControllerFault(
+            f"{what}: joint {j + 1} would reach {v:.4g} ({math.degrees(v):.1f} deg), outside "
+            f"[{qlim[j, 0]:.4g}, {qlim[j, 1]:.4g}] ({math.degrees(qlim[j, 1]):.1f} deg)",
+            "joint_limit")
+
+
+def check_floor(arm: Any, q: np.ndarray, floor_z: float, what: str) -> None:
+    """Raise ``ControllerFault(kind="floor")`` if the tool point or a link origin (links
+    1..n; the base frame is mounted, not moving) is at or below ``floor_z`` at any sample.
+
+    Parameters
+    ----------
+    arm : Robot
+        The robot with the controller's BASE and TOOL folded in (world frame).
+    q : ndarray, shape (K, n)
+    """
+    if q.shape[0] == 0:
+        return
+    frames = arm.link_poses(q)                   # (K, n + 1, 4, 4)
+    z_links = frames[:, 1:, 2, 3]
+    z_tool = (frames[:, -1] @ arm.tool)[:, 2, 3]
+    low_links = z_links <= floor_z
+    low_tool = z_tool <= floor_z
+    if low_links.any() or low_tool.any():
+        if low_tool.any():
+            k = int(np.argmax(low_tool))
+            name, z = "the tool point", float(z_tool[k])
+        else:
+            k, j = np.argwhere(low_links)[0]
+            name, z = f"the origin of link {j + 1}", float(z_links[k, j])
+        raise ControllerFault(
+            f"{what}: {name} would go down to z = {z * 1e3:.1f} mm, at or below the floor "
+            f"(z = {floor_z * 1e3:.1f} mm)", "floor")
+
+
+__all__ = ["Motion", "sample", "joint_motion", "via_motion", "timed_motion", "stretch_factor",
+           "check_limits", "check_floor", "LIMIT_TOL"]
