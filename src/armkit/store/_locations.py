@@ -213,7 +213,7 @@ class LocationsMixin:
         trans = [i for i, r in enumerate(rows) if r[1] == "trans"]
         poses = None
         if trans:
-            tr = np.array([loads(rows[i][2]) for i in trans], dtype=np.float64)
+            tr = np.array([_units.pad6(loads(rows[i][2])) for i in trans], dtype=np.float64)
             scale = np.array(_units._trans_scales(units))
             tr = np.where(scale != 1.0, tr * scale, tr)
             poses = _pose_of_trans(tr)

@@ -19,7 +19,7 @@ import numpy as np
 
 from armkit.errors import CellError
 
-LENGTH = {"m": 1.0, "mm": 1e-3}
+LENGTH = {"m": 1.0, "mm": 1e-3, "cm": 1e-2, "in": 0.0254}
 ANGLE = {"rad": 1.0, "deg": math.pi / 180.0}
 DEFAULT_UNITS = {"length": "mm", "angle": "deg"}
 
@@ -30,7 +30,7 @@ def check_units(units: Any, source: str = "cell") -> dict[str, str]:
         return dict(DEFAULT_UNITS)
     if (not isinstance(units, Mapping) or units.get("length") not in LENGTH
             or units.get("angle") not in ANGLE):
-        raise CellError(f"{source}: units must be {{length: m|mm, angle: rad|deg}}, got "
+        raise CellError(f"{source}: units must be {{length: m|mm|cm|in, angle: rad|deg}}, got "
                         f"{units!r}")
     return {"length": str(units["length"]), "angle": str(units["angle"])}
 
@@ -51,9 +51,15 @@ def _joint_scales(revolute: Sequence[bool], units: Mapping[str, str]) -> list[fl
     return [A if r else L for r in revolute]
 
 
+def pad6(values: Sequence[float]) -> list[float]:
+    """``[x, y, z]`` (the description's short form: no rotation) -> ``[x, y, z, 0, 0, 0]``."""
+    v = list(values)
+    return v + [0.0, 0.0, 0.0] if len(v) == 3 else v
+
+
 def trans_to_si(values: Sequence[float], units: Mapping[str, str]) -> np.ndarray:
-    """``[x, y, z, o, a, t]`` in the cell's units -> (6,) in m and rad."""
-    return np.array(_scale(values, _trans_scales(units), False))
+    """``[x, y, z, o, a, t]`` (or ``[x, y, z]``) in the cell's units -> (6,) in m and rad."""
+    return np.array(_scale(pad6(values), _trans_scales(units), False))
 
 
 def trans_from_si(values: Sequence[float], units: Mapping[str, str]) -> list[float]:
@@ -73,5 +79,5 @@ def joints_from_si(values: Sequence[float], revolute: Sequence[bool],
     return _scale(values, _joint_scales(revolute, units), True)
 
 
-__all__ = ["LENGTH", "ANGLE", "DEFAULT_UNITS", "check_units", "trans_to_si", "trans_from_si",
+__all__ = ["LENGTH", "ANGLE", "DEFAULT_UNITS", "check_units", "pad6", "trans_to_si", "trans_from_si",
            "joints_to_si", "joints_from_si"]

@@ -109,7 +109,9 @@ class CellStore(LocationsMixin, HistoryMixin):
     def setup(self) -> dict[str, Any]:
         """The rest of the cell description (inputs, gripper, parts, floor_z, wait_timeout,
         ...) exactly as the YAML has it, in the cell's units."""
-        return dict(self._meta("setup", {}))
+        import yaml
+
+        return dict(yaml.safe_load(self._meta("setup", "{}")) or {})
 
     def set_setup(self, setup: Mapping[str, Any]) -> None:
         """Replace the cell description's other sections (see :attr:`setup`)."""
@@ -120,7 +122,14 @@ class CellStore(LocationsMixin, HistoryMixin):
         if bad:
             raise CellError(f"setup: {bad} are not setup sections (use set_robot, set_units, "
                             f"save_location)")
-        self._set_meta("setup", {str(k): v for k, v in setup.items()})
+        import yaml
+
+        # YAML, not JSON: keeps integer keys (input numbers) and every value as written
+        try:
+            text = yaml.safe_dump({str(k): v for k, v in setup.items()}, sort_keys=False)
+        except yaml.YAMLError as e:
+            raise CellError(f"setup: cannot store {e}") from None
+        self._set_meta("setup", text)
 
     # ------------------------------------------------------------------ robots
     @property
@@ -220,8 +229,11 @@ class CellStore(LocationsMixin, HistoryMixin):
             if self.robot_name is not None:
                 out["robot"] = self.robot_name
             out["units"] = self.units
-            out["locations"] = {n: loads(v) for n, v in self._db.query(
-                "SELECT name, value FROM locations ORDER BY id")}
+            out["locations"] = {
+                n: loads(v) if (k == "trans") == (not n.startswith("#")) else
+                {"joints": loads(v)}
+                for n, k, v in self._db.query("SELECT name, kind, value FROM locations "
+                                              "ORDER BY id")}
             out.update(self.setup)
         return out
 

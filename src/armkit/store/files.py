@@ -100,7 +100,7 @@ def export_cell(cell: "CellStore", directory: str | os.PathLike[str]) -> None:
         taught = {n: {k: v for k, v in (("joints", loads(j) if j else None),
                                         ("config", c.split(",") if c else None),
                                         ("robot", r), ("by", b), ("at", a)) if v is not None}
-                  for n, j, c, r, b, a in rows}
+                  for n, j, c, r, b, a in rows if (j, c, r, b, a) != (None,) * 5}
         paths = {n: {"points": loads(p), "by": b, "at": a} for n, p, b, a in db.query(
             "SELECT name, points, saved_by, saved_at FROM paths ORDER BY name")}
         frames = {n: {"value": loads(v), "points": loads(p), "by": b, "at": a}
@@ -212,8 +212,6 @@ def load_any(path: str | os.PathLike[str]) -> dict[str, Any]:
         with CellStore(p, create=False) as cell:
             desc = cell.description()
             robots = cell.robot_files()
-        if desc.get("robot") in robots:
-            desc["robot_file"] = robots[desc["robot"]]
         return desc
     if os.path.isdir(p):
         p = os.path.join(p, "cell.yaml")
@@ -233,18 +231,70 @@ def load_any(path: str | os.PathLike[str]) -> dict[str, Any]:
     return desc
 
 
+def cell_robot(path: str | os.PathLike[str]) -> Any:
+    """The robot a cell names (a robot stored in a SQLite cell, a zoo robot, or a robot
+    file next to a YAML description), or None when it names none.
+
+    >>> import os, tempfile
+    >>> from armkit.store import open as open_cell
+    >>> p = os.path.join(tempfile.mkdtemp(), "c.db")
+    >>> with open_cell(p) as c:
+    ...     c.set_robot("scara")
+    >>> cell_robot(p).name
+    'scara'
+    """
+    p = os.fspath(path)
+    if identify(p) == "armkit":
+        from armkit.store.cell import CellStore
+
+        with CellStore(p, create=False) as cell:
+            return cell.robot() if cell.robot_name else None
+    rob = load_any(p).get("robot")
+    if rob is None:
+        return None
+    if str(rob).lower().endswith((".yaml", ".yml", ".toml")):
+        from armkit.model import load_robot
+
+        return load_robot(str(rob))
+    from armkit import models
+
+    return models.get(str(rob))
+
+
 # ---------------------------------------------------------------------------- import
-def _check_location(cell: "CellStore", name: str, value: Any, joints: Any, robot: Any,
-                    units: Mapping[str, str], src: str) -> None:
-    check_name(name, f"{src}: location", allow_hash=True)
+def _location_form(name: str, value: Any, src: str) -> tuple[str, list[Any]]:
+    """The kind and the numbers of a description entry: ``[...]``, ``{joints: [...]}`` or
+    ``{trans: [...]}``."""
+    if isinstance(value, Mapping):
+        if "joints" in value and len(value) == 1:
+            vector(value["joints"], f"{src}: {name}.joints")
+            return "precision", list(value["joints"])
+        if "trans" in value and len(value) == 1:
+            value = value["trans"]
+        else:
+            raise CellError(f"{src}: locations.{name}: expected [x, y, z, o, a, t], "
+                            f"{{trans: [...]}} or {{joints: [...]}}, got {value!r}")
+    if not isinstance(value, (list, tuple)):
+        raise CellError(f"{src}: locations.{name}: expected a list of numbers, got {value!r}")
     if name.startswith("#"):
+        return "precision", list(value)
+    if len(value) not in (3, 6):
+        raise CellError(f"{src}: locations.{name}: expected [x, y, z, o, a, t] or [x, y, z], "
+                        f"got {len(value)} numbers")
+    return "trans", list(value)
+
+
+def _check_location(cell: "CellStore", name: str, kind: str, value: Any, joints: Any,
+                    robot: Any, units: Mapping[str, str], src: str) -> None:
+    check_name(name, f"{src}: location", allow_hash=True)
+    if kind == "precision":
         v = vector(value, f"{src}: {name}")
         if robot is not None:
             q = _units.joints_to_si(v, [lk.revolute for lk in robot.links] if robot.n == v.size
                                     else [True] * v.size, units)
             check_limits(robot, q, f"{src}: {name}")
     else:
-        vector(value, f"{src}: {name} (x, y, z, o, a, t)", 6)
+        vector(value, f"{src}: {name} (x, y, z, o, a, t)")
     if joints is not None:
         v = vector(joints, f"{src}: {name} taught joints")
         if robot is not None:
@@ -320,9 +370,9 @@ def import_cell(source: str | os.PathLike[str], cell: "CellStore", *,
             t = taught.get(name) or {}
             r_name = t.get("robot")
             r = cell.robot(r_name) if r_name else robot
-            _check_location(cell, name, value, t.get("joints"), r, units, desc_path)
-            kind = "precision" if name.startswith("#") else "trans"
-            v, j = list(value), t.get("joints")
+            kind, v = _location_form(name, value, desc_path)
+            _check_location(cell, name, kind, v, t.get("joints"), r, units, desc_path)
+            j = t.get("joints")
             if cell_units != units:
                 rev = [True] * len(v) if r is None or r.n != len(v) else [
                     lk.revolute for lk in r.links]
@@ -433,4 +483,4 @@ def _import_meta(cell: "CellStore", meta: Mapping[str, Any], base: str,
                     rec.get("source"), rec.get("by"), rec.get("at")))
 
 
-__all__ = ["export_cell", "import_cell", "load_any", "read_description"]
+__all__ = ["export_cell", "import_cell", "load_any", "read_description", "cell_robot"]
