@@ -67,3 +67,27 @@ def duration(tf: Any, name: str = "tf") -> float:
     if value <= 0.0:
         raise ParameterError(f"{name} must be > 0; got {value}")
     return value
+
+
+def limit_list(value: Any, shape: tuple[int, ...], name: str) -> list[float]:
+    """A strictly positive finite limit per joint, as a flat list of floats (fast for few
+    joints)."""
+    n = math.prod(shape)
+    if type(value) is float or type(value) is int:
+        v = float(value)
+        if not (0.0 < v < math.inf):
+            raise ParameterError(f"{name} must be a finite number > 0; got {value}")
+        return [v] * n
+    if value is None:
+        raise ParameterError(f"{name} is required (a positive number or one per joint)")
+    arr = np.asarray(value, dtype=np.float64)
+    if arr.shape != shape:
+        try:
+            arr = np.broadcast_to(arr, shape)
+        except ValueError:
+            raise ShapeError(f"{name} must be a scalar or have the joints' shape {shape}; "
+                             f"got shape {arr.shape}") from None
+    out = arr.reshape(-1).tolist()
+    if not all(0.0 < x < math.inf for x in out):
+        raise ParameterError(f"{name} must be finite and > 0; got {out}")
+    return out

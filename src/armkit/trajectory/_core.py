@@ -157,7 +157,10 @@ class Trajectory:
         if "blend_time" not in self._extra:
             raise AttributeError(f"blend_time exists only for lspb/trapezoid trajectories, "
                                  f"this one is {self.kind!r}")
-        return self._extra["blend_time"]
+        tb = self._extra["blend_time"]
+        if callable(tb):                      # computed on first use
+            tb = self._extra["blend_time"] = tb()
+        return tb
 
     @property
     def start(self) -> np.ndarray:
@@ -180,34 +183,34 @@ class Trajectory:
     def _eval(self, t: Any, orders: tuple[int, ...]) -> list[np.ndarray]:
         ta = np.asarray(t, dtype=np.float64)
         tshape = ta.shape
-        x = ta.reshape(-1)
-        if not math.isfinite(float(x.sum())):
-            raise NonFiniteError(f"times must be finite; got {ta.tolist()}")
-        x = np.minimum(np.maximum(x, 0.0), self.duration)
         S, P, J = self._c.shape
-        K = x.shape[0]
-        cuts = None
-        idx = None
+        K = ta.size
+        V = np.empty((max(P, 2), K))
+        V[0] = 1.0
+        x = V[1]
+        np.maximum(ta.reshape(-1), 0.0, out=x)
+        np.minimum(x, self.duration, out=x)
+        if not math.isfinite(float(x.sum())):        # NaN survives the clamping
+            raise NonFiniteError(f"times must not be NaN; got {ta.tolist()}")
+        cl = None
         if S > 1:
             b = self._breaks
-            if S <= 16 and (K < 2 or bool(np.all(x[1:] >= x[:-1]))):
-                cuts = np.concatenate(([0], np.searchsorted(x, b[1:-1], side="left"), [K]))
-                x = x - np.repeat(b[:-1], np.diff(cuts))
+            if S <= 16 and (K < 2 or bool((x[1:] >= x[:-1]).all())):
+                cl = [0, *np.searchsorted(x, b[1:-1], side="left").tolist(), K]
+                for s in range(1, S):                 # local time in each piece
+                    if cl[s + 1] > cl[s]:
+                        x[cl[s]:cl[s + 1]] -= b[s]
             else:
                 idx = np.searchsorted(b[1:-1], x, side="right")
-                x = x - b[idx]
-        V = np.empty((P, K))
-        V[0] = 1.0
-        if P > 1:
-            V[1] = x
-            for p in range(2, P):
-                np.multiply(V[p - 1], x, out=V[p])
+                x -= b[idx]
+        for p in range(2, P):
+            np.multiply(V[p - 1], x, out=V[p])
+        V = V[:P]
         d = self._stack(orders)                   # (S, P, len(orders) * J)
         if S == 1:
             r = V.T @ d[0]
-        elif cuts is not None:
+        elif cl is not None:
             r = np.empty((K, d.shape[2]))
-            cl = cuts.tolist()
             for s in range(S):
                 lo, hi = cl[s], cl[s + 1]
                 if hi > lo:

@@ -108,12 +108,15 @@ def lspb(q0: Any, qf: Any, tf: float, *, velocity: Any = None,
     if velocity is None and acceleration is None:
         # default cruise speed 1.5 |h| / T: t_b = T/3 for every joint, one shared shape
         w, t0 = 1.5 / T, T / 3.0
-        s = np.array([[0.0, 0.0, 0.5 * w / t0],
-                      [0.5 * w * t0, w, 0.0],
-                      [1.0 - 0.5 * w * t0, w, -0.5 * w / t0]])
-        blend = np.where(h != 0, t0, 0.0)
-        return _scaled(np.array([0.0, t0, T - t0, T]), s, a, h, "lspb",
-                       {"blend_time": float(blend) if not shape else blend}, clean=True)
+        half = 0.5 * w / t0
+        s = np.array([[0.0, 0.0, half], [0.5 * w * t0, w, 0.0], [1.0 - 0.5 * w * t0, w, -half]])
+
+        def blend() -> Any:
+            tb = np.where(h != 0, t0, 0.0)
+            return float(tb) if not shape else tb
+
+        return _scaled(np.array([0.0, t0, T - t0, T]), s, a, h, "lspb", {"blend_time": blend},
+                       clean=True)
     D = np.abs(h)
     sig = np.sign(h)
     moving = D > 0

@@ -66,10 +66,11 @@ def _pieces(D: float, V: float, A: float, J: float) -> tuple[list[float], list[l
     return knots, coef
 
 
-def _limits(a: np.ndarray, vmax: Any, amax: Any, jmax: Any) -> tuple[Any, Any, Any]:
-    return (_checks.positive_limit(vmax, a.shape, "vmax"),
-            _checks.positive_limit(amax, a.shape, "amax"),
-            _checks.positive_limit(jmax, a.shape, "jmax"))
+def _limits(a: np.ndarray, vmax: Any, amax: Any, jmax: Any
+            ) -> tuple[list[float], list[float], list[float]]:
+    return (_checks.limit_list(vmax, a.shape, "vmax"),
+            _checks.limit_list(amax, a.shape, "amax"),
+            _checks.limit_list(jmax, a.shape, "jmax"))
 
 
 def scurve_time(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any) -> np.ndarray | float:
@@ -95,8 +96,7 @@ def scurve_time(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any) -> np.ndar
     V, A, J = _limits(a, vmax, amax, jmax)
     D = np.abs(h).reshape(-1)
     out = np.empty(D.size)
-    Vf, Af, Jf = (np.broadcast_to(L, a.shape).reshape(-1).tolist() for L in (V, A, J))
-    for i, (d, v, ac, j) in enumerate(zip(D.tolist(), Vf, Af, Jf)):
+    for i, (d, v, ac, j) in enumerate(zip(D.tolist(), V, A, J)):
         tj, ta, tv = _phase_times(d, v, ac, j)
         out[i] = 4.0 * tj + 2.0 * ta + tv
     return float(out[0]) if not a.shape else out.reshape(a.shape)
@@ -134,25 +134,17 @@ def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
     V, A, J = _limits(a, vmax, amax, jmax)
     if sync not in SYNC_MODES:
         raise ParameterError(f"sync must be one of {SYNC_MODES}; got {sync!r}")
-    D = np.abs(h)
+    D = np.abs(h).reshape(-1).tolist()
     if sync == "normalized" or a.size == 1:
-        if type(V) is float and type(A) is float and type(J) is float:
-            Dmax = float(D.max()) if D.size else 0.0
-            if Dmax == 0.0:
-                return _scaled(np.array([0.0, 0.0]), np.zeros((1, 1)), a, h, "scurve")
-            limits = (V / Dmax, A / Dmax, J / Dmax)
-        else:
-            moving = D > 0
-            if not moving.any():
-                return _scaled(np.array([0.0, 0.0]), np.zeros((1, 1)), a, h, "scurve")
-            Dm = D[moving]
-            limits = tuple(float(np.min(np.broadcast_to(L, D.shape)[moving] / Dm))
-                           for L in (V, A, J))
+        moving = [i for i, d in enumerate(D) if d > 0.0]
+        if not moving:
+            return _scaled(np.array([0.0, 0.0]), np.zeros((1, 1)), a, h, "scurve")
+        limits = (min(V[i] / D[i] for i in moving), min(A[i] / D[i] for i in moving),
+                  min(J[i] / D[i] for i in moving))
         knots, coef = _pieces(1.0, *limits)
         return _scaled(np.array(knots), np.array(coef), a, h, "scurve", clean=True)
     n = a.size
-    Vf, Af, Jf = (np.broadcast_to(L, a.shape).reshape(-1).tolist() for L in (V, A, J))
-    per = [_pieces(d, v, ac, j) for d, v, ac, j in zip(D.reshape(-1).tolist(), Vf, Af, Jf)]
+    per = [_pieces(d, v, ac, j) for d, v, ac, j in zip(D, V, A, J)]
     total = max(k[-1] for k, _ in per)
     S = max(len(cf) for _, cf in per) + 1
     knots = np.zeros((n, S + 1))
