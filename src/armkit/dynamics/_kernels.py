@@ -1,0 +1,686 @@
+"""Compiled rigid-body dynamics kernels (private): Newton-Euler, CRBA, forward dynamics.
+
+Scalar code over the links, one scratch array per call; ``P`` is the (n, NCOL) parameter
+array of :mod:`armkit.dynamics._params`, ``g`` the gravity vector in the base frame.
+
+* ``_rne``: recursive Newton-Euler in link frames (Luh-Walker-Paul for standard DH as in
+  Corke's ``rne_dh``; Craig's outward/inward iterations for modified DH), plus motor
+  inertia G^2 Jm qdd, viscous G^2 B qd and Coulomb |G| Tc(sign qd) when ``fric``.
+* ``_crba``: the joint-space mass matrix from composite rigid bodies, in base-frame
+  coordinates: M[j, i] = S_j . (I_i^c S_i) for j <= i, with S the joint twists and I_i^c the
+  spatial inertia of links i..n; plus G^2 Jm on the diagonal.
+* ``_fd``: qdd = M^-1 (tau - h(q, qd)) by Cholesky.
+
+Inputs are checked inside (lengths, finiteness): a bad call raises ShapeError or
+NonFiniteError with a short message, which the public wrappers replace by a full one.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from armkit._accel import njit, prange
+from armkit.errors import NonFiniteError, ShapeError
+
+_V = "float64[::1]"
+_M = "float64[:, ::1]"
+#: FMA contraction and reassociation only: no "nnan"/"ninf", the finiteness checks must stay
+_FM = {"contract", "reassoc", "nsz", "arcp"}
+_inner = njit(fastmath=_FM, error_model="numpy")
+
+
+def _entry(sig: str, parallel: bool = False):  # type: ignore[no-untyped-def]
+    return njit(sig, fastmath=_FM, error_model="numpy", parallel=parallel)
+
+
+NS = 9  # scratch columns per link for _rne: ct, st, d, F (3), N (3)
+
+
+@_inner
+def _rne(q, qd, qdd, P, g, fric, out, S):  # type: ignore[no-untyped-def]
+    """Joint torques for one state into out (n,); returns False if any input is not finite."""
+    n = q.shape[0]
+    modified = P[0, 7] > 0.5
+    w0 = 0.0
+    w1 = 0.0
+    w2 = 0.0
+    e0 = 0.0
+    e1 = 0.0
+    e2 = 0.0
+    a0 = -g[0]
+    a1 = -g[1]
+    a2 = -g[2]
+    fin = 0.0
+    for i in range(n):
+        qi = q[i]
+        vi = qd[i]
+        ai = qdd[i]
+        fin += qi * 0.0 + vi * 0.0 + ai * 0.0
+        prism = P[i, 6] > 0.5
+        if prism:
+            th = P[i, 4]
+            di = P[i, 3] + qi + P[i, 5]
+        else:
+            th = P[i, 4] + qi + P[i, 5]
+            di = P[i, 3]
+        ct = np.cos(th)
+        st = np.sin(th)
+        ca = P[i, 1]
+        sa = P[i, 2]
+        a = P[i, 0]
+        S[i, 0] = ct
+        S[i, 1] = st
+        S[i, 2] = di
+        if not modified:
+            # p* = origin i in frame i
+            p0 = a
+            p1 = di * sa
+            p2 = di * ca
+            if prism:
+                x0, x1, x2 = w0, w1, w2
+                y0, y1, y2 = e0, e1, e2
+            else:
+                x0, x1, x2 = w0, w1, w2 + vi
+                y0, y1, y2 = e0 + w1 * vi, e1 - w0 * vi, e2 + ai
+            # R^T x (R = Rz(th) Rx(alpha))
+            u0 = ct * x0 + st * x1
+            u1 = -st * x0 + ct * x1
+            nw0, nw1, nw2 = u0, ca * u1 + sa * x2, -sa * u1 + ca * x2
+            u0 = ct * y0 + st * y1
+            u1 = -st * y0 + ct * y1
+            ne0, ne1, ne2 = u0, ca * u1 + sa * y2, -sa * u1 + ca * y2
+            if prism:
+                z0, z1, z2 = a0, a1, a2 + ai
+            else:
+                z0, z1, z2 = a0, a1, a2
+            u0 = ct * z0 + st * z1
+            u1 = -st * z0 + ct * z1
+            b0, b1, b2 = u0, ca * u1 + sa * z2, -sa * u1 + ca * z2
+            # + wd x p* + w x (w x p*)
+            c0 = nw1 * p2 - nw2 * p1
+            c1 = nw2 * p0 - nw0 * p2
+            c2 = nw0 * p1 - nw1 * p0
+            b0 += ne1 * p2 - ne2 * p1 + nw1 * c2 - nw2 * c1
+            b1 += ne2 * p0 - ne0 * p2 + nw2 * c0 - nw0 * c2
+            b2 += ne0 * p1 - ne1 * p0 + nw0 * c1 - nw1 * c0
+            if prism:
+                # + 2 w x (R^T z qd), R^T z = (0, sa, ca)
+                k1 = sa * vi
+                k2 = ca * vi
+                b0 += 2.0 * (nw1 * k2 - nw2 * k1)
+                b1 += 2.0 * (-nw0 * k2)
+                b2 += 2.0 * (nw0 * k1)
+        else:
+            # P = origin i in frame i-1; everything before the rotation is in frame i-1
+            p0 = a
+            p1 = -sa * di
+            p2 = ca * di
+            c0 = w1 * p2 - w2 * p1
+            c1 = w2 * p0 - w0 * p2
+            c2 = w0 * p1 - w1 * p0
+            z0 = e1 * p2 - e2 * p1 + w1 * c2 - w2 * c1 + a0
+            z1 = e2 * p0 - e0 * p2 + w2 * c0 - w0 * c2 + a1
+            z2 = e0 * p1 - e1 * p0 + w0 * c1 - w1 * c0 + a2
+            # R^T x (R = Rx(alpha) Rz(th))
+            y1 = ca * w1 + sa * w2
+            nw2 = -sa * w1 + ca * w2
+            nw0 = ct * w0 + st * y1
+            nw1 = -st * w0 + ct * y1
+            y1 = ca * e1 + sa * e2
+            ne2 = -sa * e1 + ca * e2
+            ne0 = ct * e0 + st * y1
+            ne1 = -st * e0 + ct * y1
+            y1 = ca * z1 + sa * z2
+            b2 = -sa * z1 + ca * z2
+            b0 = ct * z0 + st * y1
+            b1 = -st * z0 + ct * y1
+            if prism:
+                b0 += 2.0 * nw1 * vi
+                b1 -= 2.0 * nw0 * vi
+                b2 += ai
+            else:
+                ne0 += nw1 * vi
+                ne1 -= nw0 * vi
+                ne2 += ai
+                nw2 += vi
+        w0, w1, w2 = nw0, nw1, nw2
+        e0, e1, e2 = ne0, ne1, ne2
+        a0, a1, a2 = b0, b1, b2
+        # centre-of-mass acceleration, force and moment
+        m = P[i, 8]
+        r0 = P[i, 9]
+        r1 = P[i, 10]
+        r2 = P[i, 11]
+        c0 = w1 * r2 - w2 * r1
+        c1 = w2 * r0 - w0 * r2
+        c2 = w0 * r1 - w1 * r0
+        v0 = e1 * r2 - e2 * r1 + w1 * c2 - w2 * c1 + a0
+        v1 = e2 * r0 - e0 * r2 + w2 * c0 - w0 * c2 + a1
+        v2 = e0 * r1 - e1 * r0 + w0 * c1 - w1 * c0 + a2
+        S[i, 3] = m * v0
+        S[i, 4] = m * v1
+        S[i, 5] = m * v2
+        ixx = P[i, 12]
+        iyy = P[i, 13]
+        izz = P[i, 14]
+        ixy = P[i, 15]
+        ixz = P[i, 16]
+        iyz = P[i, 17]
+        h0 = ixx * w0 + ixy * w1 + ixz * w2
+        h1 = ixy * w0 + iyy * w1 + iyz * w2
+        h2 = ixz * w0 + iyz * w1 + izz * w2
+        S[i, 6] = ixx * e0 + ixy * e1 + ixz * e2 + w1 * h2 - w2 * h1
+        S[i, 7] = ixy * e0 + iyy * e1 + iyz * e2 + w2 * h0 - w0 * h2
+        S[i, 8] = ixz * e0 + iyz * e1 + izz * e2 + w0 * h1 - w1 * h0
+    # inward recursion: f, m of link i+1 on link i, in frame i+1
+    f0 = 0.0
+    f1 = 0.0
+    f2 = 0.0
+    m0 = 0.0
+    m1 = 0.0
+    m2 = 0.0
+    for i in range(n - 1, -1, -1):
+        if i < n - 1:
+            # R_{i+1} applied to f and m
+            ct = S[i + 1, 0]
+            st = S[i + 1, 1]
+            ca = P[i + 1, 1]
+            sa = P[i + 1, 2]
+            if not modified:
+                y1 = ca * f1 - sa * f2
+                g2 = sa * f1 + ca * f2
+                g0 = ct * f0 - st * y1
+                g1 = st * f0 + ct * y1
+                y1 = ca * m1 - sa * m2
+                k2 = sa * m1 + ca * m2
+                k0 = ct * m0 - st * y1
+                k1 = st * m0 + ct * y1
+            else:
+                x0 = ct * f0 - st * f1
+                y1 = st * f0 + ct * f1
+                g0 = x0
+                g1 = ca * y1 - sa * f2
+                g2 = sa * y1 + ca * f2
+                x0 = ct * m0 - st * m1
+                y1 = st * m0 + ct * m1
+                k0 = x0
+                k1 = ca * y1 - sa * m2
+                k2 = sa * y1 + ca * m2
+        else:
+            g0 = 0.0
+            g1 = 0.0
+            g2 = 0.0
+            k0 = 0.0
+            k1 = 0.0
+            k2 = 0.0
+        F0 = S[i, 3]
+        F1 = S[i, 4]
+        F2 = S[i, 5]
+        r0 = P[i, 9]
+        r1 = P[i, 10]
+        r2 = P[i, 11]
+        if not modified:
+            sa = P[i, 2]
+            ca = P[i, 1]
+            di = S[i, 2]
+            p0 = P[i, 0]
+            p1 = di * sa
+            p2 = di * ca
+            s0 = p0 + r0
+            s1 = p1 + r1
+            s2 = p2 + r2
+            m0 = k0 + p1 * g2 - p2 * g1 + s1 * F2 - s2 * F1 + S[i, 6]
+            m1 = k1 + p2 * g0 - p0 * g2 + s2 * F0 - s0 * F2 + S[i, 7]
+            m2 = k2 + p0 * g1 - p1 * g0 + s0 * F1 - s1 * F0 + S[i, 8]
+            f0 = g0 + F0
+            f1 = g1 + F1
+            f2 = g2 + F2
+            if P[i, 6] > 0.5:
+                t = f1 * sa + f2 * ca
+            else:
+                t = m1 * sa + m2 * ca
+        else:
+            if i < n - 1:
+                dn = S[i + 1, 2]
+                p0 = P[i + 1, 0]
+                p1 = -P[i + 1, 2] * dn
+                p2 = P[i + 1, 1] * dn
+            else:
+                p0 = 0.0
+                p1 = 0.0
+                p2 = 0.0
+            m0 = k0 + p1 * g2 - p2 * g1 + r1 * F2 - r2 * F1 + S[i, 6]
+            m1 = k1 + p2 * g0 - p0 * g2 + r2 * F0 - r0 * F2 + S[i, 7]
+            m2 = k2 + p0 * g1 - p1 * g0 + r0 * F1 - r1 * F0 + S[i, 8]
+            f0 = g0 + F0
+            f1 = g1 + F1
+            f2 = g2 + F2
+            if P[i, 6] > 0.5:
+                t = f2
+            else:
+                t = m2
+        if fric:
+            vi = qd[i]
+            t += P[i, 18] * qdd[i] + P[i, 19] * vi
+            if vi > 0.0:
+                t += P[i, 20]
+            elif vi < 0.0:
+                t += P[i, 21]
+        out[i] = t
+    return fin == 0.0
+
+
+@_inner
+def _crba(q, P, M, S):  # type: ignore[no-untyped-def]
+    """Mass matrix for one q into M (n, n) (with G^2 Jm on the diagonal); S is (n, 15)."""
+    n = q.shape[0]
+    modified = P[0, 7] > 0.5
+    R00, R01, R02 = 1.0, 0.0, 0.0
+    R10, R11, R12 = 0.0, 1.0, 0.0
+    R20, R21, R22 = 0.0, 0.0, 1.0
+    o0, o1, o2 = 0.0, 0.0, 0.0
+    fin = 0.0
+    for i in range(n):
+        qi = q[i]
+        fin += qi * 0.0
+        if P[i, 6] > 0.5:
+            th = P[i, 4]
+            di = P[i, 3] + qi + P[i, 5]
+        else:
+            th = P[i, 4] + qi + P[i, 5]
+            di = P[i, 3]
+        ct = np.cos(th)
+        st = np.sin(th)
+        ca = P[i, 1]
+        sa = P[i, 2]
+        a = P[i, 0]
+        if not modified:
+            # joint axis: z of frame i-1 through its origin
+            z0, z1, z2 = R02, R12, R22
+            x0, x1, x2 = o0, o1, o2
+            # local A: R = Rz Rx, t = (a ct, a st, d)
+            l00, l01, l02 = ct, -st * ca, st * sa
+            l10, l11, l12 = st, ct * ca, -ct * sa
+            l20, l21, l22 = 0.0, sa, ca
+            t0, t1, t2 = a * ct, a * st, di
+        else:
+            l00, l01, l02 = ct, -st, 0.0
+            l10, l11, l12 = st * ca, ct * ca, -sa
+            l20, l21, l22 = st * sa, ct * sa, ca
+            t0, t1, t2 = a, -sa * di, ca * di
+        o0 += R00 * t0 + R01 * t1 + R02 * t2
+        o1 += R10 * t0 + R11 * t1 + R12 * t2
+        o2 += R20 * t0 + R21 * t1 + R22 * t2
+        n00 = R00 * l00 + R01 * l10 + R02 * l20
+        n01 = R00 * l01 + R01 * l11 + R02 * l21
+        n02 = R00 * l02 + R01 * l12 + R02 * l22
+        n10 = R10 * l00 + R11 * l10 + R12 * l20
+        n11 = R10 * l01 + R11 * l11 + R12 * l21
+        n12 = R10 * l02 + R11 * l12 + R12 * l22
+        n20 = R20 * l00 + R21 * l10 + R22 * l20
+        n21 = R20 * l01 + R21 * l11 + R22 * l21
+        n22 = R20 * l02 + R21 * l12 + R22 * l22
+        R00, R01, R02 = n00, n01, n02
+        R10, R11, R12 = n10, n11, n12
+        R20, R21, R22 = n20, n21, n22
+        if modified:
+            z0, z1, z2 = R02, R12, R22
+            x0, x1, x2 = o0, o1, o2
+        if P[i, 6] > 0.5:
+            S[i, 0] = 0.0
+            S[i, 1] = 0.0
+            S[i, 2] = 0.0
+            S[i, 3] = z0
+            S[i, 4] = z1
+            S[i, 5] = z2
+        else:
+            S[i, 0] = z0
+            S[i, 1] = z1
+            S[i, 2] = z2
+            S[i, 3] = x1 * z2 - x2 * z1
+            S[i, 4] = x2 * z0 - x0 * z2
+            S[i, 5] = x0 * z1 - x1 * z0
+        m = P[i, 8]
+        r0 = P[i, 9]
+        r1 = P[i, 10]
+        r2 = P[i, 11]
+        c0 = o0 + R00 * r0 + R01 * r1 + R02 * r2
+        c1 = o1 + R10 * r0 + R11 * r1 + R12 * r2
+        c2 = o2 + R20 * r0 + R21 * r1 + R22 * r2
+        ixx = P[i, 12]
+        iyy = P[i, 13]
+        izz = P[i, 14]
+        ixy = P[i, 15]
+        ixz = P[i, 16]
+        iyz = P[i, 17]
+        # T = R I, then R I R^T (upper triangle) + m (|c|^2 1 - c c^T)
+        T00 = R00 * ixx + R01 * ixy + R02 * ixz
+        T01 = R00 * ixy + R01 * iyy + R02 * iyz
+        T02 = R00 * ixz + R01 * iyz + R02 * izz
+        T10 = R10 * ixx + R11 * ixy + R12 * ixz
+        T11 = R10 * ixy + R11 * iyy + R12 * iyz
+        T12 = R10 * ixz + R11 * iyz + R12 * izz
+        T20 = R20 * ixx + R21 * ixy + R22 * ixz
+        T21 = R20 * ixy + R21 * iyy + R22 * iyz
+        T22 = R20 * ixz + R21 * iyz + R22 * izz
+        mc0 = m * c0
+        mc1 = m * c1
+        mc2 = m * c2
+        S[i, 6] = mc0
+        S[i, 7] = mc1
+        S[i, 8] = mc2
+        S[i, 9] = T00 * R00 + T01 * R01 + T02 * R02 + mc1 * c1 + mc2 * c2
+        S[i, 10] = T10 * R10 + T11 * R11 + T12 * R12 + mc0 * c0 + mc2 * c2
+        S[i, 11] = T20 * R20 + T21 * R21 + T22 * R22 + mc0 * c0 + mc1 * c1
+        S[i, 12] = T00 * R10 + T01 * R11 + T02 * R12 - mc0 * c1
+        S[i, 13] = T00 * R20 + T01 * R21 + T02 * R22 - mc0 * c2
+        S[i, 14] = T10 * R20 + T11 * R21 + T12 * R22 - mc1 * c2
+    # composite bodies from the tip inward
+    Mt = 0.0
+    H0 = 0.0
+    H1 = 0.0
+    H2 = 0.0
+    Jxx = 0.0
+    Jyy = 0.0
+    Jzz = 0.0
+    Jxy = 0.0
+    Jxz = 0.0
+    Jyz = 0.0
+    for i in range(n - 1, -1, -1):
+        Mt += P[i, 8]
+        H0 += S[i, 6]
+        H1 += S[i, 7]
+        H2 += S[i, 8]
+        Jxx += S[i, 9]
+        Jyy += S[i, 10]
+        Jzz += S[i, 11]
+        Jxy += S[i, 12]
+        Jxz += S[i, 13]
+        Jyz += S[i, 14]
+        w0 = S[i, 0]
+        w1 = S[i, 1]
+        w2 = S[i, 2]
+        v0 = S[i, 3]
+        v1 = S[i, 4]
+        v2 = S[i, 5]
+        # L = J w + H x v ; f = Mt v + w x H
+        L0 = Jxx * w0 + Jxy * w1 + Jxz * w2 + H1 * v2 - H2 * v1
+        L1 = Jxy * w0 + Jyy * w1 + Jyz * w2 + H2 * v0 - H0 * v2
+        L2 = Jxz * w0 + Jyz * w1 + Jzz * w2 + H0 * v1 - H1 * v0
+        F0 = Mt * v0 + w1 * H2 - w2 * H1
+        F1 = Mt * v1 + w2 * H0 - w0 * H2
+        F2 = Mt * v2 + w0 * H1 - w1 * H0
+        for j in range(i + 1):
+            x = (S[j, 0] * L0 + S[j, 1] * L1 + S[j, 2] * L2
+                 + S[j, 3] * F0 + S[j, 4] * F1 + S[j, 5] * F2)
+            M[j, i] = x
+            M[i, j] = x
+        M[i, i] += P[i, 18]
+    return fin == 0.0
+
+
+@_inner
+def _chol_solve(M, b, x, inv):  # type: ignore[no-untyped-def]
+    """Solve M x = b for symmetric positive definite M (its lower triangle is overwritten by
+    the Cholesky factor; inv (n,) receives 1 / diag). Returns False if M is not SPD."""
+    n = M.shape[0]
+    for j in range(n):
+        s = M[j, j]
+        for k in range(j):
+            s -= M[j, k] * M[j, k]
+        if not s > 0.0:
+            return False
+        r = 1.0 / np.sqrt(s)
+        inv[j] = r
+        for i in range(j + 1, n):
+            s = M[i, j]
+            for k in range(j):
+                s -= M[i, k] * M[j, k]
+            M[i, j] = s * r
+    for i in range(n):
+        s = b[i]
+        for k in range(i):
+            s -= M[i, k] * x[k]
+        x[i] = s * inv[i]
+    for i in range(n - 1, -1, -1):
+        s = x[i]
+        for k in range(i + 1, n):
+            s -= M[k, i] * x[k]
+        x[i] = s * inv[i]
+    return True
+
+
+@_inner
+def _fd(q, qd, tau, P, g, out, S, M, h):  # type: ignore[no-untyped-def]
+    """Joint accelerations for one state into out; returns 0 ok, 1 not finite, 2 not SPD."""
+    n = q.shape[0]
+    for i in range(n):
+        out[i] = 0.0
+    ok = _rne(q, qd, out, P, g, True, h, S)
+    ok2 = _crba(q, P, M, S)
+    fin = 0.0
+    for i in range(n):
+        fin += tau[i] * 0.0
+        h[i] = tau[i] - h[i]
+    if not (ok and ok2 and fin == 0.0):
+        return 1
+    if not _chol_solve(M, h, out, S[:, 0]):
+        return 2
+    return 0
+
+
+# ----------------------------------------------------------------------------- one state
+# P is (n + 1, NCOL): the link rows, then gravity (base frame) in row n, columns 0..2.
+@_entry(f"{_V}({_V}, {_V}, {_V}, {_M})")
+def rne_one(q, qd, qdd, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[0] != n or qd.shape[0] != n or qdd.shape[0] != n:
+        raise ShapeError("q, qd, qdd: wrong length")
+    out = np.empty(n)
+    S = np.empty((n, NS))
+    if not _rne(q, qd, qdd, P, P[n, :3], True, out, S):
+        raise NonFiniteError("q, qd, qdd: not finite")
+    return out
+
+
+@_entry(f"{_V}({_V}, {_M})")
+def grav_one(q, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[0] != n:
+        raise ShapeError("q: wrong length")
+    z = np.zeros(n)
+    out = np.empty(n)
+    S = np.empty((n, NS))
+    if not _rne(q, z, z, P, P[n, :3], False, out, S):
+        raise NonFiniteError("q: not finite")
+    return out
+
+
+@_entry(f"{_M}({_V}, {_M})")
+def mass_one(q, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[0] != n:
+        raise ShapeError("q: wrong length")
+    M = np.empty((n, n))
+    S = np.empty((n, 15))
+    if not _crba(q, P, M, S):
+        raise NonFiniteError("q: not finite")
+    return M
+
+
+@_entry(f"{_V}({_V}, {_V}, {_V}, {_M})")
+def fd_one(q, qd, tau, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[0] != n or qd.shape[0] != n or tau.shape[0] != n:
+        raise ShapeError("q, qd, tau: wrong length")
+    out = np.empty(n)
+    S = np.empty((n, 15))
+    M = np.empty((n, n))
+    h = np.empty(n)
+    st = _fd(q, qd, tau, P, P[n, :3], out, S, M, h)
+    if st == 1:
+        raise NonFiniteError("q, qd, tau: not finite")
+    if st == 2:
+        raise ValueError("mass matrix is not positive definite")
+    return out
+
+
+@_inner
+def _coriolis(q, qd, P, C, S, a, b, tmp, z):  # type: ignore[no-untyped-def]
+    """C (n, n) for one state by polarisation of the velocity torques c(v) = Gamma(v, v):
+    column j = [c(qd + s e_j) - c(qd - s e_j)] / (4 s) = Gamma(qd, e_j)."""
+    n = q.shape[0]
+    s = 0.0
+    fin = 0.0
+    for i in range(n):
+        s += qd[i] * qd[i]
+        z[i] = 0.0
+    s = np.sqrt(s)
+    if not s > 0.0:
+        s = 1.0
+    ok = True
+    for j in range(n):
+        for i in range(n):
+            tmp[i] = qd[i]
+        tmp[j] += s
+        ok &= _rne(q, tmp, z, P, z, False, a, S)
+        tmp[j] -= 2.0 * s
+        ok &= _rne(q, tmp, z, P, z, False, b, S)
+        for i in range(n):
+            C[i, j] = (a[i] - b[i]) / (4.0 * s)
+    for i in range(n):
+        fin += qd[i] * 0.0
+    return ok and fin == 0.0
+
+
+@_entry(f"{_M}({_V}, {_V}, {_M})")
+def cor_one(q, qd, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[0] != n or qd.shape[0] != n:
+        raise ShapeError("q, qd: wrong length")
+    C = np.empty((n, n))
+    S = np.empty((n, NS))
+    if not _coriolis(q, qd, P, C, S, np.empty(n), np.empty(n), np.empty(n), np.empty(n)):
+        raise NonFiniteError("q, qd: not finite")
+    return C
+
+
+# ----------------------------------------------------------------------------- batches
+# prange over chunks of rows, one scratch array per chunk
+@_inner
+def _chunks(N):  # type: ignore[no-untyped-def]
+    c = (N + 63) // 64
+    return c
+
+
+@_entry(f"{_M}({_M}, {_M}, {_M}, {_M})", parallel=True)
+def rne_many(q, qd, qdd, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    N = q.shape[0]
+    if (q.shape[1] != n or qd.shape[1] != n or qdd.shape[1] != n or qd.shape[0] != N
+            or qdd.shape[0] != N):
+        raise ShapeError("q, qd, qdd: wrong shape")
+    out = np.empty((N, n))
+    C = _chunks(N)
+    good = np.empty(C, dtype=np.bool_)
+    g = P[n, :3]
+    for c in prange(C):
+        S = np.empty((n, NS))
+        ok = True
+        for k in range(c * 64, min(N, c * 64 + 64)):
+            ok &= _rne(q[k], qd[k], qdd[k], P, g, True, out[k], S)
+        good[c] = ok
+    if not good.all():
+        raise NonFiniteError("q, qd, qdd: not finite")
+    return out
+
+
+@_entry(f"{_M}({_M}, {_M})", parallel=True)
+def grav_many(q, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    N = q.shape[0]
+    if q.shape[1] != n:
+        raise ShapeError("q: wrong shape")
+    out = np.empty((N, n))
+    C = _chunks(N)
+    good = np.empty(C, dtype=np.bool_)
+    z = np.zeros(n)
+    g = P[n, :3]
+    for c in prange(C):
+        S = np.empty((n, NS))
+        ok = True
+        for k in range(c * 64, min(N, c * 64 + 64)):
+            ok &= _rne(q[k], z, z, P, g, False, out[k], S)
+        good[c] = ok
+    if not good.all():
+        raise NonFiniteError("q: not finite")
+    return out
+
+
+@_entry(f"float64[:, :, ::1]({_M}, {_M})", parallel=True)
+def mass_many(q, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    N = q.shape[0]
+    if q.shape[1] != n:
+        raise ShapeError("q: wrong shape")
+    out = np.empty((N, n, n))
+    C = _chunks(N)
+    good = np.empty(C, dtype=np.bool_)
+    for c in prange(C):
+        S = np.empty((n, 15))
+        ok = True
+        for k in range(c * 64, min(N, c * 64 + 64)):
+            ok &= _crba(q[k], P, out[k], S)
+        good[c] = ok
+    if not good.all():
+        raise NonFiniteError("q: not finite")
+    return out
+
+
+@_entry(f"{_M}({_M}, {_M}, {_M}, {_M})", parallel=True)
+def fd_many(q, qd, tau, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    N = q.shape[0]
+    if (q.shape[1] != n or qd.shape[1] != n or tau.shape[1] != n or qd.shape[0] != N
+            or tau.shape[0] != N):
+        raise ShapeError("q, qd, tau: wrong shape")
+    out = np.empty((N, n))
+    C = _chunks(N)
+    st = np.zeros(C, dtype=np.int64)
+    g = P[n, :3]
+    for c in prange(C):
+        S = np.empty((n, 15))
+        M = np.empty((n, n))
+        h = np.empty(n)
+        worst = 0
+        for k in range(c * 64, min(N, c * 64 + 64)):
+            worst = max(worst, _fd(q[k], qd[k], tau[k], P, g, out[k], S, M, h))
+        st[c] = worst
+    if (st == 1).any():
+        raise NonFiniteError("q, qd, tau: not finite")
+    if (st == 2).any():
+        raise ValueError("mass matrix is not positive definite")
+    return out
+
+
+@_entry(f"float64[:, :, ::1]({_M}, {_M}, {_M})", parallel=True)
+def cor_many(q, qd, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    N = q.shape[0]
+    if q.shape[1] != n or qd.shape[1] != n or qd.shape[0] != N:
+        raise ShapeError("q, qd: wrong shape")
+    out = np.empty((N, n, n))
+    C = _chunks(N)
+    good = np.empty(C, dtype=np.bool_)
+    for c in prange(C):
+        S = np.empty((n, NS))
+        a = np.empty(n)
+        b = np.empty(n)
+        t = np.empty(n)
+        z = np.empty(n)
+        ok = True
+        for k in range(c * 64, min(N, c * 64 + 64)):
+            ok &= _coriolis(q[k], qd[k], P, out[k], S, a, b, t, z)
+        good[c] = ok
+    if not good.all():
+        raise NonFiniteError("q, qd: not finite")
+    return out

@@ -1,0 +1,264 @@
+"""Inverse and forward dynamics, mass matrix, Coriolis matrix and gravity torque.
+
+Every function takes a single state (q of shape (n,)) or a batch (q of shape (N, n)) and
+returns float64 arrays; they run compiled kernels (recursive Newton-Euler and composite
+rigid bodies, see :mod:`armkit.dynamics._kernels`) with the input checks fused in.
+
+The joint torque of a row with motor data follows Corke's toolbox::
+
+    tau = tau_rigid(q, qd, qdd) + G^2 Jm qdd + G^2 B qd + |G| Tc(sign qd)
+
+with ``Tc[0]`` for qd > 0, ``Tc[1]`` (negative) for qd < 0 and nothing at qd = 0, so that
+``gravity_torque(q) == inverse_dynamics(q, 0, 0)``. ``friction=False`` drops the viscous and
+Coulomb terms, ``motor_inertia=False`` the G^2 Jm term. ``payload`` (a
+:class:`~armkit.dynamics.Payload`, a mass, or ``(mass, com)`` with com in the tool frame) is
+carried rigidly at the tool. ``gravity`` (m/s^2) is given in the world frame (the frame the
+robot's base transform is expressed in); None means ``robot.gravity``.
+
+>>> import numpy as np
+>>> from armkit.models import get
+>>> r = get("planar2")                       # 1 kg, 1 m rods, gravity along -y
+>>> inverse_dynamics(r, [0.0, 0.0], [0.0, 0.0], [0.0, 0.0]).round(6)   # holding it level
+array([19.62 ,  4.905])
+>>> mass_matrix(r, [0.0, 0.0]).round(6)
+array([[3.666667, 1.166667],
+       [1.166667, 0.333333]])
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Sequence
+
+import numpy as np
+
+from armkit.dynamics import _kernels as K
+from armkit.dynamics._params import _CACHE, params
+from armkit.errors import NonFiniteError, ParameterError, ShapeError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from armkit.model.robot import Robot
+
+#: exceptions that send a call from the compiled fast path to the checking slow path
+_SLOW = (TypeError, AttributeError, IndexError, ValueError)
+
+__all__ = ["inverse_dynamics", "mass_matrix", "gravity_torque", "coriolis",
+           "forward_dynamics"]
+
+
+def _states(robot: "Robot", names: Sequence[str], values: Sequence[object]) -> list[np.ndarray]:
+    """Validate joint-space arrays: each (n,) or (N, n), finite; broadcast to one shape."""
+    n = robot.n
+    arrs = []
+    for name, v in zip(names, values):
+        try:
+            a = np.array(v, dtype=np.float64, order="C", copy=True)
+        except (TypeError, ValueError):
+            raise ShapeError(f"{name}: expected {n} numbers per state for {robot.name}, got "
+                             f"{v!r}") from None
+        if a.ndim not in (1, 2) or a.shape[-1] != n:
+            raise ShapeError(f"{name}: expected shape ({n},) or (N, {n}) for {robot.name}, "
+                             f"got shape {a.shape}")
+        if not np.isfinite(a).all():
+            raise NonFiniteError(f"{name}: expected finite values, got {a.tolist()}")
+        arrs.append(a)
+    lead = {a.shape[0] for a in arrs if a.ndim == 2}
+    if len(lead) > 1:
+        raise ShapeError(f"{', '.join(names)}: batches of different sizes "
+                         f"{[a.shape for a in arrs]}")
+    if lead:
+        N = lead.pop()
+        arrs = [a if a.ndim == 2 else np.broadcast_to(a, (N, n)).copy() for a in arrs]
+    return arrs
+
+
+def _P(robot: "Robot", friction: bool, motor_inertia: bool, payload: object,
+       gravity: object) -> np.ndarray:
+    """The kernels' parameter array; the common case is one dict lookup."""
+    e = _CACHE.get(id(robot))
+    if e is not None and e.ref() is robot and payload is None and gravity is None and \
+            friction is True and motor_inertia is True:
+        return e.P
+    return params(robot, friction=friction, motor_inertia=motor_inertia, payload=payload,
+                  gravity=gravity)
+
+
+def inverse_dynamics(robot: "Robot", q: object, qd: object, qdd: object, *,
+                     gravity: object = None, payload: object = None, friction: bool = True,
+                     motor_inertia: bool = True) -> np.ndarray:
+    """Joint torques/forces by recursive Newton-Euler (standard or modified DH).
+
+    Parameters
+    ----------
+    robot : Robot
+    q, qd, qdd : array_like, shape (n,) or (N, n)
+        Joint positions, velocities, accelerations (rad or m, per second); a single state
+        broadcasts against a batch.
+    gravity : array_like, shape (3,), optional
+        World-frame gravity (m/s^2); default ``robot.gravity``.
+    payload : Payload or float or (mass, com), optional
+        Carried at the tool (com in the tool frame).
+    friction, motor_inertia : bool
+        Include the viscous/Coulomb friction and the G^2 Jm motor inertia of the rows.
+
+    Returns
+    -------
+    ndarray, shape (n,) or (N, n)
+        N m for revolute joints, N for prismatic ones.
+
+    >>> from armkit.models import get
+    >>> r = get("planar2")
+    >>> inverse_dynamics(r, [0.0, 0.0], [0.0, 0.0], [1.0, 0.0], gravity=[0, 0, 0]).round(6)
+    array([3.666667, 1.166667])
+    """
+    P = _P(robot, friction, motor_inertia, payload, gravity)
+    try:
+        if getattr(q, "ndim", 1) == 2:
+            return K.rne_many(q, qd, qdd, P)  # type: ignore[no-any-return]
+        return K.rne_one(q, qd, qdd, P)  # type: ignore[no-any-return]
+    except _SLOW:
+        pass
+    a, b, c = _states(robot, ("q", "qd", "qdd"), (q, qd, qdd))
+    if a.ndim == 1:
+        return K.rne_one(a, b, c, P)  # type: ignore[no-any-return]
+    return K.rne_many(a, b, c, P)  # type: ignore[no-any-return]
+
+
+def gravity_torque(robot: "Robot", q: object, *, gravity: object = None,
+                   payload: object = None) -> np.ndarray:
+    """The joint torques that hold the arm still at q: ``inverse_dynamics(q, 0, 0)``.
+
+    Parameters
+    ----------
+    q : array_like, shape (n,) or (N, n)
+
+    Returns
+    -------
+    ndarray, shape (n,) or (N, n)
+
+    >>> from armkit.models import get
+    >>> gravity_torque(get("planar2"), [0.0, 1.5707963267948966]).round(6)
+    array([14.715,  0.   ])
+    """
+    P = _P(robot, True, True, payload, gravity)
+    try:
+        if getattr(q, "ndim", 1) == 2:
+            return K.grav_many(q, P)  # type: ignore[no-any-return]
+        return K.grav_one(q, P)  # type: ignore[no-any-return]
+    except _SLOW:
+        pass
+    (a,) = _states(robot, ("q",), (q,))
+    if a.ndim == 1:
+        return K.grav_one(a, P)  # type: ignore[no-any-return]
+    return K.grav_many(a, P)  # type: ignore[no-any-return]
+
+
+def mass_matrix(robot: "Robot", q: object, *, payload: object = None,
+                motor_inertia: bool = True) -> np.ndarray:
+    """Joint-space mass (inertia) matrix M(q), symmetric positive definite.
+
+    Includes G^2 Jm on the diagonal unless ``motor_inertia=False``.
+
+    Parameters
+    ----------
+    q : array_like, shape (n,) or (N, n)
+
+    Returns
+    -------
+    ndarray, shape (n, n) or (N, n, n)
+
+    >>> from armkit.models import get
+    >>> mass_matrix(get("planar2"), [0.0, 1.5707963267948966]).round(6)
+    array([[1.666667, 0.333333],
+           [0.333333, 0.333333]])
+    """
+    P = _P(robot, True, motor_inertia, payload, None)
+    try:
+        if getattr(q, "ndim", 1) == 2:
+            return K.mass_many(q, P)  # type: ignore[no-any-return]
+        return K.mass_one(q, P)  # type: ignore[no-any-return]
+    except _SLOW:
+        pass
+    (a,) = _states(robot, ("q",), (q,))
+    if a.ndim == 1:
+        return K.mass_one(a, P)  # type: ignore[no-any-return]
+    return K.mass_many(a, P)  # type: ignore[no-any-return]
+
+
+def coriolis(robot: "Robot", q: object, qd: object, *, payload: object = None) -> np.ndarray:
+    """The Coriolis/centrifugal matrix C(q, qd) of the rigid bodies.
+
+    ``C @ qd`` is the velocity-dependent torque ``inverse_dynamics(q, qd, 0, gravity=0,
+    friction=False)``, and C is built from the Christoffel symbols of M, so that
+    ``dM/dt - 2 C`` is skew-symmetric. Friction is not part of C.
+
+    Parameters
+    ----------
+    q, qd : array_like, shape (n,) or (N, n)
+
+    Returns
+    -------
+    ndarray, shape (n, n) or (N, n, n)
+
+    >>> from armkit.models import get
+    >>> coriolis(get("planar2"), [0.0, 1.5707963267948966], [1.0, 0.0]).round(6) + 0.0
+    array([[ 0. , -0.5],
+           [ 0.5,  0. ]])
+    """
+    P = _P(robot, True, True, payload, None)
+    try:
+        if getattr(q, "ndim", 1) == 2:
+            return K.cor_many(q, qd, P)  # type: ignore[no-any-return]
+        return K.cor_one(q, qd, P)  # type: ignore[no-any-return]
+    except _SLOW:
+        pass
+    a, b = _states(robot, ("q", "qd"), (q, qd))
+    if a.ndim == 1:
+        return K.cor_one(a, b, P)  # type: ignore[no-any-return]
+    return K.cor_many(a, b, P)  # type: ignore[no-any-return]
+
+
+def forward_dynamics(robot: "Robot", q: object, qd: object, tau: object, *,
+                     gravity: object = None, payload: object = None, friction: bool = True,
+                     motor_inertia: bool = True) -> np.ndarray:
+    """Joint accelerations qdd = M(q)^-1 (tau - h(q, qd)), h the Newton-Euler bias torques.
+
+    Parameters
+    ----------
+    q, qd, tau : array_like, shape (n,) or (N, n)
+    gravity, payload, friction, motor_inertia
+        As for :func:`inverse_dynamics` (the two are exact inverses).
+
+    Returns
+    -------
+    ndarray, shape (n,) or (N, n)
+
+    >>> import numpy as np
+    >>> from armkit.models import get
+    >>> r = get("planar2")
+    >>> q, qd, qdd = np.array([0.3, -0.4]), np.array([0.5, 1.0]), np.array([-1.0, 2.0])
+    >>> tau = inverse_dynamics(r, q, qd, qdd)
+    >>> bool(np.allclose(forward_dynamics(r, q, qd, tau), qdd, atol=1e-12))
+    True
+    """
+    P = _P(robot, friction, motor_inertia, payload, gravity)
+    try:
+        if getattr(q, "ndim", 1) == 2:
+            return K.fd_many(q, qd, tau, P)  # type: ignore[no-any-return]
+        return K.fd_one(q, qd, tau, P)  # type: ignore[no-any-return]
+    except _SLOW as exc:
+        if isinstance(exc, ValueError) and "positive definite" in str(exc):
+            raise _not_spd(robot) from None
+    a, b, c = _states(robot, ("q", "qd", "tau"), (q, qd, tau))
+    try:
+        if a.ndim == 1:
+            return K.fd_one(a, b, c, P)  # type: ignore[no-any-return]
+        return K.fd_many(a, b, c, P)  # type: ignore[no-any-return]
+    except ValueError as exc:
+        if "positive definite" in str(exc):
+            raise _not_spd(robot) from None
+        raise
+
+
+def _not_spd(robot: "Robot") -> ParameterError:
+    return ParameterError(f"{robot.name}: the mass matrix is not positive definite (a joint "
+                          f"moves no mass and has no motor inertia); give the links mass "
+                          f"and inertia, or Jm and G")
