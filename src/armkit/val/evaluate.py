@@ -1,0 +1,224 @@
+"""Evaluation of instruction-set expressions (:mod:`armkit.val.isa`) for the interpreter.
+
+Numbers are floats (a comparison gives 1.0 or 0.0; any non-zero value is true); angles of
+SIN, COS, TAN and ATAN2 are in degrees; DX, DY, DZ and DISTANCE give mm. Location values
+are described in :mod:`armkit.val.locations`.
+
+>>> from armkit.val import isa
+>>> ev = Evaluator(reals={"N": 3.0}, locations={}, machine=None)
+>>> ev.num(isa.Op(1, 1, "*", (isa.Real(1, 1, "N"), isa.Fn(1, 5, "COS", (isa.Const(1, 9, 60.0),)))))
+1.5
+"""
+from __future__ import annotations
+
+import math
+from typing import Any, Callable
+
+import numpy as np
+
+from armkit.errors import ValError
+from armkit.val import isa
+from armkit.val import locations as L
+
+__all__ = ["Evaluator"]
+
+_DEG = math.pi / 180.0
+
+
+def _finite(x: float, e: isa.Expr) -> float:
+    if not math.isfinite(x):
+        raise ValError("arithmetic overflow (the value is not a finite number)", e.line, e.col)
+    return x
+
+
+class Evaluator:
+    """Evaluates expressions against variables, locations and (through ``machine``) the
+    controller's state (HERE, SIG, TIMER).
+
+    ``machine`` provides ``here()`` (4, 4), ``here_joints()`` (n,), ``input(n)`` -> bool,
+    ``time()`` -> float, ``pose_of(q)`` (4, 4) and ``joint_types``.
+    """
+
+    def __init__(self, reals: dict[str, float], locations: dict[str, L.Value],
+                 machine: Any) -> None:
+        self.reals = reals
+        self.locations = locations
+        self.m = machine
+
+    # ---------------------------------------------------------------------------- numbers
+    def num(self, e: isa.Expr) -> float:
+        """Value of a numeric expression."""
+        t = type(e)
+        if t is isa.Const:
+            v = e.value  # type: ignore[attr-defined]
+            if isinstance(v, str):
+                raise ValError("a string is not a number", e.line, e.col)
+            return float(v)
+        if t is isa.Real:
+            try:
+                return self.reals[e.name]  # type: ignore[attr-defined]
+            except KeyError:
+                raise ValError(f"variable {e.name} has no value yet"  # type: ignore
+                               + self._dash_hint(e.name), e.line, e.col) from None  # type: ignore
+        if t is isa.Op:
+            return self._op(e)  # type: ignore[arg-type]
+        if t is isa.Fn:
+            return self._fn(e)  # type: ignore[arg-type]
+        raise ValError("expected a number, got a location", e.line, e.col)
+
+    @staticmethod
+    def _dash_hint(name: str) -> str:
+        return (f" (names may contain '-': write subtraction with spaces, "
+                f"{name.replace('-', ' - ')})" if "-" in name else "")
+
+    def truth(self, e: isa.Expr) -> bool:
+        return self.num(e) != 0.0
+
+    def _op(self, e: isa.Op) -> float:
+        op, a = e.op, e.args
+        if op == "NEG":
+            return -self.num(a[0])
+        if op == "NOT":
+            return 0.0 if self.truth(a[0]) else 1.0
+        if op == "AND":
+            return 1.0 if self.truth(a[0]) and self.truth(a[1]) else 0.0
+        if op == "OR":
+            return 1.0 if self.truth(a[0]) or self.truth(a[1]) else 0.0
+        x, y = self.num(a[0]), self.num(a[1])
+        if op == "+":
+            return _finite(x + y, e)
+        if op == "-":
+            return _finite(x - y, e)
+        if op == "*":
+            return _finite(x * y, e)
+        if op in ("/", "MOD"):
+            if y == 0.0:
+                raise ValError("division by zero" if op == "/" else "MOD by zero",
+                               e.line, e.col)
+            return _finite(x / y, e) if op == "/" else math.fmod(x, y)
+        if op == "^":
+            try:
+                r = x ** y
+            except (OverflowError, ZeroDivisionError):
+                raise ValError("arithmetic overflow in '^'", e.line, e.col) from None
+            if isinstance(r, complex):
+                raise ValError("a negative number to a fractional power has no real value",
+                               e.line, e.col)
+            return _finite(float(r), e)
+        cmp: dict[str, Callable[[float, float], bool]] = {
+            "==": lambda p, q: p == q, "<>": lambda p, q: p != q, "<": lambda p, q: p < q,
+            ">": lambda p, q: p > q, "<=": lambda p, q: p <= q, ">=": lambda p, q: p >= q}
+        return 1.0 if cmp[op](x, y) else 0.0
+
+    def _fn(self, e: isa.Fn) -> float:
+        n, a = e.name, e.args
+        if n in ("DX", "DY", "DZ"):
+            T = self.transform(a[0], n)
+            return float(T["XYZ".index(n[1]), 3] / L.MM)
+        if n == "DISTANCE":
+            p, q = self.transform(a[0], n), self.transform(a[1], n)
+            return float(np.linalg.norm(p[:3, 3] - q[:3, 3]) / L.MM)
+        if n == "PI":
+            return math.pi
+        if n == "TIMER":
+            return float(self.m.time())
+        if n == "SIG":
+            return 1.0 if all(self.m.signal_state(self.num(x), x) for x in a) else 0.0
+        v = [self.num(x) for x in a]
+        if n == "SIN":
+            return math.sin(v[0] * _DEG)
+        if n == "COS":
+            return math.cos(v[0] * _DEG)
+        if n == "TAN":
+            return _finite(math.tan(v[0] * _DEG), e)
+        if n == "ATAN2":
+            return math.atan2(v[0], v[1]) / _DEG
+        if n == "SQRT":
+            if v[0] < 0:
+                raise ValError(f"SQRT of a negative number ({v[0]:g})", e.line, e.col)
+            return math.sqrt(v[0])
+        if n == "ABS":
+            return abs(v[0])
+        if n == "INT":
+            return float(math.trunc(v[0]))
+        if n == "SIGN":
+            return float(np.sign(v[0]))
+        if n == "MAX":
+            return max(v)
+        if n == "MIN":
+            return min(v)
+        raise ValError(f"unknown function {n}", e.line, e.col)
+
+    # -------------------------------------------------------------------------- locations
+    def transform(self, e: isa.Expr, what: str) -> np.ndarray:
+        """A location expression that must be one transformation (a precision point is
+        converted through the robot's forward kinematics)."""
+        v = self.loc(e)
+        if isinstance(v, L.PrecisionPoint):
+            return np.asarray(self.m.pose_of(v.q))
+        if isinstance(v, L.Path):
+            raise ValError(f"{what} needs one location, got a path", e.line, e.col)
+        return v
+
+    def loc(self, e: isa.Expr) -> L.Value:
+        """Value of a location expression."""
+        t = type(e)
+        if t is isa.Loc:
+            try:
+                return self.locations[e.name]  # type: ignore[attr-defined]
+            except KeyError:
+                raise ValError(f"location {e.name} is not defined"  # type: ignore
+                               + self._dash_hint(e.name), e.line, e.col) from None  # type: ignore
+        if t is isa.Op and e.op == "COMPOSE":  # type: ignore[attr-defined]
+            return self._compose(e)  # type: ignore[arg-type]
+        if t is isa.Fn:
+            try:
+                return self._loc_fn(e)  # type: ignore[arg-type]
+            except ValError as err:
+                if err.line:
+                    raise
+                raise ValError(err.reason, e.line, e.col) from None
+        raise ValError("expected a location, got a number", e.line, e.col)
+
+    def _compose(self, e: isa.Op) -> L.Value:
+        a, b = self.loc(e.args[0]), self.loc(e.args[1])
+        if isinstance(a, L.PrecisionPoint) or isinstance(b, L.PrecisionPoint):
+            raise ValError("a precision point cannot be part of a compound transformation",
+                           e.line, e.col)
+        if isinstance(a, L.Path) and isinstance(b, L.Path):
+            raise ValError("two paths cannot be compounded", e.line, e.col)
+        if isinstance(a, L.Path) or isinstance(b, L.Path):
+            path, F = (a, b) if isinstance(a, L.Path) else (b, a)
+            assert isinstance(path, L.Path) and isinstance(F, np.ndarray)
+            pts = []
+            for p in path.points:
+                if isinstance(p, L.PrecisionPoint):
+                    raise ValError("a path with precision points cannot be expressed in a "
+                                   "frame", e.line, e.col)
+                pts.append(F @ p)
+            return L.Path(tuple(pts))
+        return a @ b  # type: ignore[operator]
+
+    def _loc_fn(self, e: isa.Fn) -> L.Value:
+        n, a = e.name, e.args
+        if n in ("TRANS", "POINT"):
+            return L.trans(*[self.num(x) for x in a])
+        if n == "PPOINT":
+            return L.ppoint([self.num(x) for x in a], self.m.joint_types)
+        if n == "NULL":
+            return L.null()
+        if n == "HERE":
+            return np.array(self.m.here(), dtype=float)
+        if n == "SHIFT":
+            return L.shift(self.transform(a[0], "SHIFT"), *[self.num(x) for x in a[1:]])
+        if n == "FRAME":
+            return L.frame(*[self.transform(x, "FRAME") for x in a])
+        if n == "INVERSE":
+            return L.inverse(self.transform(a[0], "INVERSE"))
+        if n == "PATH":
+            pts: list[L.Value] = []
+            for x in a:
+                v = self.loc(x)
+                pts.extend(v.points if isinstance(v, L.Path) else (v,))
+            return L.Path(tuple(pts))
+        raise ValError(f"unknown location function {n}", e.line, e.col)

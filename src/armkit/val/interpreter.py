@@ -1,0 +1,542 @@
+"""The interpreter: runs the instruction set (:mod:`armkit.val.isa`) against a simulated
+controller (:class:`armkit.controller.Controller`).
+
+It owns the program state (variables, locations, the call stack, REACT watches, the
+instruction budget) and converts the user's units (mm, degrees) to SI for the controller.
+A run-time problem (a :class:`~armkit.errors.ControllerFault`, or a run-time error such as
+a division by zero) stops the program where it happened: :meth:`Machine.run` returns an
+:class:`Outcome` with the :class:`~armkit.errors.ValError` (line, column, reason), and the
+controller keeps the state up to the fault.
+"""
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+from typing import Any, Callable, Optional
+
+import numpy as np
+
+from armkit.errors import ArmkitInputError, ControllerFault, ValError
+from armkit.spatial import rotz
+from armkit.val import isa
+from armkit.val import locations as L
+from armkit.val.evaluate import Evaluator
+
+__all__ = ["Machine", "Outcome", "Status", "DEFAULT_MAX_INSTRUCTIONS"]
+
+DEFAULT_MAX_INSTRUCTIONS = 1_000_000
+LB = 4.4482216152605       # N per pound-force
+IPS = 0.0254               # m/s per inch/s
+_CONFIG_GROUPS = {"LEFTY": 0, "RIGHTY": 0, "ABOVE": 1, "BELOW": 1, "FLIP": 2, "NOFLIP": 2}
+
+
+class Status(enum.Enum):
+    """How a run ended."""
+
+    COMPLETED = "completed"   # ran to its end (or STOP/HALT)
+    PAUSED = "paused"         # at a PAUSE; PROCEED continues
+    FAULT = "fault"           # a run-time fault; ``error`` says where and why
+
+
+@dataclass(frozen=True)
+class Outcome:
+    status: Status
+    error: Optional[ValError] = None
+    cycles: int = 0
+    instructions: int = 0
+
+
+class _Pause(Exception):
+    pass
+
+
+class _EndCycle(Exception):
+    pass
+
+
+class _Halt(Exception):
+    pass
+
+
+@dataclass
+class _Frame:
+    routine: isa.Routine
+    pc: int
+    kind: str               # "call", "gosub", "block", "react"
+    block: str = ""
+
+
+class Machine:
+    """Runs compiled VAL (or AML) code on a controller.
+
+    Parameters
+    ----------
+    ctl : Controller
+        The simulated controller (see ``/docs/controller.md``).
+    unit : isa.Unit
+        The compiled programs.
+    locations, reals : dict
+        Shared, mutable stores of location values (SI; ``#name`` for precision points) and
+        numeric variables; the monitor keeps them between runs.
+    max_instructions : int
+        Instruction budget of one :meth:`run`; exceeding it is a run-time fault (a
+        runaway loop), not a hang.
+    """
+
+    def __init__(self, ctl: Any, unit: isa.Unit, *, locations: Optional[dict] = None,
+                 reals: Optional[dict] = None,
+                 max_instructions: int = DEFAULT_MAX_INSTRUCTIONS) -> None:
+        self.ctl = ctl
+        self.unit = unit
+        self.locations: dict[str, L.Value] = {} if locations is None else locations
+        self.reals: dict[str, float] = {} if reals is None else reals
+        self.max_instructions = int(max_instructions)
+        self.joint_types: str = ctl.robot.joint_types
+        self.ev = Evaluator(self.reals, self.locations, self)
+        self.typed: list[tuple[float, int, str]] = []
+        self.reacts: dict[int, tuple[str, bool]] = {}
+        self.config: dict[int, str] = {}
+        self.stack: list[_Frame] = []
+        self.routine: Optional[isa.Routine] = None
+        self.pc = 0
+        self.count = 0
+        self.cycles_left = 0
+        self.cycles_done = 0
+        self.current: Optional[isa.Instr] = None
+        self._cycle_routine = unit.main_name
+        self._dispatch: dict[type, Callable[[Any], None]] = {
+            getattr(isa, k): getattr(self, "x_" + k) for k in dir(isa)
+            if isinstance(getattr(isa, k), type) and issubclass(getattr(isa, k), isa.Instr)
+            and hasattr(self, "x_" + k)}
+
+    # ------------------------------------------------------------- services for Evaluator
+    def here(self) -> np.ndarray:
+        return np.asarray(self.ctl.pose)
+
+    def time(self) -> float:
+        return float(self.ctl.time)
+
+    def pose_of(self, q: np.ndarray) -> np.ndarray:
+        """World pose of the tool at joints q (with the controller's TOOL and BASE)."""
+        f = getattr(self.ctl, "pose_of", None)
+        if f is not None:
+            return np.asarray(f(q))
+        return np.asarray(self.ctl.base @ self.ctl.robot.fk(q) @ self.ctl.tool)
+
+    def signal_state(self, n: float, e: isa.Expr) -> bool:
+        ch = self._channel(n, e)
+        return bool(self.ctl.input(abs(ch))) == (ch > 0)
+
+    @staticmethod
+    def _channel(n: float, e: isa.Expr) -> int:
+        if not float(n).is_integer() or n == 0:
+            raise ValError(f"a signal number is a whole number other than 0, got {n:g}",
+                           e.line, e.col)
+        return int(n)
+
+    # ------------------------------------------------------------------------- running
+    def start(self, name: Optional[str] = None, cycles: int = 1) -> None:
+        """Prepare to run routine ``name`` (default: the main one) ``cycles`` times
+        (a negative number: until HALT or the budget)."""
+        name = (name or self.unit.main_name).upper()
+        if name not in self.unit.routines:
+            raise ValError(f"no program {name}; known: {', '.join(self.unit.routines)}")
+        self.routine = self.unit.routines[name]
+        self._cycle_routine = name
+        self.pc = 0
+        self.stack = []
+        self.cycles_left = int(cycles)
+        self.cycles_done = 0
+        self.count = 0
+
+    def run(self, name: Optional[str] = None, cycles: int = 1) -> Outcome:
+        """Run to the end, a PAUSE or a fault.
+
+        >>> # see armkit.val.run for a full example
+        """
+        self.start(name, cycles)
+        return self.resume()
+
+    def resume(self) -> Outcome:
+        """Continue after a PAUSE (the monitor's PROCEED)."""
+        if self.routine is None:
+            return Outcome(Status.COMPLETED, None, self.cycles_done, self.count)
+        ctl, dispatch, budget = self.ctl, self._dispatch, self.max_instructions
+        while True:
+            try:
+                code = self.routine.code
+                while True:
+                    if self.pc >= len(code):
+                        self._end_of_routine()
+                        code = self.routine.code
+                        continue
+                    ins = code[self.pc]
+                    self.current = ins
+                    self.pc += 1
+                    self.count += 1
+                    if self.count > budget:
+                        raise ValError(f"instruction budget of {budget} exceeded: a runaway "
+                                       "loop? (raise max_instructions if the program needs "
+                                       "more)", ins.line, ins.col)
+                    ctl.context(ins.line, ins.text)
+                    dispatch[type(ins)](ins)
+                    if self.reacts:
+                        self._check_reacts()
+                    code = self.routine.code
+            except _EndCycle:
+                self.cycles_done += 1
+                if self.cycles_left > 0:
+                    self.cycles_left -= 1
+                if self.cycles_left == 0:
+                    self.routine = None
+                    return Outcome(Status.COMPLETED, None, self.cycles_done, self.count)
+                self.routine = self.unit.routines[self._cycle_routine]
+                self.pc, self.stack = 0, []
+            except _Halt:
+                self.cycles_done += 1
+                self.routine = None
+                return Outcome(Status.COMPLETED, None, self.cycles_done, self.count)
+            except _Pause:
+                return Outcome(Status.PAUSED, None, self.cycles_done, self.count)
+            except ControllerFault as f:
+                return self._fault(f"{f.reason}", f.kind)
+            except ValError as err:
+                return self._fault(err.reason, "error", err)
+            except ArmkitInputError as err:   # a bad value reached the controller
+                return self._fault(str(err), "error")
+            except (ArithmeticError, ValueError) as err:  # e.g. math domain errors
+                return self._fault(f"arithmetic error: {err}", "error")
+
+    def _fault(self, reason: str, kind: str, err: Optional[ValError] = None) -> Outcome:
+        ins = self.current
+        if err is not None and err.line:
+            line, col = err.line, err.column
+        else:
+            line, col = (ins.line, ins.col) if ins else (0, 0)
+        routine = self.routine.name if self.routine else None
+        e = ValError(reason, line, col, program=routine)
+        e.kind = kind  # type: ignore[attr-defined]
+        self.routine = None
+        return Outcome(Status.FAULT, e, self.cycles_done, self.count)
+
+    def _end_of_routine(self) -> None:
+        if self.stack:
+            self._return()
+        else:
+            raise _EndCycle
+
+    def _return(self) -> None:
+        f = self.stack.pop()
+        self.routine, self.pc = f.routine, f.pc
+
+    def _push(self, kind: str, block: str = "") -> None:
+        assert self.routine is not None
+        if len(self.stack) > 1000:
+            raise ValError("calls nested more than 1000 deep (a recursion without end?)")
+        self.stack.append(_Frame(self.routine, self.pc, kind, block))
+
+    # ------------------------------------------------------------------------ helpers
+    def target_of(self, v: L.Value) -> Any:
+        """A controller move target from a location value."""
+        if isinstance(v, L.PrecisionPoint):
+            return ("joints", v.q)
+        return v
+
+    def _seq(self, e: isa.Expr) -> tuple[L.Value, ...]:
+        v = self.ev.loc(e)
+        return v.points if isinstance(v, L.Path) else (v,)
+
+    def _mm(self, e: isa.Expr, what: str, *, positive: bool = False) -> float:
+        v = self.ev.num(e)
+        if positive and v <= 0:
+            raise ValError(f"{what} must be greater than 0, got {v:g}", e.line, e.col)
+        return v
+
+    # --------------------------------------------------------------------------- motion
+    def x_MoveTo(self, i: isa.MoveTo) -> None:
+        ctl = self.ctl
+        points = self._seq(i.target)
+        via = None
+        if i.via is not None:
+            v = self.ev.loc(i.via)
+            if isinstance(v, L.Path):
+                raise ValError("VIA needs one location, got a path", i.via.line, i.via.col)
+            via = self.target_of(v)
+        for p in points:
+            if i.approach is not None:
+                T = self.pose_of(p.q) if isinstance(p, L.PrecisionPoint) else p
+                tgt: Any = L.approach(np.asarray(T), self.ev.num(i.approach))
+            else:
+                tgt = self.target_of(p)
+            if i.straight:
+                if isinstance(tgt, tuple):
+                    tgt = self.pose_of(tgt[1])
+                ctl.move_straight(tgt)
+            elif via is not None:
+                ctl.move(tgt, via=via)
+            else:
+                ctl.move(tgt)
+
+    def x_Depart(self, i: isa.Depart) -> None:
+        T = L.depart(np.asarray(self.ctl.pose), self.ev.num(i.distance))
+        (self.ctl.move_straight if i.straight else self.ctl.move)(T)
+
+    def x_Translate(self, i: isa.Translate) -> None:
+        d = [self.ev.num(e) for e in i.offsets]
+        T = L.shift(np.asarray(self.ctl.pose), *d)
+        self.ctl.move_straight(T)
+
+    def _joint(self, j: float, e: isa.Expr) -> int:
+        n = self.ctl.robot.n
+        if not float(j).is_integer() or not 1 <= j <= n:
+            raise ValError(f"joint number must be 1 to {n} for {self.ctl.robot.name}, got "
+                           f"{j:g}", e.line, e.col)
+        return int(j)
+
+    def x_MoveJoints(self, i: isa.MoveJoints) -> None:
+        scale = L.joint_scale(self.joint_types)
+        dq: dict[int, float] = {}
+        for j, d in zip(i.joints, i.deltas):
+            jj = self._joint(j, d)
+            dq[jj] = dq.get(jj, 0.0) + self.ev.num(d) * scale[jj - 1]
+        self.ctl.move_joints_delta(dq)
+
+    def x_Drive(self, i: isa.Drive) -> None:
+        j = self._joint(self.ev.num(i.joint), i.joint)
+        change = self.ev.num(i.change) * L.joint_scale(self.joint_types)[j - 1]
+        self.ctl.drive(j, change, self._mm(i.speed, "DRIVE's speed", positive=True))
+
+    def x_Ready(self, i: isa.Ready) -> None:
+        self.ctl.ready()
+
+    def x_Align(self, i: isa.Align) -> None:
+        self.ctl.move(L.align(np.asarray(self.ctl.pose)))
+
+    def x_Delay(self, i: isa.Delay) -> None:
+        s = self.ev.num(i.seconds)
+        if s < 0:
+            raise ValError(f"DELAY needs a time >= 0 s, got {s:g}", i.seconds.line,
+                           i.seconds.col)
+        self.ctl.delay(s)
+
+    # ------------------------------------------------------------ speed, configuration
+    def x_SetSpeed(self, i: isa.SetSpeed) -> None:
+        v = self._mm(i.value, "SPEED", positive=True)
+        if i.unit == "%":
+            self.ctl.set_speed(v, always=i.always)
+        else:
+            self.ctl.set_tool_speed(v * (IPS if i.unit == "IPS" else L.MM))
+
+    def x_SetAccel(self, i: isa.SetAccel) -> None:
+        a = self._mm(i.accel, "ACCEL", positive=True)
+        d = None if i.decel is None else self._mm(i.decel, "ACCEL's deceleration",
+                                                  positive=True)
+        self.ctl.set_accel(a, d)
+
+    def x_SetConfig(self, i: isa.SetConfig) -> None:
+        self.config[_CONFIG_GROUPS[i.label]] = i.label
+        self.ctl.request_config(set(self.config.values()))
+
+    def x_SetTool(self, i: isa.SetTool) -> None:
+        T = L.null() if i.loc is None else self.ev.transform(i.loc, "TOOL")
+        self.ctl.set_tool(T)
+
+    def x_SetBase(self, i: isa.SetBase) -> None:
+        if len(i.args) == 1:
+            T = self.ev.transform(i.args[0], "BASE")
+        else:
+            v = [self.ev.num(e) for e in i.args]
+            T = L.trans(*v[:3])
+            if len(v) == 4:
+                T[:3, :3] = rotz(v[3] * L.DEG)
+        self.ctl.set_base(T)
+
+    # -------------------------------------------------------------------- end effector
+    def x_Gripper(self, i: isa.Gripper) -> None:
+        ctl = self.ctl
+        if i.action == "OPEN":
+            ctl.open_gripper(i.immediate)
+        elif i.action == "CLOSE":
+            gap = force = None
+            if i.amount is not None:
+                v = self.ev.num(i.amount)
+                if v < 0 or (i.unit == "LB" and v == 0):
+                    raise ValError(f"CLOSE {v:g} {i.unit}: expected a value > 0",
+                                   i.amount.line, i.amount.col)
+                if i.unit == "MM":
+                    gap = v * L.MM
+                else:
+                    force = v * LB
+            ctl.close_gripper(i.immediate, gap=gap, force=force)
+        elif i.action == "CENTER":
+            ctl.center()
+        else:
+            ctl.relax()
+
+    def x_Grasp(self, i: isa.Grasp) -> None:
+        ok = self.ctl.grasp(self._mm(i.width, "GRASP's width") * L.MM)
+        if not ok and i.target is not None:
+            self.pc = i.target
+
+    def x_OperateTool(self, i: isa.OperateTool) -> None:
+        self.ctl.operate_tool(self.ev.num(i.rpm))
+
+    # ------------------------------------------------------------------------- signals
+    def _items(self, items: isa.SignalItems) -> list[tuple[int, bool]]:
+        out = []
+        for e, st in items:
+            ch = self._channel(self.ev.num(e), e)
+            if st is not None and ch < 0:
+                raise ValError(f"signal {ch}: a negative number already means OFF; write "
+                               f"{-ch}, {'ON' if st else 'OFF'}", e.line, e.col)
+            out.append((abs(ch), ch > 0 if st is None else st))
+        return out
+
+    def x_SetSignals(self, i: isa.SetSignals) -> None:
+        for ch, on in self._items(i.items):
+            self.ctl.signal(ch, on)
+
+    def x_WaitSignals(self, i: isa.WaitSignals) -> None:
+        items = self._items(i.items)
+        for _ in range(1000):
+            for ch, on in items:
+                if not self.ctl.wait_input(ch, on):   # a REACT interrupted the wait:
+                    self.pc -= 1                      # wait again after its routine
+                    return
+            if all(bool(self.ctl.input(ch)) == on for ch, on in items):
+                return
+        raise ControllerFault("WAIT: the inputs never held their states together",
+                              "timeout")
+
+    def x_WaitUntil(self, i: isa.WaitUntil) -> None:
+        c = i.cond
+        if isinstance(c, isa.Fn) and c.name == "SIG":
+            return self.x_WaitSignals(isa.WaitSignals(i.line, i.col, i.text,
+                                                      tuple((a, None) for a in c.args)))
+        cell = getattr(self.ctl, "cell", None)
+        timeout = float(getattr(cell, "wait_timeout", 60.0) or 60.0)
+        dt = float(getattr(self.ctl, "sample_dt", 0.01) or 0.01)
+        t0 = self.ctl.time
+        while not self.ev.truth(c):
+            if self.ctl.time - t0 >= timeout:
+                raise ControllerFault(f"WAIT: the condition did not come true within "
+                                      f"{timeout:g} s", "timeout")
+            self.ctl.delay(dt)
+
+    def x_React(self, i: isa.React) -> None:
+        ch = self._channel(self.ev.num(i.signal), i.signal)
+        self.reacts[abs(ch)] = (i.routine, i.immediate)
+        self.ctl.watch(abs(ch), on=ch > 0, immediate=i.immediate)
+
+    def x_Ignore(self, i: isa.Ignore) -> None:
+        ch = abs(self._channel(self.ev.num(i.signal), i.signal))
+        self.reacts.pop(ch, None)
+        self.ctl.unwatch(ch)
+
+    def _check_reacts(self) -> None:
+        """Take the first reaction the controller noticed: call its routine (one-shot, as
+        in VAL: the program re-arms it with REACT)."""
+        r = self.ctl.pop_reaction()
+        while r is not None and r.port not in self.reacts:
+            r = self.ctl.pop_reaction()
+        if r is None:
+            return
+        routine, _ = self.reacts.pop(r.port)
+        self.ctl.context(self.current.line if self.current else 0,
+                         f"REACT {r.port} -> CALL {routine}")
+        self._call(routine, "react")
+
+    # ------------------------------------------------------------------ program control
+    def x_Jump(self, i: isa.Jump) -> None:
+        self.pc = i.target
+
+    def x_JumpIf(self, i: isa.JumpIf) -> None:
+        if self.ev.truth(i.cond) == i.when:
+            self.pc = i.target
+
+    def x_JumpIfSignals(self, i: isa.JumpIfSignals) -> None:
+        if all(bool(self.ctl.input(ch)) == on for ch, on in self._items(i.items)):
+            self.pc = i.target
+
+    def _call(self, name: str, kind: str) -> None:
+        assert self.routine is not None
+        blocks = self.routine.blocks
+        if name in blocks:
+            self._push("block" if kind == "call" else kind, name)
+            self.pc = blocks[name][0] + 1
+            return
+        r = self.unit.routines.get(name)
+        if r is None:
+            raise ValError(f"no program or branch named {name}")
+        self._push(kind)
+        self.routine, self.pc = r, 0
+
+    def x_CallRoutine(self, i: isa.CallRoutine) -> None:
+        self._call(i.name, "call")
+
+    def x_Gosub(self, i: isa.Gosub) -> None:
+        self._push("gosub")
+        self.pc = i.target
+
+    def x_Return(self, i: isa.Return) -> None:
+        if self.stack:
+            self._return()
+        else:
+            raise _EndCycle
+
+    def x_EndBlock(self, i: isa.EndBlock) -> None:
+        if self.stack:
+            f = self.stack[-1]
+            if f.block == i.name and f.kind in ("block", "react") and \
+                    self.routine is not None and f.routine.name == self.routine.name:
+                self._return()
+
+    def x_SetReal(self, i: isa.SetReal) -> None:
+        v = self.ev.num(i.expr)
+        self.reals[i.name] = float(math.trunc(v)) if i.integer else v
+
+    def x_SetLoc(self, i: isa.SetLoc) -> None:
+        e = i.expr
+        if i.name.startswith("#"):
+            if isinstance(e, isa.Fn) and e.name == "HERE":
+                self.locations[i.name] = L.PrecisionPoint(np.array(self.ctl.q, dtype=float))
+                return
+            v = self.ev.loc(e)
+            if not isinstance(v, L.PrecisionPoint):
+                raise ValError(f"precision point {i.name} needs joint values (#PPOINT(...), "
+                               "another #point or HERE), got a "
+                               f"{'path' if isinstance(v, L.Path) else 'transformation'}",
+                               e.line, e.col)
+        else:
+            v = self.ev.loc(e)
+            if isinstance(v, L.PrecisionPoint):   # as VAL: the point's transformation
+                v = self.pose_of(v.q)
+        self.locations[i.name] = v
+
+    def x_Here(self, i: isa.Here) -> None:
+        if i.name.startswith("#"):
+            self.locations[i.name] = L.PrecisionPoint(np.array(self.ctl.q, dtype=float))
+        else:
+            self.locations[i.name] = np.array(self.ctl.pose, dtype=float)
+
+    def x_Type(self, i: isa.Type) -> None:
+        parts = []
+        for e in i.items:
+            if isinstance(e, isa.Const) and isinstance(e.value, str):
+                parts.append(e.value)
+            else:
+                parts.append(f"{self.ev.num(e):g}")
+        self.typed.append((float(self.ctl.time), i.line, "".join(parts)))
+
+    def x_Pause(self, i: isa.Pause) -> None:
+        raise _Pause
+
+    def x_Stop(self, i: isa.Stop) -> None:
+        raise _EndCycle
+
+    def x_Halt(self, i: isa.Halt) -> None:
+        raise _Halt
+
+    def x_Nop(self, i: isa.Nop) -> None:
+        pass

@@ -1,0 +1,357 @@
+"""The executable instruction set: what :mod:`armkit.val.interpreter` runs.
+
+It is language-neutral: VAL compiles to it (:mod:`armkit.val.compiler`) and a second
+language (AML) can compile to the same instructions and reuse the interpreter. Values in
+the instructions stay in the *user's* units (mm, degrees, percent, seconds); the
+interpreter converts to SI when it talks to the controller.
+
+Expressions (:class:`Const`, :class:`Real`, :class:`Loc`, :class:`Fn`, :class:`Op`) are
+small trees; instructions are frozen records. A :class:`Routine` is a flat instruction list
+with its labels and named blocks; a :class:`Unit` is a set of routines.
+
+>>> r = Routine("MAIN", (Delay(1, 1, "DELAY 2", Const(1, 7, 2.0)),), {}, {})
+>>> Unit({"MAIN": r}, "MAIN").main.code[0].seconds.value
+2.0
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Optional, Union
+
+__all__ = [
+    "Expr", "Const", "Real", "Loc", "Fn", "Op", "Instr", "MoveTo", "Depart", "Translate",
+    "MoveJoints", "Drive", "Ready", "Align", "Delay", "SetSpeed", "SetAccel", "SetConfig",
+    "SetTool", "SetBase", "Gripper", "Grasp", "OperateTool", "SetSignals", "WaitSignals",
+    "WaitUntil", "React", "Ignore", "Jump", "JumpIf", "JumpIfSignals", "CallRoutine",
+    "Gosub", "Return", "EndBlock", "SetReal", "SetLoc", "Here", "Type", "Pause", "Stop",
+    "Halt", "Nop", "Routine", "Unit", "FUNCTIONS", "LOCATION_FUNCTIONS",
+]
+
+
+# ---------------------------------------------------------------------------- expressions
+@dataclass(frozen=True, slots=True)
+class Expr:
+    line: int
+    col: int
+
+
+@dataclass(frozen=True, slots=True)
+class Const(Expr):
+    value: Union[float, str, bool]
+
+
+@dataclass(frozen=True, slots=True)
+class Real(Expr):
+    """A numeric variable."""
+
+    name: str
+
+
+@dataclass(frozen=True, slots=True)
+class Loc(Expr):
+    """A location variable: a transformation, a path, or (name starting with ``#``) a
+    precision point."""
+
+    name: str
+
+
+@dataclass(frozen=True, slots=True)
+class Fn(Expr):
+    """A built-in function (see :data:`FUNCTIONS`)."""
+
+    name: str
+    args: tuple[Expr, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Op(Expr):
+    """An operator: ``+ - * / ^ MOD == <> < > <= >= AND OR`` (two operands), ``NEG NOT``
+    (one), ``COMPOSE`` (two locations: ``T_a . T_b``)."""
+
+    op: str
+    args: tuple[Expr, ...]
+
+
+#: numeric built-ins: name -> (min args, max args). Angles in degrees.
+FUNCTIONS: dict[str, tuple[int, int]] = {
+    "SIN": (1, 1), "COS": (1, 1), "TAN": (1, 1), "ATAN2": (2, 2), "SQRT": (1, 1),
+    "ABS": (1, 1), "INT": (1, 1), "MAX": (1, 99), "MIN": (1, 99), "SIG": (1, 99),
+    "DX": (1, 1), "DY": (1, 1), "DZ": (1, 1), "DISTANCE": (2, 2), "TIMER": (0, 1),
+    "SIGN": (1, 1), "PI": (0, 0),
+}
+#: location-valued built-ins: name -> (min args, max args)
+LOCATION_FUNCTIONS: dict[str, tuple[int, int]] = {
+    "TRANS": (0, 6), "POINT": (0, 99), "SHIFT": (4, 4), "FRAME": (3, 3), "INVERSE": (1, 1),
+    "NULL": (0, 0), "HERE": (0, 0), "PATH": (1, 99), "PPOINT": (1, 99),
+}
+
+
+# --------------------------------------------------------------------------- instructions
+@dataclass(frozen=True, slots=True)
+class Instr:
+    """Base: ``line``/``col`` of the source instruction and its ``text`` for the log."""
+
+    line: int
+    col: int
+    text: str
+
+
+@dataclass(frozen=True, slots=True)
+class MoveTo(Instr):
+    """Move to a location (joint-interpolated, or ``straight``). ``approach`` (mm) stops
+    short, back along the location's tool z axis (APPRO). ``via`` passes a location."""
+
+    target: Expr
+    straight: bool = False
+    approach: Optional[Expr] = None
+    via: Optional[Expr] = None
+
+
+@dataclass(frozen=True, slots=True)
+class Depart(Instr):
+    """Back ``distance`` mm along the current tool z axis (-z)."""
+
+    distance: Expr
+    straight: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class Translate(Instr):
+    """Straight move by (dx, dy, dz) mm along the world axes."""
+
+    offsets: tuple[Expr, Expr, Expr]
+
+
+@dataclass(frozen=True, slots=True)
+class MoveJoints(Instr):
+    """Joint increments: degrees (revolute) or mm (prismatic); joints 1-based."""
+
+    joints: tuple[int, ...]
+    deltas: tuple[Expr, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Drive(Instr):
+    joint: Expr
+    change: Expr
+    speed: Expr
+
+
+@dataclass(frozen=True, slots=True)
+class Ready(Instr):
+    pass
+
+
+@dataclass(frozen=True, slots=True)
+class Align(Instr):
+    pass
+
+
+@dataclass(frozen=True, slots=True)
+class Delay(Instr):
+    seconds: Expr
+
+
+@dataclass(frozen=True, slots=True)
+class SetSpeed(Instr):
+    """``unit``: "%" (of the joint limits), "IPS" (in/s) or "MMPS" (mm/s, tool)."""
+
+    value: Expr
+    unit: str = "%"
+    always: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class SetAccel(Instr):
+    accel: Expr
+    decel: Optional[Expr] = None
+
+
+@dataclass(frozen=True, slots=True)
+class SetConfig(Instr):
+    label: str
+
+
+@dataclass(frozen=True, slots=True)
+class SetTool(Instr):
+    loc: Optional[Expr]
+
+
+@dataclass(frozen=True, slots=True)
+class SetBase(Instr):
+    """One location, or dx, dy, dz (mm) and an optional z rotation (deg)."""
+
+    args: tuple[Expr, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Gripper(Instr):
+    """``action`` OPEN, CLOSE, CENTER or RELAX; ``immediate``; ``amount`` in ``unit``
+    ("MM" finger gap or "LB" grip force)."""
+
+    action: str
+    immediate: bool = False
+    amount: Optional[Expr] = None
+    unit: str = ""
+
+
+@dataclass(frozen=True, slots=True)
+class Grasp(Instr):
+    """Close; jump to ``target`` when the fingers close below ``width`` mm (no part)."""
+
+    width: Expr
+    target: Optional[int] = None
+
+
+@dataclass(frozen=True, slots=True)
+class OperateTool(Instr):
+    rpm: Expr
+
+
+SignalItems = tuple[tuple[Expr, Optional[bool]], ...]
+
+
+@dataclass(frozen=True, slots=True)
+class SetSignals(Instr):
+    """Each item: (channel, state). State None: on for n > 0, off for n < 0."""
+
+    items: SignalItems
+
+
+@dataclass(frozen=True, slots=True)
+class WaitSignals(Instr):
+    """Wait until every input has its state (same reading as :class:`SetSignals`)."""
+
+    items: SignalItems
+
+
+@dataclass(frozen=True, slots=True)
+class WaitUntil(Instr):
+    cond: Expr
+
+
+@dataclass(frozen=True, slots=True)
+class React(Instr):
+    """Call ``routine`` when input ``signal`` turns on (off for a negative number): between
+    instructions, or (``immediate``) stopping the current motion."""
+
+    signal: Expr
+    routine: str
+    immediate: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class Ignore(Instr):
+    signal: Expr
+
+
+@dataclass(frozen=True, slots=True)
+class Jump(Instr):
+    target: int
+
+
+@dataclass(frozen=True, slots=True)
+class JumpIf(Instr):
+    """Jump when ``cond`` is ``when``."""
+
+    cond: Expr
+    target: int
+    when: bool = True
+
+
+@dataclass(frozen=True, slots=True)
+class JumpIfSignals(Instr):
+    items: SignalItems
+    target: int
+
+
+@dataclass(frozen=True, slots=True)
+class CallRoutine(Instr):
+    """Call a named block of this routine, or another routine."""
+
+    name: str
+
+
+@dataclass(frozen=True, slots=True)
+class Gosub(Instr):
+    target: int
+
+
+@dataclass(frozen=True, slots=True)
+class Return(Instr):
+    pass
+
+
+@dataclass(frozen=True, slots=True)
+class EndBlock(Instr):
+    """End of named block ``name``: returns when the block was called, else falls through."""
+
+    name: str
+
+
+@dataclass(frozen=True, slots=True)
+class SetReal(Instr):
+    name: str
+    expr: Expr
+    integer: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class SetLoc(Instr):
+    name: str
+    expr: Expr
+
+
+@dataclass(frozen=True, slots=True)
+class Here(Instr):
+    name: str
+
+
+@dataclass(frozen=True, slots=True)
+class Type(Instr):
+    items: tuple[Expr, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Pause(Instr):
+    pass
+
+
+@dataclass(frozen=True, slots=True)
+class Stop(Instr):
+    """End this cycle of the program."""
+
+
+@dataclass(frozen=True, slots=True)
+class Halt(Instr):
+    """End the program (all cycles)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Nop(Instr):
+    pass
+
+
+# ------------------------------------------------------------------------------- routines
+@dataclass(frozen=True)
+class Routine:
+    """A compiled program: ``code``, ``labels`` (name -> index) and named ``blocks``
+    (name -> (start index, end index of the EndBlock))."""
+
+    name: str
+    code: tuple[Instr, ...]
+    labels: dict[str, int] = field(default_factory=dict)
+    blocks: dict[str, tuple[int, int]] = field(default_factory=dict)
+    line: int = 1
+
+
+@dataclass(frozen=True)
+class Unit:
+    """Compiled programs; ``main_name`` runs first."""
+
+    routines: dict[str, Routine]
+    main_name: str
+
+    @property
+    def main(self) -> Routine:
+        return self.routines[self.main_name]

@@ -1,0 +1,228 @@
+"""A VAL session: one controller, its locations and variables, the loaded programs.
+
+:func:`armkit.val.run` uses a session for one program; the monitor (``armkit val``) keeps
+one open between commands. Locations and variables persist across runs.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Optional
+
+import numpy as np
+
+from armkit.errors import ParameterError, ValError
+from armkit.val import isa
+from armkit.val import locations as L
+from armkit.val.checker import check_source, check_unit
+from armkit.val.compiler import compile_statements
+from armkit.val.interpreter import DEFAULT_MAX_INSTRUCTIONS, Machine, Outcome, Status
+from armkit.val.parser import parse_statement
+from armkit.val.result import RunResult
+
+__all__ = ["Session", "resolve_robot", "resolve_cell", "read_source"]
+
+
+def resolve_robot(robot: Any, cell: Any = None) -> Any:
+    """A Robot from None (the cell's robot, else the PUMA 560), a zoo name, a robot file
+    path or a Robot.
+
+    >>> resolve_robot(None).name
+    'puma560'
+    """
+    if robot is None:
+        robot = getattr(cell, "robot", None) or "puma560"
+    if isinstance(robot, (str, os.PathLike)):
+        from armkit import models
+
+        name = str(robot)
+        if name in models.names():
+            return models.get(name)
+        if Path(name).suffix.lower() in (".yaml", ".yml", ".toml") or Path(name).exists():
+            from armkit import load_robot
+
+            return load_robot(name)
+        return models.get(name)     # raises UnknownNameError listing the zoo
+    return robot
+
+
+def resolve_cell(cell: Any) -> Any:
+    """A loaded Cell from None, a YAML path or text, a mapping, a Cell, or a work-cell store
+    (an object with a ``to_cell()`` method)."""
+    from armkit.controller import load_cell
+
+    if cell is None:
+        return None
+    to_cell = getattr(cell, "to_cell", None)
+    if callable(to_cell):
+        cell = to_cell()
+    return load_cell(cell)
+
+
+def read_source(source: Any) -> str:
+    """Program text from a string or a ``.val`` path."""
+    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
+                                          and source.lower().endswith(".val")):
+        try:
+            return Path(source).read_text(encoding="utf-8")
+        except OSError as exc:
+            raise ValError(f"cannot read program file {str(source)!r}: {exc.strerror}") \
+                from None
+    if not isinstance(source, str):
+        raise ValError(f"a VAL program is text or a .val path, got {type(source).__name__}")
+    return source
+
+
+class Session:
+    """A controller with VAL's state.
+
+    Parameters
+    ----------
+    robot : Robot, zoo name, robot file or None
+        None: the cell's robot, else the PUMA 560.
+    cell : cell path, mapping, Cell, store or None
+    speed : float
+        Monitor speed, percent.
+    sample_dt, max_time : float
+        The controller's tick and time budget (s).
+    max_instructions : int
+        Instruction budget of each run.
+
+    >>> s = Session()
+    >>> s.load("HERE A\\nDEPART 50")
+    ['MAIN']
+    >>> r = s.execute()
+    >>> round(float(np.linalg.norm(r.locations["A"][:3, 3] - r.pose[:3, 3])) * 1e3, 6)
+    50.0
+    """
+
+    def __init__(self, robot: Any = None, cell: Any = None, *, speed: float = 100.0,
+                 sample_dt: float = 0.01, max_time: float = 3600.0,
+                 max_instructions: int = DEFAULT_MAX_INSTRUCTIONS) -> None:
+        from armkit.controller import Controller
+
+        c = resolve_cell(cell)
+        self.robot = resolve_robot(robot, c)
+        self.ctl = Controller(self.robot, c, speed=speed, sample_dt=sample_dt,
+                              max_time=max_time)
+        self.locations: dict[str, L.Value] = {}
+        for k, v in self.ctl.locations.items():
+            self.locations[k] = (L.PrecisionPoint(np.asarray(v, dtype=float))
+                                 if k.startswith("#") or np.ndim(v) == 1 else np.asarray(v))
+        self.reals: dict[str, float] = {}
+        self.unit = isa.Unit({}, "")
+        self.sources: dict[str, str] = {}
+        self.max_instructions = int(max_instructions)
+        self.machine: Optional[Machine] = None
+        self.typed: list[tuple[float, int, str]] = []
+        self.last: Optional[Outcome] = None
+
+    # ------------------------------------------------------------------------ programs
+    def check(self, source: str) -> isa.Unit:
+        """Parse, compile and check ``source`` against this session (raises ValError)."""
+        text = read_source(source)
+        unit = check_source(text, locations=self.locations, reals=self.reals,
+                            robot=self.robot, max_gap=self.ctl.cell.gripper.max_gap)
+        return self._with_known(unit)
+
+    def _with_known(self, unit: isa.Unit) -> isa.Unit:
+        routines = dict(self.unit.routines)
+        routines.update(unit.routines)
+        merged = isa.Unit(routines, unit.main_name)
+        return check_unit(merged, locations=self.locations, reals=self.reals,
+                          robot=self.robot)
+
+    def load(self, source: Any) -> list[str]:
+        """Check and add the programs of ``source``; returns their names (the first is the
+        one :meth:`execute` runs by default)."""
+        text = read_source(source)
+        unit = self.check(text)
+        self.unit = unit
+        from armkit.val.parser import parse
+
+        for p in parse(text).programs:
+            self.sources[p.name] = _program_text(text, p.name, len(parse(text).programs))
+        return [n for n in unit.routines if n in {p.name for p in parse(text).programs}]
+
+    # ------------------------------------------------------------------------- running
+    def _machine(self, unit: isa.Unit) -> Machine:
+        m = Machine(self.ctl, unit, locations=self.locations, reals=self.reals,
+                    max_instructions=self.max_instructions)
+        self.machine = m
+        return m
+
+    def execute(self, name: Optional[str] = None, cycles: int = 1) -> RunResult:
+        """Run program ``name`` (default: the last loaded main program) ``cycles`` times."""
+        if not self.unit.routines:
+            raise ValError("no program loaded")
+        m = self._machine(self.unit)
+        self.last = m.run(name, cycles)
+        return self.result()
+
+    def proceed(self) -> RunResult:
+        """Continue a program stopped at PAUSE."""
+        if self.machine is None or self.last is None or self.last.status != Status.PAUSED:
+            raise ValError("PROCEED: no program is paused")
+        self.last = self.machine.resume()
+        return self.result()
+
+    def do(self, line: str) -> RunResult:
+        """Run one instruction now (the monitor's ``DO``)."""
+        stmts = parse_statement(line)
+        if not stmts:
+            raise ValError("DO needs an instruction")
+        routine = compile_statements(stmts, set(self.locations))
+        unit = isa.Unit({**self.unit.routines, "DO": routine}, "DO")
+        check_unit(unit, locations=self.locations, reals=self.reals, robot=self.robot,
+                   max_gap=self.ctl.cell.gripper.max_gap)
+        m = self._machine(unit)
+        self.last = m.run("DO")
+        return self.result()
+
+    def set_speed(self, percent: float) -> None:
+        """The monitor speed (percent)."""
+        self.ctl.set_monitor_speed(percent)
+
+    # -------------------------------------------------------------------------- result
+    def result(self) -> RunResult:
+        """The session's state as a :class:`RunResult` (of the last run)."""
+        ctl = self.ctl
+        out = self.last or Outcome(Status.COMPLETED)
+        typed = list(self.machine.typed) if self.machine is not None else []
+        locs: dict[str, Any] = {}
+        for k, v in self.locations.items():
+            if isinstance(v, L.PrecisionPoint):
+                locs[k] = v.q.copy()
+            elif isinstance(v, L.Path):
+                locs[k] = tuple(p.q.copy() if isinstance(p, L.PrecisionPoint) else p.copy()
+                                for p in v.points)
+            else:
+                locs[k] = np.array(v, copy=True)
+        snap = ctl.snapshot()
+        return RunResult(
+            ok=out.status != Status.FAULT, status=out.status, error=out.error,
+            q=snap["q"], pose=snap["pose"], time=float(snap["time"]),
+            gripper=snap["gripper"], outputs=dict(snap["outputs"]), log=list(ctl.log),
+            trajectory=ctl.samples, locations=locs, parts=dict(snap["parts"]),
+            typed=typed, variables={k: v for k, v in self.reals.items()
+                                    if not k.startswith("%")},
+            instructions=out.instructions, config=tuple(snap["config"]))
+
+
+def _program_text(text: str, name: str, count: int) -> str:
+    if count == 1:
+        return text
+    lines, out, on = text.splitlines(), [], False
+    for ln in lines:
+        head = ln.strip().upper()
+        if head.startswith(".PROGRAM") and head[8:].strip().split("(")[0].strip() == name:
+            on = True
+        if on:
+            out.append(ln)
+            if head.startswith(".END"):
+                break
+    return "\n".join(out) + "\n"
+
+
+def _unused(x: Any) -> None:  # keep ParameterError imported for type checkers
+    del x, ParameterError
