@@ -52,7 +52,7 @@ class HistoryMixin:
     """Programs, recordings and runs."""
 
     _db: "Database"
-    path: str
+    filename: str
 
     if TYPE_CHECKING:  # pragma: no cover
         def _robot_or_none(self, name: str | None) -> Any: ...
@@ -78,11 +78,12 @@ class HistoryMixin:
             raise ParameterError(f"program {name}: source must be text, got "
                                  f"{type(source).__name__}")
         with self._db.write():
-            rows = self._db.query("SELECT version, source FROM programs WHERE name = ? "
+            rows = self._db.query("SELECT version, source, name FROM programs WHERE name = ? "
                                   "ORDER BY version DESC LIMIT 1", (name,))
             if rows and rows[0][1] == source:
                 return int(rows[0][0])
             version = int(rows[0][0]) + 1 if rows else 1
+            name = rows[0][2] if rows else name  # the first spelling stays
             self._db.execute("INSERT INTO programs (name, version, source, saved_by, saved_at, "
                              "message) VALUES (?, ?, ?, ?, ?, ?)",
                              (name, version, source, who(by), now(), str(message)))
@@ -257,7 +258,7 @@ class HistoryMixin:
             (int(run_id),))
         if not rows:
             last = self._db.query("SELECT max(id) FROM runs")[0][0]
-            raise UnknownNameError(f"no run {run_id} in {self.path} (runs 1 to {last or 0})")
+            raise UnknownNameError(f"no run {run_id} in {self.filename} (runs 1 to {last or 0})")
         (id_, prog, ok, ver, robot, err, by, at, res, lg, n, m, tb, qb, src) = rows[0]
         t, q = _arrays(tb, qb, n, m)
         return Run(id_, prog, bool(ok), ver, robot, err, by, at, result=loads(res),

@@ -68,7 +68,7 @@ class LocationsMixin:
     """Locations, paths, frames."""
 
     _db: "Database"
-    path: str
+    filename: str
     units: dict[str, str]
 
     if TYPE_CHECKING:  # pragma: no cover
@@ -282,7 +282,7 @@ class LocationsMixin:
                                                f"ORDER BY {col} LIMIT 21")]
         more = ", ..." if len(names) > 20 else ""
         known = ", ".join(names[:20]) + more if names else "none yet"
-        return f"no {what} named {name!r} in {self.path} (known: {known})"
+        return f"no {what} named {name!r} in {self.filename} (known: {known})"
 
     # ------------------------------------------------------------------ paths
     def save_path(self, name: str, points: Iterable[Any], *, replace: bool = False,

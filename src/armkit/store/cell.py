@@ -39,7 +39,7 @@ class CellStore(LocationsMixin, HistoryMixin):
                  check: bool = True, timeout: float | None = None) -> None:
         kw: dict[str, Any] = {} if timeout is None else {"timeout": timeout}
         self._db = Database(path, create=create, check=check, **kw)
-        self.path = self._db.path
+        self.filename = self._db.path
         self._robots: dict[str, Any] = {}
 
     # ------------------------------------------------------------------ lifetime
@@ -54,7 +54,7 @@ class CellStore(LocationsMixin, HistoryMixin):
         self.close()
 
     def __repr__(self) -> str:
-        return f"CellStore({self.path!r})"
+        return f"CellStore({self.filename!r})"
 
     @contextlib.contextmanager
     def transaction(self) -> Iterator["CellStore"]:
@@ -94,7 +94,7 @@ class CellStore(LocationsMixin, HistoryMixin):
     def units(self) -> dict[str, str]:
         """The units the file keeps its numbers in (``{"length": "mm", "angle": "deg"}``
         unless set at init or by an import)."""
-        return _units.check_units(self._meta("units"), self.path)
+        return _units.check_units(self._meta("units"), self.filename)
 
     def set_units(self, units: Mapping[str, str]) -> None:
         """Change the file's units, converting every stored location and frame."""
@@ -184,7 +184,7 @@ class CellStore(LocationsMixin, HistoryMixin):
         if name is None:
             name = self.robot_name
             if name is None:
-                raise UnknownNameError(f"cell {self.path} has no robot; set one with "
+                raise UnknownNameError(f"cell {self.filename} has no robot; set one with "
                                        f"'armkit cell init --robot NAME' or set_robot()")
         key = name.lower()
         if key in self._robots:
@@ -195,12 +195,12 @@ class CellStore(LocationsMixin, HistoryMixin):
 
             from armkit.model import robot_from_dict
 
-            robot = robot_from_dict(yaml.safe_load(rows[0][0]), f"robot {name} in {self.path}")
+            robot = robot_from_dict(yaml.safe_load(rows[0][0]), f"robot {name} in {self.filename}")
         else:
             from armkit import models
 
             if name not in models.names():
-                raise UnknownNameError(f"unknown robot {name!r}: not stored in {self.path} "
+                raise UnknownNameError(f"unknown robot {name!r}: not stored in {self.filename} "
                                        f"and not in the zoo ({', '.join(models.names())})")
             robot = models.get(name)
         self._robots[key] = robot

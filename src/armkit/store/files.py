@@ -365,6 +365,13 @@ def import_cell(source: str | os.PathLike[str], cell: "CellStore", *,
         robot = cell._robot_or_none(None)
         cell_units = cell.units
         taught = meta.get("taught") or {}
+        seen: dict[str, str] = {}
+        for name in (desc.get("locations") or {}):
+            if str(name).lower() in seen:
+                first = seen[str(name).lower()]
+                raise CellError(f"{desc_path}: locations.{name}: defined twice ({first} "
+                                f"and {name}; names are case-insensitive)")
+            seen[str(name).lower()] = str(name)
         for name, value in (desc.get("locations") or {}).items():
             name = str(name)
             t = taught.get(name) or {}
@@ -387,7 +394,7 @@ def import_cell(source: str | os.PathLike[str], cell: "CellStore", *,
             old = cell._loc_row(name)
             if old is not None and not replace:
                 raise ParameterError(f"{desc_path}: location {name} is already in "
-                                     f"{cell.path}; nothing was imported (use --replace)")
+                                     f"{cell.filename}; nothing was imported (use --replace)")
             cfg = ",".join(t["config"]) if t.get("config") else None
             row = (name, kind, dumps(v), None if j is None else dumps(j), cfg, r_name,
                    t.get("by"), t.get("at"))
@@ -423,7 +430,7 @@ def _import_meta(cell: "CellStore", meta: Mapping[str, Any], base: str,
         if cell_units != units:
             v = _units.trans_from_si(_units.trans_to_si(v, units), cell_units)
         if db.query("SELECT 1 FROM frames WHERE name = ?", (name,)) and not replace:
-            raise ParameterError(f"store.yaml: frame {name} is already in {cell.path}")
+            raise ParameterError(f"store.yaml: frame {name} is already in {cell.filename}")
         db.execute("INSERT OR REPLACE INTO frames (name, value, points, saved_by, saved_at) "
                    "VALUES (?, ?, ?, ?, ?)", (str(name), dumps(v), dumps(f.get("points") or []),
                                               f.get("by"), f.get("at")))
@@ -438,7 +445,7 @@ def _import_meta(cell: "CellStore", meta: Mapping[str, Any], base: str,
         check_name(str(name), "program")
         if db.query("SELECT 1 FROM programs WHERE name = ?", (name,)):
             if not replace:
-                raise ParameterError(f"program {name} is already in {cell.path}")
+                raise ParameterError(f"program {name} is already in {cell.filename}")
             db.execute("DELETE FROM programs WHERE name = ?", (name,))
         last = versions[-1]["version"]
         for v in versions:
@@ -456,7 +463,7 @@ def _import_meta(cell: "CellStore", meta: Mapping[str, Any], base: str,
     for name, r in (meta.get("recordings") or {}).items():
         t, q = _csv_read(os.path.join(base, "recordings", f"{name}.csv"), int(r["joints"]))
         if db.query("SELECT 1 FROM recordings WHERE name = ?", (name,)) and not replace:
-            raise ParameterError(f"recording {name} is already in {cell.path}")
+            raise ParameterError(f"recording {name} is already in {cell.filename}")
         db.execute("INSERT OR REPLACE INTO recordings (name, robot, rate, n_samples, n_joints, "
                    "t, q, recorded_by, recorded_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
                    (str(name), r.get("robot"), r.get("rate"), t.size, int(r["joints"]),
