@@ -162,7 +162,10 @@ class Database:
             if kind == "armkit" and check:
                 rows = con.execute("PRAGMA quick_check").fetchall()
                 if rows != [("ok",)]:
-                    detail = "; ".join(str(r[0]) for r in rows[:3])
+                    lines = [ln for r in rows for ln in str(r[0]).splitlines()
+                             if ln.strip() and not ln.startswith("***")]
+                    detail = "; ".join(lines[:3]) + (f"; and {len(lines) - 3} more problems"
+                                                     if len(lines) > 3 else "")
                     raise CellError(f"cell {self.path} is damaged ({detail}); it was left "
                                     f"untouched: restore it from a backup or an export")
             with self.write():
