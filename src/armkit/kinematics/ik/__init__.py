@@ -1,0 +1,23 @@
+"""Inverse kinematics: the notes' closed forms with every branch, and a numeric solver.
+
+* :func:`ik` (``robot.ik``): closed form where the robot has one (the branch ``config``
+  names, else the one nearest q0), damped least squares otherwise; an :class:`IKResult`
+  (or an :class:`IKBatchResult` for N targets).
+* :func:`ik_all` (``robot.ik_all``): every closed-form branch, each verified by fk.
+* :func:`config_of` (``robot.config_of``): the configuration labels of a joint vector.
+
+``ok`` means: within the joint limits, and fk(q) matches T on ``result.task`` within the
+tolerance (default 1e-9 m and 1e-9 rad). See ``docs/ik.md``.
+
+>>> from armkit.models import get
+>>> arm = get("planar2")
+>>> [sorted(r.config) for r in ik_all(arm, arm.fk([0.4, 0.8]))]
+[['ABOVE'], ['BELOW']]
+"""
+from armkit.kinematics.ik.configs import config_of
+from armkit.kinematics.ik.labels import LABELS, parse_config
+from armkit.kinematics.ik.result import IKBatchResult, IKResult, IKStatus
+from armkit.kinematics.ik.solve import ik, ik_all
+
+__all__ = ["ik", "ik_all", "config_of", "IKResult", "IKBatchResult", "IKStatus", "LABELS",
+           "parse_config"]

@@ -1,0 +1,398 @@
+"""Compiled closed-form IK kernels (private): the notes' geometric solutions, every branch.
+
+Every kernel takes the *bare-chain* targets ``Tb`` (N, 4, 4) (base and tool removed), the
+solver's geometry ``g`` (a float array, see :mod:`armkit.kinematics.ik.closed`) and ``hold``
+(n,), the DH joint values to hold where a joint is undetermined (a singular target), and
+fills
+
+* ``cand`` (N, B, n): DH joint values (theta for R, d for P), *before* the table's
+  constant theta/d/offset are subtracted;
+* ``code`` (N, B): 0 a solution, 1 a solution at a singular configuration, 2 none;
+* ``why`` (N,) and ``amount`` (N,): 0 reachable; 1 beyond the reach by ``amount`` m;
+  2 inside the inner boundary by ``amount`` m; 3 off the arm's plane by ``amount`` m;
+  4 a tool orientation the arm cannot take, off by ``amount`` rad.
+
+Angles: numpy's ``atan2(y, x)``; the notes' ``Atan2(x, y)`` is written with the arguments
+the other way round (see :mod:`armkit.spatial.atan2`).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from armkit._accel import njit
+from armkit.kinematics._fk_kernels import _chain
+
+TWO_PI = 2.0 * math.pi
+
+
+@njit
+def two_link(x, y, a1, a2, D, sign):  # type: ignore
+    """Planar two-link arm (Fig. 11.2): theta2 = atan2(sign sqrt(1 - D^2), D) and
+    theta1 = atan2(y, x) - atan2(a2 s2, a1 + a2 c2). D is cos(theta2), already clipped.
+    sign = -1 is the notes' elbow up, +1 elbow down. Returns (theta1, theta2, s2)."""
+    s2 = sign * math.sqrt(max(0.0, 1.0 - D * D))
+    t2 = math.atan2(s2, D)
+    t1 = math.atan2(y, x) - math.atan2(a2 * s2, a1 + a2 * D)
+    return t1, t2, s2
+
+
+@njit
+def reach_check(rho, a1, a2, tol):  # type: ignore
+    """(why, amount, D) for a two-link reach rho: law of cosines with D clipped within tol."""
+    hi = a1 + a2
+    lo = abs(a1 - a2)
+    if rho > hi + tol:
+        return 1, rho - hi, 1.0
+    if rho < lo - tol:
+        return 2, lo - rho, -1.0
+    D = (rho * rho - a1 * a1 - a2 * a2) / (2.0 * a1 * a2)
+    return 0, 0.0, min(1.0, max(-1.0, D))
+
+
+@njit
+def planar2(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
+    """Two-link planar arm: branch 0 elbow up (ABOVE, theta2 < 0), 1 elbow down (BELOW).
+    g = (a1, a2, z_plane)."""
+    a1, a2, zp = g[0], g[1], g[2]
+    for k in range(Tb.shape[0]):
+        x, y, z = Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3]
+        rho = math.hypot(x, y)
+        w, am, D = reach_check(rho, a1, a2, tol)
+        why[k] = w
+        amount[k] = am
+        if w == 0 and abs(z - zp) > tol:
+            why[k] = 3
+            amount[k] = abs(z - zp)
+        for b in range(2):
+            if w != 0:
+                code[k, b] = 2
+                continue
+            t1, t2, s2 = two_link(x, y, a1, a2, D, -1.0 if b == 0 else 1.0)
+            c = 0
+            if rho < sing:  # folded onto the base (a1 = a2): theta1 is free
+                t1 = hold[0]
+                c = 1
+            if abs(s2) < sing:  # fully stretched or fully folded: one solution
+                c = 1
+            cand[k, b, 0] = t1
+            cand[k, b, 1] = t2
+            code[k, b] = c
+
+
+@njit
+def elbow_position(x, y, z, g, hold1, tol, sing, out, codes):  # type: ignore
+    """Shoulder, upper arm and forearm of an elbow arm for the wrist centre (x, y, z).
+
+    g = (d1, a2, L, beta, delta, s_alpha1): L and beta give the forearm (L = a3, beta = 0
+    for the notes' elbow arm; L = sqrt(a3^2 + d4^2), beta = atan2(d4, a3) for the PUMA);
+    delta = s_alpha1 (d2 + d3) is the shoulder offset with sin(theta1 - phi) = delta / r.
+    Branches: 0 RIGHTY ABOVE, 1 RIGHTY BELOW, 2 LEFTY ABOVE, 3 LEFTY BELOW.
+    out (4, 3) gets the DH angles; codes (4,); returns (why, amount).
+    """
+    d1, a2, L, beta, delta, sa = g[0], g[1], g[2], g[3], g[4], g[5]
+    r = math.hypot(x, y)
+    s = z - d1
+    hand = 1.0 if delta >= 0.0 else -1.0  # RIGHTY reaches along +x1 when the offset is +z1
+    if r < abs(delta) - tol:
+        for b in range(4):
+            codes[b] = 2
+        return 2, abs(delta) - r
+    e2 = r * r - delta * delta
+    ext = math.sqrt(e2) if e2 > 0.0 else 0.0   # sqrt(r^2 - d^2): the reach in the arm plane
+    rho = math.hypot(ext, s)
+    w, am, D = reach_check(rho, a2, L, tol)
+    if w != 0:
+        for b in range(4):
+            codes[b] = 2
+        return w, am
+    phi = math.atan2(y, x)
+    singular_shoulder = ext < sing
+    for b in range(4):
+        lefty = b >= 2
+        X = -hand * ext if lefty else hand * ext
+        if r < sing and abs(delta) < sing:
+            # wrist centre on z0 (Fig. 11.5): infinitely many theta1; hold it
+            t1 = hold1 + (math.pi if lefty else 0.0)
+        else:
+            # the notes' theta1 = phi - alpha, alpha = Atan2(+-sqrt(r^2 - d^2), -d) in the
+            # notes' argument order (x first): atan2(-delta, X) here
+            t1 = phi - math.atan2(-delta, X)
+        above = (b % 2) == 0
+        # ABOVE means the elbow is above the shoulder-wrist line; in frame 1 coordinates
+        # (X along x1, Y = s_alpha1 s along y1) that is theta3' < 0 when X * s_alpha1 > 0
+        up_sign = -1.0 if above else 1.0
+        fwd = 1.0 if X * sa >= 0.0 else -1.0
+        Y = sa * s
+        t2, t3p, s3 = two_link(X, Y, a2, L, D, up_sign * fwd)
+        out[b, 0] = t1
+        out[b, 1] = t2
+        out[b, 2] = t3p - beta
+        c = 0
+        if singular_shoulder or abs(s3) < sing:
+            c = 1
+        codes[b] = c
+    return 0, 0.0
+
+
+@njit
+def elbow3(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
+    """Elbow arm without or with a shoulder offset: 4 branches (see elbow_position)."""
+    out = np.empty((4, 3))
+    codes = np.empty(4, dtype=np.int8)
+    for k in range(Tb.shape[0]):
+        w, am = elbow_position(Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3], g, hold[0], tol, sing,
+                               out, codes)
+        why[k] = w
+        amount[k] = am
+        for b in range(4):
+            code[k, b] = codes[b]
+            for j in range(3):
+                cand[k, b, j] = out[b, j]
+
+
+@njit
+def spherical_wrist(M, sigma, hold4, sing, flip, out):  # type: ignore
+    """Wrist angles for R_3^6 = M = Rz(t4) Ry(sigma t5) Rz(t6) (ZYZ, spherical wrist).
+
+    NOFLIP (flip = False) takes the middle ZYZ angle >= 0, FLIP the other one (as
+    roboticstoolbox-python's ``eul()`` / ``eul(flip=True)``). At the singularity
+    (sin t5 = 0) t4 is held at hold4. Returns 1 when singular, else 0."""
+    sb = math.hypot(M[0, 2], M[1, 2])
+    cb = M[2, 2]
+    c = 0
+    if sb < sing:
+        a = hold4
+        if cb >= 0.0:
+            b = 0.0
+            cc = math.atan2(M[1, 0], M[0, 0]) - a
+        else:
+            b = math.pi
+            cc = a - math.atan2(-M[1, 0], -M[0, 0])
+        c = 1
+    else:
+        a = math.atan2(M[1, 2], M[0, 2])
+        b = math.atan2(sb, cb)
+        cc = math.atan2(M[2, 1], -M[2, 0])
+    if flip:
+        a = a + math.pi
+        b = -b
+        cc = cc + math.pi
+    out[0] = a
+    out[1] = sigma * b
+    out[2] = cc
+    return c
+
+
+@njit
+def _wrist_branches(Tb, k, q3, P3, sigma, hold4, sing, cand, code, b0, b1):  # type: ignore
+    """Fill branches b0 (NOFLIP) and b1 (FLIP) of target k from the arm's joint values q3:
+    R_3^6 = R_0^3^T R with R_0^3 from armkit's fk chain (P3: the first three links packed)."""
+    _, R = _chain(q3, 0, P3)
+    M = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            M[i, j] = R[i] * Tb[k, 0, j] + R[4 + i] * Tb[k, 1, j] + R[8 + i] * Tb[k, 2, j]
+    w = np.empty(3)
+    for f in range(2):
+        b = b0 if f == 0 else b1
+        cs = spherical_wrist(M, sigma, hold4, sing, f == 1, w)
+        cand[k, b, 3] = w[0]
+        cand[k, b, 4] = w[1]
+        cand[k, b, 5] = w[2]
+        if cs:
+            code[k, b] = 1
+
+
+@njit
+def puma(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
+    """PUMA 560: 4 arm solutions x NOFLIP/FLIP = 8 branches, branch = 2 * arm + flip,
+    arm as in elbow_position. g = (elbow g (6), d6, sigma, the DH constants of joints
+    1-3 (3), then the first three links packed for the fk chain)."""
+    ge = g[0:6]
+    d6, sigma = g[6], g[7]
+    c3 = g[8:11]
+    P3 = g[11:]
+    out = np.empty((4, 3))
+    codes = np.empty(4, dtype=np.int8)
+    q3 = np.empty(3)
+    for k in range(Tb.shape[0]):
+        x = Tb[k, 0, 3] - d6 * Tb[k, 0, 2]
+        y = Tb[k, 1, 3] - d6 * Tb[k, 1, 2]
+        z = Tb[k, 2, 3] - d6 * Tb[k, 2, 2]
+        w, am = elbow_position(x, y, z, ge, hold[0], tol, sing, out, codes)
+        why[k] = w
+        amount[k] = am
+        for arm in range(4):
+            for f in range(2):
+                b = 2 * arm + f
+                code[k, b] = codes[arm]
+                for j in range(3):
+                    cand[k, b, j] = out[arm, j]
+            if codes[arm] == 2:
+                continue
+            for j in range(3):
+                q3[j] = out[arm, j] - c3[j]   # joint values for the fk chain
+            _wrist_branches(Tb, k, q3, P3, sigma, hold[3], sing, cand, code, 2 * arm,
+                            2 * arm + 1)
+
+
+@njit
+def stanford(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
+    """Stanford arm: RIGHTY/LEFTY x NOFLIP/FLIP = 4 branches, branch = 2 * arm + flip.
+
+    Wrist centre: x = c1 rho - s1 h, y = s1 rho + c1 h, z = d1 + d3 c2, rho = d3 s2, with
+    the lateral offset h = d2 + a3 sin(theta3) (Corke's a3 = 0.0203 m on the prismatic
+    joint, theta3 = -90 deg). g = (d1, h, d6, sigma, the DH constants of joints 1-3 (3),
+    then the first three links packed for the fk chain)."""
+    d1, h, d6, sigma = g[0], g[1], g[2], g[3]
+    c3 = g[4:7]
+    P3 = g[7:]
+    q3 = np.empty(3)
+    for k in range(Tb.shape[0]):
+        x = Tb[k, 0, 3] - d6 * Tb[k, 0, 2]
+        y = Tb[k, 1, 3] - d6 * Tb[k, 1, 2]
+        z = Tb[k, 2, 3] - d6 * Tb[k, 2, 2]
+        r = math.hypot(x, y)
+        why[k] = 0
+        amount[k] = 0.0
+        if r < abs(h) - tol:
+            why[k] = 2
+            amount[k] = abs(h) - r
+            for b in range(4):
+                code[k, b] = 2
+            continue
+        e2 = r * r - h * h
+        ext = math.sqrt(e2) if e2 > 0.0 else 0.0
+        s = z - d1
+        for arm in range(2):
+            # RIGHTY: the offset h lies to the right of the reach, i.e. rho h < 0
+            rho = -ext if (arm == 0) == (h >= 0.0) else ext
+            c = 0
+            if r < sing and abs(h) < sing:
+                t1 = hold[0] + (0.0 if arm == 0 else math.pi)
+                c = 1
+            else:
+                t1 = math.atan2(y, x) - math.atan2(h, rho)
+            dd = math.hypot(rho, s)
+            if dd < sing:
+                t2 = hold[1]
+                c = 1
+            else:
+                t2 = math.atan2(rho, s)
+            if ext < sing:
+                c = 1
+            for f in range(2):
+                b = 2 * arm + f
+                cand[k, b, 0] = t1
+                cand[k, b, 1] = t2
+                cand[k, b, 2] = dd
+                code[k, b] = c
+            q3[0] = t1 - c3[0]
+            q3[1] = t2 - c3[1]
+            q3[2] = dd - c3[2]
+            _wrist_branches(Tb, k, q3, P3, sigma, hold[3], sing, cand, code, 2 * arm,
+                            2 * arm + 1)
+
+
+@njit
+def scara(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
+    """SCARA RRPR: branch 0 RIGHTY (theta2 > 0), 1 LEFTY (theta2 < 0).
+    g = (a1, a2, z0) with z0 = d1 + d2 - d4 the tool height at d3 = 0."""
+    a1, a2, z0 = g[0], g[1], g[2]
+    for k in range(Tb.shape[0]):
+        x, y, z = Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3]
+        rho = math.hypot(x, y)
+        w, am, D = reach_check(rho, a1, a2, tol)
+        why[k] = w
+        amount[k] = am
+        tilt = math.acos(min(1.0, max(-1.0, -Tb[k, 2, 2])))  # tool z must point down
+        if w == 0 and tilt > tol:
+            why[k] = 4
+            amount[k] = tilt
+        psi = math.atan2(Tb[k, 1, 0], Tb[k, 0, 0])
+        for b in range(2):
+            if w != 0:
+                code[k, b] = 2
+                continue
+            t1, t2, s2 = two_link(x, y, a1, a2, D, 1.0 if b == 0 else -1.0)
+            c = 0
+            if rho < sing:
+                t1 = hold[0]
+                c = 1
+            if abs(s2) < sing:
+                c = 1
+            cand[k, b, 0] = t1
+            cand[k, b, 1] = t2
+            cand[k, b, 2] = z0 - z
+            cand[k, b, 3] = t1 + t2 - psi
+            code[k, b] = c
+
+
+@njit
+def cylindrical3(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
+    """Table 11.4's cylindrical arm: x = s1 s_a2 d3, y = -c1 s_a2 d3, z = d1 + d2 (notes:
+    x = -s1 d3, y = c1 d3 for alpha2 = -90 deg). One branch (d3 >= 0).
+    g = (d1, s_alpha2, theta2_const)."""
+    d1, sa2, th2 = g[0], g[1], g[2]
+    for k in range(Tb.shape[0]):
+        x, y, z = Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3]
+        why[k] = 0
+        amount[k] = 0.0
+        r = math.hypot(x, y)
+        c = 0
+        if r < sing:
+            t = hold[0]
+            c = 1
+        else:
+            t = math.atan2(sa2 * x, -sa2 * y) - th2
+        cand[k, 0, 0] = t
+        cand[k, 0, 1] = z - d1
+        cand[k, 0, 2] = r
+        code[k, 0] = c
+
+
+@njit
+def spherical3(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
+    """Spherical (polar) RRP arm: p = (0, 0, d1) + d3 (sg c1 s2, sg s1 s2, c2).
+    Branch 0 RIGHTY (reaching forward, sg s2 > 0), 1 LEFTY (theta1 + pi, -theta2).
+    g = (d1, sg)."""
+    d1, sg = g[0], g[1]
+    for k in range(Tb.shape[0]):
+        x, y, z = Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3] - d1
+        why[k] = 0
+        amount[k] = 0.0
+        r = math.hypot(x, y)
+        dd = math.sqrt(r * r + z * z)
+        c = 0
+        if r < sing:
+            t1 = hold[0]
+            c = 1
+        else:
+            t1 = math.atan2(y, x)
+        if dd < sing:
+            t2 = hold[1]
+            c = 1
+        else:
+            t2 = sg * math.atan2(r, z)
+        for b in range(2):
+            cand[k, b, 0] = t1 + (math.pi if b == 1 else 0.0)
+            cand[k, b, 1] = t2 if b == 0 else -t2
+            cand[k, b, 2] = dd
+            code[k, b] = c
+
+
+@njit
+def linear3(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
+    """Cartesian (PPP) arm: p = p0 + M q, so q = M^-1 (p - p0); one branch.
+    g = (p0 (3), Minv (9, row-major)); works on the full target (cand holds q itself)."""
+    for k in range(Tb.shape[0]):
+        why[k] = 0
+        amount[k] = 0.0
+        dx = Tb[k, 0, 3] - g[0]
+        dy = Tb[k, 1, 3] - g[1]
+        dz = Tb[k, 2, 3] - g[2]
+        for i in range(3):
+            cand[k, 0, i] = g[3 + 3 * i] * dx + g[4 + 3 * i] * dy + g[5 + 3 * i] * dz
+        code[k, 0] = 0

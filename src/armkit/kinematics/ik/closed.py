@@ -1,0 +1,273 @@
+"""Closed-form solver selection: which family a robot belongs to, checked against its DH table.
+
+A robot names its family (``robot.family``); the solver for that family is used only when
+the DH table has exactly the structure the solver's derivation assumes (joint types, twists,
+zero lengths, standard convention, tool translation where it matters). Otherwise
+:func:`closed_form` raises :class:`armkit.errors.NoClosedFormError` and ``ik`` falls back to
+the numeric solver.
+
+>>> from armkit.models import get
+>>> s = closed_form(get("puma560"))
+>>> s.family, len(s.labels), s.task
+('puma', 8, ('x', 'y', 'z', 'rx', 'ry', 'rz'))
+"""
+from __future__ import annotations
+
+import math
+import weakref
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Callable
+
+import numpy as np
+
+from armkit.errors import NoClosedFormError
+from armkit.kinematics.ik import _closed_kernels as K
+
+if TYPE_CHECKING:  # pragma: no cover
+    from armkit.model.robot import Robot
+
+XY = ("x", "y")
+XYZ = ("x", "y", "z")
+POSE = ("x", "y", "z", "rx", "ry", "rz")
+_EPS = 1e-12
+
+R, L, A, B, N, F = "RIGHTY", "LEFTY", "ABOVE", "BELOW", "NOFLIP", "FLIP"
+
+
+def _fs(*names: str) -> frozenset[str]:
+    return frozenset(names)
+
+
+ELBOW_LABELS = (_fs(R, A), _fs(R, B), _fs(L, A), _fs(L, B))
+WRIST_LABELS = tuple(lab | _fs(w) for lab in ELBOW_LABELS for w in (N, F))
+
+
+@dataclass(frozen=True, eq=False)
+class ClosedForm:
+    """A checked closed-form solver for one robot.
+
+    Attributes
+    ----------
+    family : str
+    kernel : compiled function (see :mod:`armkit.kinematics.ik._closed_kernels`)
+    geom : ndarray
+        The geometry the kernel reads.
+    labels : tuple of frozenset
+        Configuration labels of each branch (B branches).
+    task : tuple of str
+    rotmode : int
+        1 when the residual includes the full rotation, 0 for position-only arms.
+    const : ndarray, shape (n,)
+        Constant part of each DH joint value (theta + offset for R, d + offset for P);
+        subtracted from the kernel's DH values to give q.
+    bare : bool
+        The kernel works on base^-1 T tool^-1 (False: on T itself).
+    """
+
+    family: str
+    kernel: Callable[..., Any]
+    geom: np.ndarray
+    labels: tuple[frozenset[str], ...]
+    task: tuple[str, ...]
+    rotmode: int
+    const: np.ndarray
+    bare: bool = True
+
+
+def _close(x: float, y: float) -> bool:
+    return abs(x - y) < 1e-9
+
+
+def _const(robot: "Robot") -> np.ndarray:
+    return np.array([(lk.theta if lk.revolute else lk.d) + lk.offset for lk in robot.links])
+
+
+def _need(cond: bool, robot: "Robot", what: str) -> None:
+    if not cond:
+        raise NoClosedFormError(
+            f"{robot.name} is marked family {robot.family!r} but its DH table does not have "
+            f"the structure that closed form assumes ({what}); use robot.ik (numeric) instead")
+
+
+def _common(robot: "Robot", joints: str, *, tool_free: bool) -> None:
+    _need(robot.convention == "standard", robot, "standard DH convention")
+    _need(robot.joint_types == joints, robot, f"joints {joints}, got {robot.joint_types}")
+    if tool_free:
+        _need(bool(np.allclose(robot.tool[:3, 3], 0.0, atol=1e-12)), robot,
+              "a tool without translation, since the arm controls position only")
+
+
+def _planar2(robot: "Robot") -> ClosedForm:
+    _common(robot, "RR", tool_free=True)
+    l1, l2 = robot.links
+    _need(_close(l1.alpha, 0) and _close(l2.alpha, 0), robot, "alpha1 = alpha2 = 0")
+    _need(l1.a > 0 and l2.a > 0, robot, "a1, a2 > 0")
+    g = np.array([l1.a, l2.a, l1.d + l2.d])
+    return ClosedForm("planar2", K.planar2, g, (_fs(A), _fs(B)), XY, 0, _const(robot))
+
+
+def _elbow_geom(robot: "Robot", forearm_a: float, forearm_d: float,
+                alpha3: float) -> np.ndarray:
+    l1, l2, l3 = robot.links[:3]
+    _need(_close(l1.a, 0.0), robot, "a1 = 0")
+    _need(_close(abs(l1.alpha), math.pi / 2), robot, "alpha1 = +-90 deg")
+    _need(_close(l2.alpha, 0.0), robot, "alpha2 = 0 (links 2 and 3 move in one plane)")
+    _need(l2.a > 0, robot, "a2 > 0")
+    sa1 = math.copysign(1.0, math.sin(l1.alpha))
+    Lf = math.hypot(forearm_a, forearm_d)
+    _need(Lf > 0, robot, "a forearm of non-zero length")
+    beta = math.atan2(-math.sin(alpha3) * forearm_d, forearm_a)
+    # the notes: "d2 = d, or d3 = d": the offset may sit on link 2 or link 3 (both along z1)
+    delta = sa1 * (l2.d + l3.d)
+    return np.array([l1.d, l2.a, Lf, beta, delta, sa1])
+
+
+def _elbow3(robot: "Robot") -> ClosedForm:
+    _common(robot, "RRR", tool_free=True)
+    l3 = robot.links[2]
+    g = _elbow_geom(robot, l3.a, 0.0, 0.0)
+    fam = "elbow3" if abs(g[4]) < _EPS else "elbow3_offset"
+    return ClosedForm(fam, K.elbow3, g, ELBOW_LABELS, XYZ, 0, _const(robot))
+
+
+def _wrist(robot: "Robot", first: str) -> tuple[float, float]:
+    l4, l5, l6 = robot.links[3:]
+    _need(_close(abs(l4.alpha), math.pi / 2) and _close(l5.alpha, -l4.alpha), robot,
+          "alpha4 = +-90 deg, alpha5 = -alpha4 (spherical wrist)")
+    _need(_close(l4.a, 0) and _close(l5.a, 0) and _close(l6.a, 0) and _close(l6.alpha, 0)
+          and _close(l5.d, 0), robot, "a4 = a5 = a6 = 0, d5 = 0, alpha6 = 0")
+    _need(first != "stanford" or _close(l4.d, 0), robot, "d4 = 0")
+    return l6.d, -math.copysign(1.0, math.sin(l4.alpha))
+
+
+def _arm3(robot: "Robot") -> np.ndarray:
+    """The DH constants of joints 1-3, then those three links packed for the fk chain."""
+    from armkit.kinematics._fk_kernels import pack
+    from armkit.model.params import KinematicParams
+    from armkit.model.robot import Robot
+
+    sub = Robot(robot.links[:3], name=robot.name + "[1:3]")
+    return np.concatenate([_const(robot)[:3], pack(KinematicParams.of(sub))])
+
+
+def _puma(robot: "Robot") -> ClosedForm:
+    _common(robot, "RRRRRR", tool_free=False)
+    l3, l4 = robot.links[2], robot.links[3]
+    _need(_close(abs(l3.alpha), math.pi / 2), robot, "alpha3 = +-90 deg")
+    d6, sigma = _wrist(robot, "puma")
+    # the effective forearm: sqrt(a3^2 + d4^2), at beta = atan2(d4, a3) to x3
+    g = np.concatenate([_elbow_geom(robot, l3.a, l4.d, l3.alpha), [d6, sigma], _arm3(robot)])
+    return ClosedForm("puma", K.puma, g, WRIST_LABELS, POSE, 1, _const(robot))
+
+
+def _stanford(robot: "Robot") -> ClosedForm:
+    _common(robot, "RRPRRR", tool_free=False)
+    l1, l2, l3 = robot.links[:3]
+    _need(_close(l1.a, 0) and _close(l2.a, 0), robot, "a1 = a2 = 0")
+    _need(_close(l1.alpha, -math.pi / 2) and _close(l2.alpha, math.pi / 2)
+          and _close(l3.alpha, 0), robot, "alpha = (-90, 90, 0) deg for links 1-3")
+    _need(abs(l3.a * math.cos(l3.theta)) < 1e-12, robot,
+          "a3 cos(theta3) = 0 (Corke's a3 = 0.0203 m at theta3 = -90 deg)")
+    _need(robot.qlim[2, 0] >= 0.0, robot, "a boom that does not pass through the shoulder "
+          "(d3 >= 0)")
+    d6, sigma = _wrist(robot, "stanford")
+    h = l2.d + l3.a * math.sin(l3.theta)
+    g = np.concatenate([[l1.d, h, d6, sigma], _arm3(robot)])
+    labels = tuple(_fs(arm, w) for arm in (R, L) for w in (N, F))
+    return ClosedForm("stanford", K.stanford, g, labels, POSE, 1, _const(robot))
+
+
+def _scara(robot: "Robot") -> ClosedForm:
+    _common(robot, "RRPR", tool_free=False)
+    l1, l2, l3, l4 = robot.links
+    _need(_close(l1.alpha, 0) and _close(abs(l2.alpha), math.pi) and _close(l3.alpha, 0)
+          and _close(l4.alpha, 0), robot, "alpha = (0, 180, 0, 0) deg")
+    _need(l1.a > 0 and l2.a > 0 and _close(l3.a, 0) and _close(l4.a, 0), robot,
+          "a1, a2 > 0, a3 = a4 = 0")
+    _need(_close(l3.theta, 0), robot, "theta3 = 0 on the quill")
+    g = np.array([l1.a, l2.a, l1.d + l2.d - l4.d])
+    const = _const(robot)
+    return ClosedForm("scara", K.scara, g, (_fs(R), _fs(L)), ("x", "y", "z", "rz"), 1, const)
+
+
+def _cylindrical3(robot: "Robot") -> ClosedForm:
+    _common(robot, "RPP", tool_free=True)
+    l1, l2, l3 = robot.links
+    _need(_close(l1.a, 0) and _close(l2.a, 0) and _close(l3.a, 0), robot, "a = 0")
+    _need(_close(l1.alpha, 0) and _close(abs(l2.alpha), math.pi / 2) and _close(l3.alpha, 0),
+          robot, "alpha = (0, +-90, 0) deg (Table 11.4)")
+    _need(robot.qlim[2, 0] >= 0.0, robot, "a radial joint d3 >= 0")
+    g = np.array([l1.d, math.copysign(1.0, math.sin(l2.alpha)), l2.theta])
+    return ClosedForm("cylindrical3", K.cylindrical3, g, (frozenset(),), XYZ, 0, _const(robot))
+
+
+def _spherical3(robot: "Robot") -> ClosedForm:
+    _common(robot, "RRP", tool_free=True)
+    l1, l2, l3 = robot.links
+    _need(_close(l1.a, 0) and _close(l2.a, 0) and _close(l3.a, 0) and _close(l2.d, 0), robot,
+          "a = 0, d2 = 0")
+    _need(_close(abs(l1.alpha), math.pi / 2) and _close(l2.alpha, -l1.alpha)
+          and _close(l3.alpha, 0), robot, "alpha = (-+90, +-90, 0) deg")
+    _need(_close(l2.theta + l2.offset, 0) and robot.qlim[2, 0] >= 0.0, robot,
+          "theta2 constant 0, d3 >= 0")
+    g = np.array([l1.d, math.copysign(1.0, math.sin(l2.alpha))])
+    return ClosedForm("spherical3", K.spherical3, g, (_fs(R), _fs(L)), XYZ, 0, _const(robot))
+
+
+def _cartesian3(robot: "Robot") -> ClosedForm:
+    _need(robot.joint_types == "PPP", robot, f"joints PPP, got {robot.joint_types}")
+    q0 = np.zeros(3)
+    p0 = robot.fk(q0)[:3, 3]
+    M = np.stack([robot.fk(np.eye(3)[i])[:3, 3] - p0 for i in range(3)], axis=1)
+    _need(abs(np.linalg.det(M)) > 1e-9, robot, "three independent slide directions")
+    g = np.concatenate([p0, np.linalg.inv(M).ravel()])
+    return ClosedForm("cartesian3", K.linear3, g, (frozenset(),), XYZ, 0, np.zeros(3),
+                      bare=False)
+
+
+BUILDERS: dict[str, Callable[["Robot"], ClosedForm]] = {
+    "planar2": _planar2, "elbow3": _elbow3, "elbow3_offset": _elbow3, "puma": _puma,
+    "puma560": _puma, "stanford": _stanford, "scara": _scara, "cylindrical3": _cylindrical3,
+    "spherical3": _spherical3, "cartesian3": _cartesian3,
+}
+
+_CACHE: dict[int, tuple[Any, ClosedForm | NoClosedFormError]] = {}
+
+
+def closed_form(robot: "Robot") -> ClosedForm:
+    """The checked closed-form solver of ``robot`` (cached per robot object).
+
+    Raises
+    ------
+    NoClosedFormError
+        When the robot has no family, an unknown one, or a DH table that does not match.
+
+    >>> from armkit.models import get
+    >>> closed_form(get("panda"))
+    Traceback (most recent call last):
+    ...
+    armkit.errors.NoClosedFormError: panda has no closed-form IK (no kinematic family); use robot.ik, which solves numerically
+    """
+    hit = _CACHE.get(id(robot))
+    if hit is not None and hit[0]() is robot:
+        out = hit[1]
+    else:
+        fam = robot.family
+        if not fam:
+            out = NoClosedFormError(f"{robot.name} has no closed-form IK (no kinematic family)"
+                                    f"; use robot.ik, which solves numerically")
+        elif fam not in BUILDERS:
+            out = NoClosedFormError(f"{robot.name}: unknown kinematic family {fam!r}; known: "
+                                    f"{', '.join(sorted(BUILDERS))}")
+        else:
+            try:
+                out = BUILDERS[fam](robot)
+            except NoClosedFormError as e:
+                out = e
+        _CACHE[id(robot)] = (weakref.ref(robot), out)
+    if isinstance(out, NoClosedFormError):
+        raise NoClosedFormError(str(out))
+    return out
+
+
+__all__ = ["ClosedForm", "closed_form", "BUILDERS"]

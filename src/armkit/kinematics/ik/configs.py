@@ -1,0 +1,100 @@
+"""``config_of``: the configuration labels of a joint vector, per closed-form family.
+
+The rules are the ones the closed-form branches are built with, so
+``config_of(robot, r.q) == r.config`` for every non-singular branch ``r`` of ``ik_all``:
+
+* shoulder (elbow arms, PUMA): with X the reach of the wrist centre along x1 and the
+  shoulder offset delta along z1, RIGHTY when X delta > 0 (X > 0 without an offset): the
+  offset lies to the right of the reach, seen from above. For the PUMA this is
+  roboticstoolbox-python's ``r``. Stanford: RIGHTY when rho h < 0 (its offset h lies along
+  -(x1 x z0)). Spherical arm: RIGHTY when reaching forward (sg sin theta2 >= 0).
+* elbow: ABOVE when the elbow is above the shoulder-wrist line (rtb's ``u``).
+* wrist: NOFLIP when the middle ZYZ angle of the wrist is >= 0 (rtb's ``n``; for the PUMA
+  560, whose R_3^6 = Rz(theta4) Ry(-theta5) Rz(theta6), that is theta5 <= 0).
+* SCARA: RIGHTY when theta2 > 0 (the elbow to the right, seen from above); planar arm:
+  ABOVE when theta2 < 0 (the notes' minus sign).
+
+>>> import numpy as np
+>>> from armkit.models import get
+>>> sorted(config_of(get("puma560"), [0.3, 0.5, -2.0, 0.1, -0.4, 0.2]))
+['ABOVE', 'NOFLIP', 'RIGHTY']
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from armkit.errors import NoClosedFormError
+from armkit.kinematics.check import check_q
+from armkit.kinematics.ik.closed import ClosedForm, closed_form
+
+if TYPE_CHECKING:  # pragma: no cover
+    from armkit.model.robot import Robot
+
+
+def _wrap(x: np.ndarray) -> np.ndarray:
+    return (x + np.pi) % (2 * np.pi) - np.pi
+
+
+def _elbow(g: np.ndarray, th: np.ndarray) -> dict[str, np.ndarray]:
+    a2, L, beta, delta, sa = g[1], g[2], g[3], g[4], g[5]
+    t2 = th[:, 1]
+    t3p = th[:, 2] + beta
+    X = a2 * np.cos(t2) + L * np.cos(t2 + t3p)
+    hand = 1.0 if delta >= 0 else -1.0
+    fwd = np.where(X * sa >= 0, 1.0, -1.0)
+    return {"RIGHTY": X * hand >= 0, "ABOVE": np.sin(t3p) * fwd < 0}
+
+
+def labels_of(cf: ClosedForm, th: np.ndarray) -> list[frozenset[str]]:
+    """Labels for DH joint values th (N, n) of a robot with closed form cf."""
+    N = th.shape[0]
+    g = cf.geom
+    flags: dict[str, np.ndarray] = {}
+    if cf.family == "planar2":
+        flags["ABOVE"] = np.sin(th[:, 1]) < 0
+    elif cf.family in ("elbow3", "elbow3_offset", "puma"):
+        flags.update(_elbow(g, th))
+    elif cf.family == "stanford":
+        flags["RIGHTY"] = th[:, 2] * np.sin(th[:, 1]) * g[1] < 0 if g[1] != 0 else \
+            th[:, 2] * np.sin(th[:, 1]) < 0
+    elif cf.family == "scara":
+        flags["RIGHTY"] = np.sin(th[:, 1]) >= 0
+    elif cf.family == "spherical3":
+        flags["RIGHTY"] = g[1] * np.sin(th[:, 1]) >= 0
+    if cf.family in ("puma", "stanford"):
+        sigma = g[7] if cf.family == "puma" else g[3]
+        flags["NOFLIP"] = _wrap(sigma * th[:, 4]) >= 0
+    pairs = {"RIGHTY": "LEFTY", "ABOVE": "BELOW", "NOFLIP": "FLIP"}
+    out = []
+    for k in range(N):
+        out.append(frozenset(name if v[k] else pairs[name] for name, v in flags.items()))
+    return out
+
+
+def config_of(robot: "Robot", q: object) -> frozenset[str] | list[frozenset[str]]:
+    """The configuration labels of q (n,) (a frozenset), or of each row of q (N, n) (a list).
+
+    A robot without a closed form has no named configurations: the empty set.
+
+    >>> from armkit.models import get
+    >>> sorted(config_of(get("planar2"), [0.2, -0.5]))
+    ['ABOVE']
+    >>> config_of(get("panda"), get("panda").poses["ready"])
+    frozenset()
+    """
+    qa = check_q(robot, q)
+    rows = qa.reshape(-1, robot.n)
+    try:
+        cf = closed_form(robot)
+    except NoClosedFormError:
+        out = [frozenset() for _ in range(rows.shape[0])]
+    else:
+        th = rows + robot._p.theta * (1 - robot._p.prismatic) + robot._p.offset \
+            + robot._p.d * robot._p.prismatic
+        out = labels_of(cf, th)
+    return out[0] if qa.ndim == 1 else out
+
+
+__all__ = ["config_of", "labels_of"]

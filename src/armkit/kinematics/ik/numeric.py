@@ -1,0 +1,114 @@
+"""Numeric IK for any serial chain: damped least squares (Levenberg-Marquardt) with joint
+limits and deterministic, seeded restarts (the kernel is :mod:`._lm_kernel`).
+
+Works for revolute and prismatic joints, redundant arms (the Panda), the full pose or the
+position only, and per-component weights. Every tolerance and cap is a named parameter:
+
+* ``tol`` (m) and ``rot_tol`` (rad): success when fk(q) is this close to T on the task;
+* ``max_iter``: iterations per attempt; ``restarts``: further attempts from random starts
+  drawn uniformly within the limits by a generator seeded with ``seed``;
+* ``lam`` and ``mu``: the damping lam * E + mu (E = half the weighted squared error).
+
+>>> import numpy as np
+>>> from armkit.models import get
+>>> panda = get("panda")
+>>> T = panda.fk([0.1, -0.3, 0.2, -2.0, 0.1, 1.8, 0.6])
+>>> q, ok, it, att, ep, er = solve_numeric(panda, T[None], panda.poses["ready"][None])
+>>> bool(ok[0]), bool(np.allclose(panda.fk(q[0]), T, atol=1e-9))
+(True, True)
+"""
+from __future__ import annotations
+
+import math
+import weakref
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from armkit.errors import ParameterError, ShapeError
+from armkit.kinematics._fk_kernels import pack as fk_pack
+from armkit.kinematics.ik import _lm_kernel as K
+
+if TYPE_CHECKING:  # pragma: no cover
+    from armkit.model.robot import Robot
+
+_PACKS: dict[int, tuple[Any, np.ndarray, np.ndarray, np.ndarray]] = {}
+
+DEFAULTS = dict(max_iter=60, restarts=100, seed=0, lam=1.0, mu=1e-10)
+
+
+def pack(robot: "Robot") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The LM kernel's parameter pack P (10, n), base/tool BT (2, 4, 4) and fk's packed
+    vector PF, cached per robot."""
+    hit = _PACKS.get(id(robot))
+    if hit is not None and hit[0]() is robot:
+        return hit[1], hit[2], hit[3]
+    p = robot._p
+    rev = 1.0 - p.prismatic
+    P = np.ascontiguousarray(np.stack([p.a, p.ca, p.sa, p.d, p.theta, p.offset, p.prismatic,
+                                       robot.qlim[:, 0], robot.qlim[:, 1], rev]))
+    BT = np.ascontiguousarray(np.stack([robot.base, robot.tool]))
+    PF = fk_pack(p)
+    _PACKS[id(robot)] = (weakref.ref(robot), P, BT, PF)
+    return P, BT, PF
+
+
+def weights_of(weights: object, position_only: bool) -> np.ndarray:
+    """The 6 task weights (vx, vy, vz, wx, wy, wz) >= 0, validated."""
+    if weights is None:
+        w = np.array([1.0, 1, 1, 0, 0, 0]) if position_only else np.ones(6)
+    else:
+        try:
+            w = np.array(weights, dtype=np.float64).reshape(-1)
+        except (TypeError, ValueError):
+            raise ShapeError(f"weights: expected 6 numbers (x, y, z, rx, ry, rz), got "
+                             f"{weights!r}") from None
+        if w.shape != (6,) or not np.isfinite(w).all() or (w < 0).any() or not w[:3].any():
+            raise ParameterError(f"weights: expected 6 finite numbers >= 0 with some weight on "
+                                 f"position, got {np.asarray(weights).tolist()}")
+        if position_only:
+            w = w.copy()
+            w[3:] = 0.0
+    return w
+
+
+def task_of(w: np.ndarray) -> tuple[str, ...]:
+    """The task components with a positive weight."""
+    return tuple(c for c, x in zip(("x", "y", "z", "rx", "ry", "rz"), w) if x > 0)
+
+
+def check_caps(max_iter: object, restarts: object, seed: object, lam: object,
+               mu: object) -> tuple[int, int, int, float, float]:
+    """Validate the iteration caps and damping."""
+    for name, v, lo in (("max_iter", max_iter, 1), ("restarts", restarts, 0), ("seed", seed, 0)):
+        if not isinstance(v, (int, np.integer)) or isinstance(v, bool) or v < lo:
+            raise ParameterError(f"{name}: expected an integer >= {lo}, got {v!r}")
+    for name, v in (("lam", lam), ("mu", mu)):
+        if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+            raise ParameterError(f"{name}: expected a finite number >= 0, got {v!r}")
+    return int(max_iter), int(restarts), int(seed), float(lam), float(mu)  # type: ignore
+
+
+def solve_numeric(robot: "Robot", T: np.ndarray, q0: np.ndarray, *, weights: object = None,
+                  position_only: bool = False, tol: float = 1e-9, rot_tol: float = 1e-9,
+                  max_iter: int = DEFAULTS["max_iter"],  # type: ignore[assignment]
+                  restarts: int = DEFAULTS["restarts"],  # type: ignore[assignment]
+                  seed: int = 0, lam: float = 1.0, mu: float = 1e-10
+                  ) -> tuple[np.ndarray, ...]:
+    """Solve validated targets T (N, 4, 4) from starts q0 (N, n).
+
+    Returns
+    -------
+    q (N, n), ok (N,), iterations (N,), attempts (N,), position error (N,),
+    rotation error (N,) (the errors on the task components, verified by fk when ok).
+    Target k uses the seed ``seed + k``.
+    """
+    w = weights_of(weights, position_only)
+    max_iter, restarts, seed, lam, mu = check_caps(max_iter, restarts, seed, lam, mu)
+    P, BT, PF = pack(robot)
+    modified = robot.convention == "modified"
+    return K.lm_many(T, q0, P, BT, PF, modified, w, float(tol), float(rot_tol), max_iter,
+                     restarts, seed, lam, mu)
+
+
+__all__ = ["solve_numeric", "weights_of", "task_of", "pack", "DEFAULTS"]

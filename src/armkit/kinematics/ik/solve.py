@@ -1,0 +1,336 @@
+"""``ik`` and ``ik_all``: closed form where the robot has one, numeric otherwise.
+
+>>> import numpy as np
+>>> from armkit.models import get
+>>> puma = get("puma560")
+>>> T = puma.fk([0.3, 0.5, -2.0, 0.1, -0.4, 0.2])
+>>> sols = ik_all(puma, T)
+>>> len(sols), all(s.ok for s in sols[:2])
+(8, True)
+>>> r = ik(puma, T, config="RIGHTY ABOVE NOFLIP")
+>>> r.status.name, r.q.round(6).tolist()
+('SOLVED', [0.3, 0.5, -2.0, 0.1, -0.4, 0.2])
+"""
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from armkit.errors import NoClosedFormError, ParameterError, ShapeError
+from armkit.kinematics.check import check_q
+from armkit.kinematics.ik import _verify as V
+from armkit.kinematics.ik import numeric as NUM
+from armkit.kinematics.ik.closed import ClosedForm, closed_form
+from armkit.kinematics.ik.labels import parse_config
+from armkit.kinematics.ik.result import IKBatchResult, IKResult, IKStatus
+
+if TYPE_CHECKING:  # pragma: no cover
+    from armkit.model.robot import Robot
+
+_F64 = np.dtype(np.float64)
+_STATUS = tuple(IKStatus)
+_NUMERIC_KW = ("weights", "position_only", "max_iter", "restarts", "seed", "lam", "mu")
+
+
+# ----------------------------------------------------------------------------- inputs
+def targets(T: object) -> tuple[np.ndarray, bool]:
+    """T as a C-contiguous float64 (N, 4, 4) and whether it was a single (4, 4) pose;
+    raises ShapeError / NonFiniteError / ParameterError for anything else."""
+    if type(T) is not np.ndarray or T.dtype != _F64:
+        try:
+            T = np.asarray(T, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ShapeError(f"T: expected a 4x4 pose or an (N, 4, 4) array, got {T!r}") \
+                from None
+    if T.shape == (4, 4):
+        A, single = T.reshape(1, 4, 4), True
+    elif T.ndim == 3 and T.shape[1:] == (4, 4):
+        A, single = T, False
+    else:
+        raise ShapeError(f"T: expected a 4x4 pose or an (N, 4, 4) array, got shape {T.shape}")
+    A = np.ascontiguousarray(A)
+    bad = V.first_bad_transform(A, 1e-6)
+    if bad >= 0:
+        from armkit.spatial import check_transform
+
+        check_transform(A[bad], "T" if single else f"T[{bad}]")
+        raise ParameterError(f"T{'' if single else f'[{bad}]'}: expected a rigid transform "
+                             f"(a rotation with determinant +1), got a reflection")
+    return A, single
+
+
+def _tol(name: str, v: object) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float, np.floating)) or \
+            not math.isfinite(float(v)) or float(v) < 0:  # type: ignore[arg-type]
+        raise ParameterError(f"{name}: expected a finite number >= 0, got {v!r}")
+    return float(v)  # type: ignore[arg-type]
+
+
+def _q0(robot: "Robot", q0: object) -> np.ndarray:
+    if q0 is None:
+        return np.asarray(robot.poses["ready"], dtype=np.float64)
+    a = check_q(robot, q0, "q0")
+    if a.ndim != 1:
+        raise ShapeError(f"q0: expected one start of shape ({robot.n},), got shape {a.shape}")
+    return a
+
+
+# ----------------------------------------------------------------------------- closed form
+def _run_closed(robot: "Robot", cf: ClosedForm, A: np.ndarray, qref: np.ndarray, tol: float,
+                rot_tol: float, limit_tol: float, singular_tol: float) -> tuple[Any, ...]:
+    p = robot._p
+    N, B, n = A.shape[0], len(cf.labels), robot.n
+    if cf.bare and not (p.base_is_identity and p.tool_is_identity):
+        from armkit.spatial import trinv
+
+        Tb = V.bare(A, trinv(robot.base), trinv(robot.tool), not p.base_is_identity,
+                    not p.tool_is_identity)
+    else:
+        Tb = A
+    cand = np.empty((N, B, n))
+    code = np.zeros((N, B), dtype=np.int8)
+    why = np.zeros(N, dtype=np.int8)
+    amount = np.zeros(N)
+    hold = qref + cf.const
+    cf.kernel(Tb, cf.geom, hold, tol, singular_tol, cand, code, why, amount)
+    rev = p.prismatic < 0.5
+    q, rp, rr, st = V.finish(cand, code, why, cf.const, rev, robot.qlim[:, 0],
+                             robot.qlim[:, 1], qref, limit_tol, NUM.pack(robot)[2], A,
+                             cf.rotmode, tol, rot_tol)
+    return q, rp, rr, st, why, amount
+
+
+def _fmt(x: float) -> str:
+    return f"{x:.3f}" if abs(x) >= 1e-3 else f"{x:.3g}"
+
+
+def _message(robot: "Robot", status: int, why: int, amount: float, q: np.ndarray | None,
+             rp: float, rr: float, tol: float, rot_tol: float, extra: str = "") -> str:
+    name = robot.name or "the robot"
+    if status == V.SOLVED:
+        return ""
+    if status == V.SINGULAR:
+        return (f"solved at a singular configuration of {name}: a joint is held at its q0 "
+                f"value or branches coincide{extra}")
+    if status == V.OUT_OF_REACH:
+        if why == 1:
+            return f"target is {_fmt(amount)} m beyond the reach of {name}"
+        if why == 2:
+            return (f"target is {_fmt(amount)} m inside the inner boundary of {name}'s "
+                    f"workspace (closer to the shoulder than the arm can fold, or to the waist "
+                    f"axis than the shoulder offset)")
+        if why == 3:
+            return f"target is {_fmt(amount)} m off the plane of {name}"
+        if why == 4:
+            return (f"target orientation is {_fmt(amount)} rad from any {name} can take "
+                    f"(its tool axis must stay vertical)")
+        return f"target is out of reach of {name}"
+    if status == V.JOINT_LIMITS and q is not None:
+        bad = []
+        for j, (x, (lo, hi)) in enumerate(zip(q, robot.qlim)):
+            if x < lo or x > hi:
+                unit = "rad" if robot.links[j].revolute else "m"
+                bad.append(f"joint {j + 1} = {x:.4g} {unit} is outside its limits "
+                           f"[{lo:.4g}, {hi:.4g}]")
+        return "; ".join(bad) + extra
+    return (f"no solution reproduced T within tolerance (best residual {rp:.3g} m, {rr:.3g} "
+            f"rad; tol {tol:g} m, {rot_tol:g} rad){extra}")
+
+
+def _result(robot: "Robot", cf: ClosedForm, b: int, qk: np.ndarray, rp: float, rr: float,
+            st: int, why: int, amount: float, tol: float, rot_tol: float) -> IKResult:
+    ok = st <= 1
+    qv = None if st == V.OUT_OF_REACH and not np.isfinite(qk).all() else qk
+    msg = "" if st == 0 else _message(robot, st, why, amount, qv, rp, rr, tol, rot_tol)
+    return IKResult(ok, qv, _STATUS[st], (rp, rr), cf.task, cf.labels[b], 0, msg,
+                    "closed-form:" + cf.family)
+
+
+def ik_all(robot: "Robot", T: object, *, q0: object = None, tol: float = 1e-9,
+           rot_tol: float = 1e-9, limit_tol: float = 1e-9, singular_tol: float = 1e-9,
+           unique: bool = True) -> Any:
+    """Every closed-form branch for T, each verified by fk.
+
+    Parameters
+    ----------
+    T : array_like, shape (4, 4) or (N, 4, 4)
+    q0 : array_like, shape (n,), optional
+        Reference for wrapping angles into the limits (the equivalent angle nearest q0) and
+        the value held by a joint that is free at a singular target. Default: ``ready``.
+    tol, rot_tol : float
+        Position (m) and rotation (rad) tolerance for ``ok``.
+    limit_tol : float
+        A joint this close outside a limit is put on the limit.
+    singular_tol : float
+        Below this (sine of a joint angle, or distance in m) a configuration is singular.
+    unique : bool
+        For one pose, drop branches whose q equals an earlier one (a fully stretched
+        planar arm has exactly one solution).
+
+    Returns
+    -------
+    list of IKResult
+        For one pose: one per branch, out-of-limit branches included with status
+        JOINT_LIMITS; empty when T is out of reach. For (N, 4, 4): one IKBatchResult per
+        branch (length N each).
+
+    Raises
+    ------
+    NoClosedFormError
+        When the robot has no closed form.
+    """
+    cf = closed_form(robot)
+    A, single = targets(T)
+    tol, rot_tol = _tol("tol", tol), _tol("rot_tol", rot_tol)
+    limit_tol, singular_tol = _tol("limit_tol", limit_tol), _tol("singular_tol", singular_tol)
+    qref = _q0(robot, q0)
+    q, rp, rr, st, why, amount = _run_closed(robot, cf, A, qref, tol, rot_tol, limit_tol,
+                                             singular_tol)
+    B = len(cf.labels)
+    if single:
+        if np.all(st[0] == V.OUT_OF_REACH):
+            return []
+        out: list[IKResult] = []
+        kept: list[np.ndarray] = []
+        for b in range(B):
+            if st[0, b] == V.OUT_OF_REACH and not np.isfinite(q[0, b]).all():
+                continue
+            if unique and any(np.max(np.abs(q[0, b] - k)) < 1e-9 for k in kept):
+                continue
+            kept.append(q[0, b])
+            out.append(_result(robot, cf, b, q[0, b], float(rp[0, b]), float(rr[0, b]),
+                               int(st[0, b]), int(why[0]), float(amount[0]), tol, rot_tol))
+        return out
+    return [_batch(robot, cf.task, "closed-form:" + cf.family, q[:, b], rp[:, b], rr[:, b],
+                   st[:, b], why, amount, [cf.labels[b]] * A.shape[0],
+                   np.zeros(A.shape[0], dtype=np.int64), tol, rot_tol) for b in range(B)]
+
+
+def _batch(robot: "Robot", task: tuple[str, ...], solver: str, q: np.ndarray, rp: np.ndarray,
+           rr: np.ndarray, st: np.ndarray, why: np.ndarray, amount: np.ndarray,
+           config: list[frozenset[str]], iters: np.ndarray, tol: float,
+           rot_tol: float) -> IKBatchResult:
+    st = np.asarray(st, dtype=np.int8)
+    msgs = tuple("" if s == 0 else _message(robot, int(s), int(why[k]), float(amount[k]),
+                                            q[k], float(rp[k]), float(rr[k]), tol, rot_tol)
+                 for k, s in enumerate(st))
+    return IKBatchResult(ok=st <= 1, q=q, status=st, residual=np.stack([rp, rr], axis=1),
+                         task=task, config=tuple(config), iterations=iters, messages=msgs,
+                         solver=solver)
+
+
+def _pick(cf: ClosedForm, q: np.ndarray, st: np.ndarray, q0: np.ndarray,
+          wanted: frozenset[str]) -> np.ndarray:
+    """Index (N,) of the branch to return: ok and matching config, nearest q0; else the
+    nearest matching branch with a q; else any matching branch."""
+    match = np.array([wanted <= lab for lab in cf.labels])
+    if not match.any():
+        known = sorted(set().union(*cf.labels))
+        raise ParameterError(f"config {' '.join(sorted(wanted))} names no configuration of this "
+                             f"arm ({cf.family}); its labels are: "
+                             f"{', '.join(known) if known else 'none'}")
+    dist = np.sum((q - q0) ** 2, axis=-1)
+    dist = np.where(np.isnan(dist), np.inf, dist)
+    big = np.where(match[None, :], 0.0, np.inf)
+    okd = np.where(st <= 1, dist, np.inf) + big
+    lim = np.where(st == V.JOINT_LIMITS, dist, np.inf) + big
+    other = np.where(np.isfinite(dist), dist + 1e6, 1e12) + big
+    best = np.minimum(np.minimum(okd, lim + 1e3), other)
+    return np.argmin(best, axis=1)
+
+
+def ik(robot: "Robot", T: object, *, q0: object = None, config: object = None,
+       tol: float = 1e-9, rot_tol: float = 1e-9, limit_tol: float = 1e-9,
+       singular_tol: float = 1e-9, method: str | None = None, **numeric: Any) -> Any:
+    """Inverse kinematics: the closed form where the robot has one, numeric otherwise.
+
+    Parameters
+    ----------
+    T : array_like, shape (4, 4) or (N, 4, 4)
+    q0 : array_like, shape (n,), optional
+        Start / reference joint vector; None means the ``ready`` pose. The closed form
+        returns the branch nearest q0 (among those ``config`` names).
+    config : str or collection of str, optional
+        Labels such as ``"LEFTY ABOVE NOFLIP"`` (closed form only).
+    tol, rot_tol : float
+        Position (m) and rotation (rad) tolerance for ``ok`` (default 1e-9 each).
+    limit_tol, singular_tol : float
+        See :func:`ik_all`.
+    method : {None, "closed", "numeric"}
+        Force a solver; None picks the closed form when there is one and no numeric-only
+        option (``weights``, ``position_only``) is given.
+    **numeric
+        ``weights`` (6,), ``position_only``, ``max_iter``, ``restarts``, ``seed``, ``lam``,
+        ``mu``: see :mod:`armkit.kinematics.ik.numeric`.
+
+    Returns
+    -------
+    IKResult for one pose, IKBatchResult for (N, 4, 4).
+
+    >>> from armkit.models import get
+    >>> r = get("puma560")
+    >>> far = r.fk(r.poses["stretch"]).copy(); far[0, 3] += 0.132
+    >>> ik(r, far).message
+    'target is 0.132 m beyond the reach of puma560'
+    """
+    unknown = set(numeric) - set(_NUMERIC_KW)
+    if unknown:
+        raise ParameterError(f"ik: unknown option(s) {sorted(unknown)}; known: tol, rot_tol, "
+                             f"limit_tol, singular_tol, method, {', '.join(_NUMERIC_KW)}")
+    if method not in (None, "closed", "numeric"):
+        raise ParameterError(f"method must be None, 'closed' or 'numeric', got {method!r}")
+    wanted = parse_config(config)
+    A, single = targets(T)
+    tol, rot_tol = _tol("tol", tol), _tol("rot_tol", rot_tol)
+    limit_tol, singular_tol = _tol("limit_tol", limit_tol), _tol("singular_tol", singular_tol)
+    qs = _q0(robot, q0)
+    cf: ClosedForm | None = None
+    if method != "numeric" and not (numeric.get("weights") is not None
+                                    or numeric.get("position_only")):
+        try:
+            cf = closed_form(robot)
+        except NoClosedFormError:
+            if method == "closed":
+                raise
+    if cf is None:
+        if wanted:
+            raise ParameterError(f"config {' '.join(sorted(wanted))}: the numeric solver "
+                                 f"does not choose configurations; give q0 instead")
+        return _ik_numeric(robot, A, single, qs, tol, rot_tol, numeric)
+    q, rp, rr, st, why, amount = _run_closed(robot, cf, A, qs, tol, rot_tol, limit_tol,
+                                             singular_tol)
+    pick = _pick(cf, q, st, qs, wanted)
+    N = A.shape[0]
+    idx = np.arange(N)
+    qb, rpb, rrb, stb = q[idx, pick], rp[idx, pick], rr[idx, pick], st[idx, pick]
+    if single:
+        return _result(robot, cf, int(pick[0]), qb[0], float(rpb[0]), float(rrb[0]),
+                       int(stb[0]), int(why[0]), float(amount[0]), tol, rot_tol)
+    return _batch(robot, cf.task, "closed-form:" + cf.family, qb, rpb, rrb, stb, why, amount,
+                  [cf.labels[int(b)] for b in pick], np.zeros(N, dtype=np.int64), tol, rot_tol)
+
+
+def _ik_numeric(robot: "Robot", A: np.ndarray, single: bool, q0: np.ndarray, tol: float,
+                rot_tol: float, kw: dict[str, Any]) -> Any:
+    N = A.shape[0]
+    opts = {k: kw[k] for k in _NUMERIC_KW if k in kw}
+    w = NUM.weights_of(opts.get("weights"), bool(opts.get("position_only", False)))
+    task = NUM.task_of(w)
+    q, ok, it, att, ep, er = NUM.solve_numeric(robot, A, np.broadcast_to(q0, (N, robot.n)),
+                                               tol=tol, rot_tol=rot_tol, **opts)
+    st = np.where(ok, V.SOLVED, V.NOT_CONVERGED).astype(np.int8)
+    why = np.zeros(N, dtype=np.int8)
+    if single:
+        msg = "" if ok[0] else _message(robot, V.NOT_CONVERGED, 0, 0.0, q[0], float(ep[0]),
+                                        float(er[0]), tol, rot_tol,
+                                        f" after {int(att[0])} attempts and {int(it[0])} "
+                                        f"iterations (the target may be out of reach)")
+        return IKResult(bool(ok[0]), q[0], _STATUS[int(st[0])], (float(ep[0]), float(er[0])),
+                        task, frozenset(), int(it[0]), msg, "numeric:lm")
+    return _batch(robot, task, "numeric:lm", q, ep, er, st, why, np.zeros(N),
+                  [frozenset()] * N, it, tol, rot_tol)
+
+
+__all__ = ["ik", "ik_all", "targets"]
