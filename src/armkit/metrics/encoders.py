@@ -99,12 +99,12 @@ class ResolutionTable:
 
         >>> from armkit.models import get
         >>> print(resolution_table(get("cartesian3"), 8).format(mm=True))
-        joint  type  encoder         travel    counts   step
-            1  P     8 bits/range    1000 mm      256   3.90625 mm
-            2  P     8 bits/range    1000 mm      256   3.90625 mm
-            3  P     8 bits/range    1000 mm      256   3.90625 mm
+        joint  type  encoder                  travel       counts  step
+            1  P     8 bits/range               1000 mm          256  3.90625 mm
+            2  P     8 bits/range               1000 mm          256  3.90625 mm
+            3  P     8 bits/range               1000 mm          256  3.90625 mm
         """
-        lines = ["joint  type  encoder         travel    counts   step"]
+        lines = ["joint  type  encoder                  travel       counts  step"]
         for r in self.rows:
             if r.kind == "R":
                 f, u = (180.0 / math.pi, "deg") if deg else (1.0, "rad")
@@ -114,8 +114,8 @@ class ResolutionTable:
             enc = f"{e.bits} bits/{e.over}"
             if e.over == "turn":
                 enc += f" n={e.slots} z={e.gear_ratio:g}"
-            lines.append(f"{r.joint:5d}  {r.kind:<4}  {enc:<14}  {r.travel * f:6.4g} {u:<3} "
-                         f"{r.counts:8.6g}   {r.step * f:.6g} {u}")
+            lines.append(f"{r.joint:5d}  {r.kind:<4}  {enc:<23}  {r.travel * f:6.4g} {u:<3}  "
+                         f"{r.counts:10.6g}  {r.step * f:.6g} {u}")
         return "\n".join(lines)
 
     def __str__(self) -> str:
@@ -222,6 +222,30 @@ def quantise(robot: "Robot", q: object, bits: object) -> np.ndarray:
     return np.clip(out, lo, hi)
 
 
+def count_values(robot: "Robot", bits: object, joint: int, *,
+                 limit: int = 1_000_000) -> np.ndarray:
+    """Every addressable value of joint ``joint`` (1-based) within its limits, ascending.
+
+    >>> from armkit.models import get
+    >>> count_values(get("cartesian3"), 2, 1).tolist()
+    [0.0, 0.25, 0.5, 0.75, 1.0]
+    """
+    if not (isinstance(joint, (int, np.integer)) and 1 <= joint <= robot.n):
+        raise ParameterError(f"joint: expected an index from 1 to {robot.n}, got {joint!r}")
+    i = int(joint) - 1
+    row = resolution_table(robot, bits).rows[i]
+    lo, hi = robot.qlim[i]
+    if row.step == 0:
+        return np.array([lo])
+    anchor = lo if row.encoder.over == "range" else 0.0
+    k0 = math.ceil((lo - anchor) / row.step - 1e-9)
+    k1 = math.floor((hi - anchor) / row.step + 1e-9)
+    if k1 - k0 + 1 > limit:
+        raise ParameterError(f"joint {joint} has {k1 - k0 + 1} counts, more than {limit}; use "
+                             f"fewer bits")
+    return np.clip(anchor + np.arange(k0, k1 + 1) * row.step, lo, hi)
+
+
 def steps_of(robot: "Robot", bits: object) -> np.ndarray:
     """One count of every joint, shape (n,) (rad or m); shorthand for the table's steps.
 
@@ -250,4 +274,4 @@ def as_joint_vector(robot: "Robot", x: object, what: str) -> np.ndarray:
 
 
 __all__ = ["Encoder", "JointResolution", "ResolutionTable", "encoders_for",
-           "resolution_table", "quantise", "steps_of", "as_joint_vector"]
+           "resolution_table", "quantise", "count_values", "steps_of", "as_joint_vector"]

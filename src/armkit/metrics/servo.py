@@ -7,7 +7,9 @@ nearest count q_c, whose tool point is the achievable point **A**; the desired p
 joint: rad for revolute, m for prismatic joints), so the attained points **R** scatter
 around A. Optional link errors (``link_sigma``, m, added to every a and d) stand for the
 mechanical part: they are drawn once, as one robot built slightly off its drawing, so they
-move the mean attained point (accuracy) but not the scatter (repeatability).
+move the mean attained point (accuracy) but not the scatter (repeatability). The joint
+errors and the link errors come from two independent streams of the seed, so the same seed
+gives the same joint errors with or without link errors.
 
 Figures of a run of n visits with attained points P_j and barycentre P-bar:
 
@@ -33,7 +35,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from armkit.errors import ParameterError
-from armkit.metrics.encoders import as_joint_vector, quantise, steps_of
+from armkit.metrics.encoders import as_joint_vector, count_values, quantise, steps_of
 from armkit.metrics.envelope import check_samples
 from armkit.metrics.toolres import quantisation_bound
 
@@ -165,12 +167,12 @@ def repeatability(robot: "Robot", q: object, *, bits: object, sigma: object, tri
                              f"{qd.shape}")
     trials = check_samples(trials, "trials")
     s = as_joint_vector(robot, sigma, "sigma")
-    rng = np.random.default_rng(seed)
+    rng_joints, rng_links = np.random.default_rng(seed).spawn(2)
     qc = quantise(robot, qd, bits)
-    built = built_robot(robot, float(link_sigma), rng)
+    built = built_robot(robot, float(link_sigma), rng_links)
     D = robot.fk(qd)[:3, 3]
     A = robot.fk(qc)[:3, 3]
-    qa = qc + rng.normal(0.0, 1.0, (trials, robot.n)) * s
+    qa = qc + rng_joints.normal(0.0, 1.0, (trials, robot.n)) * s
     P = built.fk(qa)[:, :3, 3]
     mean = P.mean(axis=0)
     lj = np.linalg.norm(P - mean, axis=1)
@@ -299,16 +301,16 @@ def addressable_grid(robot: "Robot", bits: object, *, joints: tuple[int, int] = 
                              f"got {joints!r}")
     steps = steps_of(robot, bits)
     i, j = int(joints[0]) - 1, int(joints[1]) - 1
-    n_i = int(round((robot.qlim[i, 1] - robot.qlim[i, 0]) / steps[i])) + 1 if steps[i] else 1
-    n_j = int(round((robot.qlim[j, 1] - robot.qlim[j, 0]) / steps[j])) + 1 if steps[j] else 1
-    if n_i * n_j > MAX_GRID:
-        raise ParameterError(f"addressable_grid: {n_i} x {n_j} points is more than {MAX_GRID}; "
-                             f"use fewer bits")
-    ci, cj = np.meshgrid(np.arange(n_i), np.arange(n_j), indexing="ij")
+    vi = count_values(robot, bits, i + 1, limit=MAX_GRID)
+    vj = count_values(robot, bits, j + 1, limit=MAX_GRID)
+    if vi.size * vj.size > MAX_GRID:
+        raise ParameterError(f"addressable_grid: {vi.size} x {vj.size} points is more than "
+                             f"{MAX_GRID}; use fewer bits")
+    ci, cj = np.meshgrid(np.arange(vi.size), np.arange(vj.size), indexing="ij")
     counts = np.stack([ci.ravel(), cj.ravel()], axis=1)
     Q = np.tile(q0, (counts.shape[0], 1))
-    Q[:, i] = np.minimum(robot.qlim[i, 0] + counts[:, 0] * steps[i], robot.qlim[i, 1])
-    Q[:, j] = np.minimum(robot.qlim[j, 0] + counts[:, 1] * steps[j], robot.qlim[j, 1])
+    Q[:, i] = vi[counts[:, 0]]
+    Q[:, j] = vj[counts[:, 1]]
     P = robot.fk(Q)[:, :3, 3]
     return AddressableGrid(robot.name, (int(joints[0]), int(joints[1])), q0, counts, P,
                            steps[[i, j]])
