@@ -1,0 +1,147 @@
+"""``armkit run PROGRAM``: check and run a VAL program on the simulated controller.
+
+Exit status: 0 when the program completes, 2 for an error found before any motion (syntax,
+an undefined name, a wrong argument), 1 for a run-time fault (unreachable, joint limit,
+floor collision, WAIT timeout, runaway loop). With ``--json`` the result goes to standard
+output as JSON: final joints in degrees (prismatic joints in mm), the pose in mm and
+degrees (ZYZ o, a, t as VAL's TRANS), the time, gripper, outputs, parts, the log and the
+error (line, column, reason, kind) or null.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from typing import Any
+
+import numpy as np
+
+from armkit.cli._common import print_json
+from armkit.errors import ValError
+
+EXIT_OK, EXIT_FAULT, EXIT_BAD = 0, 1, 2
+
+
+def _pose_json(T: np.ndarray) -> dict[str, Any]:
+    from armkit.val.locations import decompose
+
+    d = decompose(np.asarray(T)) + 0.0
+    return {"x": d[0], "y": d[1], "z": d[2], "o": d[3], "a": d[4], "t": d[5],
+            "units": "mm, deg (TRANS x, y, z, o, a, t)"}
+
+
+def _error_json(e: ValError | None) -> Any:
+    if e is None:
+        return None
+    return {"line": e.line, "column": e.column, "reason": e.reason,
+            "kind": getattr(e, "kind", "check"), "message": str(e)}
+
+
+def result_json(result: Any, robot: Any) -> dict[str, Any]:
+    """The JSON form of a :class:`armkit.val.RunResult`.
+
+    >>> import armkit.val
+    >>> from armkit.models import get
+    >>> d = result_json(armkit.val.run("DMOVE (J1, 30)"), get("puma560"))
+    >>> d["ok"], [round(v, 6) for v in d["joints_deg"][:2]]
+    (True, [30.0, 90.0])
+    """
+    from armkit.val.locations import joints_user
+
+    g = result.gripper
+    return {
+        "ok": result.ok, "status": result.status.value,
+        "joints_deg": joints_user(result.q, robot.joint_types).tolist(),
+        "pose": _pose_json(result.pose), "time": result.time,
+        "gripper": {"open": g.open, "gap_mm": g.gap_m * 1e3, "force_n": g.force_n,
+                    "holding": g.holding},
+        "outputs": {str(k): v for k, v in result.outputs.items()},
+        "parts": {n: {**_pose_json(p.pose), "held": p.held, "location": p.location}
+                  for n, p in result.parts.items()},
+        "typed": [{"time": t, "line": ln, "text": s} for t, ln, s in result.typed],
+        "log": [{"time": e.time, "line": e.line, "instruction": e.instruction,
+                 "message": e.message} for e in result.log],
+        "error": _error_json(result.error), "instructions": result.instructions,
+    }
+
+
+def plot_run(result: Any, robot: Any, path: str) -> None:
+    """Joint angles against time and the tool path (x, y, z in mm) of a run, to ``path``."""
+    from armkit.plot import figure
+
+    tr = result.trajectory
+    t, q = np.asarray(tr.t), np.asarray(tr.q)
+    fig: Any = figure(figsize=(10, 4.5))
+    ax1 = fig.add_subplot(1, 2, 1)
+    for j in range(q.shape[1]):
+        scale = 180 / math.pi if robot.joint_types[j] == "R" else 1e3
+        ax1.plot(t, q[:, j] * scale, label=f"J{j + 1}")
+    ax1.set_xlabel("time (s)")
+    ax1.set_ylabel("joint (deg or mm)")
+    ax1.legend(fontsize="small")
+    ax1.set_title("joints")
+    ax2 = fig.add_subplot(1, 2, 2, projection="3d")
+    step = max(1, len(t) // 2000)
+    P = np.asarray(robot.fk(q[::step]))[:, :3, 3] * 1e3
+    ax2.plot(P[:, 0], P[:, 1], P[:, 2], lw=1)
+    for name, p in result.parts.items():
+        x, y, z = p.pose[:3, 3] * 1e3
+        ax2.scatter([x], [y], [z], s=12)
+        ax2.text(x, y, z, name, fontsize=6)
+    ax2.set_xlabel("x (mm)")
+    ax2.set_ylabel("y (mm)")
+    ax2.set_zlabel("z (mm)")
+    ax2.set_title("tool path" + ("" if result.ok else " (to the fault)"))
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from armkit.val.session import Session
+
+    try:
+        s = Session(args.robot, args.cell, speed=args.speed,
+                    max_instructions=args.max_instructions)
+        s.load(args.program)
+        result = s.execute(args.name, args.cycles)
+    except ValError as e:
+        if args.json:
+            print_json({"ok": False, "status": "error", "error": _error_json(e)})
+        print(f"armkit run: {args.program}: {e}", file=sys.stderr)
+        return EXIT_BAD
+    if args.plot:
+        plot_run(result, s.robot, args.plot)
+    if args.json:
+        print_json(result_json(result, s.robot))
+    else:
+        for t, ln, text in result.typed:
+            print(f"{t:8.2f} s  line {ln}: {text}")
+        print(result.summary())
+    if not result.ok:
+        if not args.json:
+            print(f"armkit run: fault: {result.error}", file=sys.stderr)
+        return EXIT_FAULT
+    return EXIT_OK
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``run`` sub-command."""
+    p = subparsers.add_parser("run", help="run a VAL program on the simulated controller",
+                              description=__doc__,
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("program", help="VAL program file (.val)")
+    p.add_argument("--robot", default=None, help="zoo name or robot file (default: the "
+                   "cell's robot, else puma560)")
+    p.add_argument("--cell", default=None, help="work-cell YAML file")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.add_argument("--plot", metavar="OUT.png", help="write joints and tool path to a PNG")
+    p.add_argument("--speed", type=float, default=100.0, help="monitor speed, percent")
+    p.add_argument("--program-name", dest="name", default=None,
+                   help="which program of the file to run (default: the first)")
+    p.add_argument("--cycles", type=int, default=1, help="run it this many times")
+    p.add_argument("--max-instructions", type=int, default=1_000_000,
+                   help="instruction budget (a runaway loop becomes a fault)")
+    p.set_defaults(func=cmd_run)
