@@ -10,6 +10,7 @@ as it was. See ``docs/cell.md`` and ``notes/controller_api.md``.
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping
@@ -96,6 +97,22 @@ class _Watch:
     def __init__(self, on: bool, immediate: bool, callback: Callable[[Reaction], Any] | None,
                  last: bool) -> None:
         self.on, self.immediate, self.callback, self.last = on, immediate, callback, last
+
+
+def _logs_faults(fn: Callable[..., Any]) -> Callable[..., Any]:
+    """Log a ControllerFault raised by a public operation (once), then let it propagate."""
+
+    @functools.wraps(fn)
+    def wrapper(self: "Controller", *args: Any, **kwargs: Any) -> Any:
+        try:
+            return fn(self, *args, **kwargs)
+        except ControllerFault as fault:
+            if not getattr(fault, "_armkit_logged", False):
+                self._log(f"fault ({fault.kind}): {fault.reason}")
+                fault._armkit_logged = True  # type: ignore[attr-defined]
+            raise
+
+    return wrapper
 
 
 def _percent(value: object, name: str, *, upper: float | None = None) -> float:
@@ -346,6 +363,7 @@ class Controller:
         self._line, self._instruction = int(line), str(instruction)
 
     # ================================================================== motion
+    @_logs_faults
     def move(self, target: object, *, via: object = None) -> None:
         """Joint-interpolated motion to ``target``, all joints finishing together.
 
@@ -373,6 +391,7 @@ class Controller:
             check_limits(self.robot.qlim, m.q, "the move through the via point")
         self._run(m, "move", consume_request=used_request)
 
+    @_logs_faults
     def move_straight(self, T: object) -> None:
         """Straight-line motion of the tool point to pose ``T`` (4, 4) at the tool speed,
         orientation interpolated along the way (``trajectory.cartesian_line``).
@@ -417,6 +436,7 @@ class Controller:
                                   f"{' '.join(sorted(end_cfg))})", "config")
         self._run(m, "line")
 
+    @_logs_faults
     def move_joints_delta(self, dq: Mapping[int, float]) -> None:
         """Joint-interpolated move by increments: joint index (1-based) -> change (rad/m)."""
         q1 = self._q.copy()
@@ -429,6 +449,7 @@ class Controller:
         check_limits(self.robot.qlim, q1[None], "DMOVE")
         self._run(joint_motion(self._q, q1, *self._limits(), self._dt), "joint move")
 
+    @_logs_faults
     def drive(self, joint: int, change: float, speed_percent: float) -> None:
         """Move one joint by ``change`` (rad or m) at ``speed_percent`` of its rated speed
         and acceleration (times the monitor speed)."""
@@ -445,10 +466,12 @@ class Controller:
         amax = self.robot.qdd_max * frac * min(self._accel) / 100.0
         self._run(joint_motion(self._q, q1, vmax, amax, self._dt, "drive"), "drive")
 
+    @_logs_faults
     def ready(self) -> None:
         """Joint move to the robot's ``ready`` pose."""
         self.move(("joints", self.robot.poses["ready"]))
 
+    @_logs_faults
     def delay(self, seconds: float) -> None:
         """Stand still for ``seconds`` (rounded up to ticks); a watched input can cut it short.
 
@@ -467,6 +490,7 @@ class Controller:
         self._deliver()
 
     # ================================================================== end effector
+    @_logs_faults
     def open_gripper(self, immediate: bool = False) -> None:
         """Open the fingers: at the start of the next motion, or now (then the gripper's
         ``speed_s`` passes). A held part is released where it is."""
@@ -477,6 +501,7 @@ class Controller:
             self._gripper.pending = act
             self._log("open (at the next motion)")
 
+    @_logs_faults
     def close_gripper(self, immediate: bool = False, *, gap: float | None = None,
                       force: float | None = None) -> None:
         """Close the fingers, to ``gap`` (m) or fully, with ``force`` (N) or the gripper's
@@ -501,6 +526,7 @@ class Controller:
             self._gripper.pending = act
             self._log("close (at the next motion)")
 
+    @_logs_faults
     def grasp(self, min_gap: float) -> bool:
         """Close now; False when the fingers end below ``min_gap`` (m): nothing was gripped."""
         self.close_gripper(True)
@@ -509,6 +535,7 @@ class Controller:
                   f"{'>=' if ok else '<'} {float(min_gap) * 1e3:g} mm")
         return ok
 
+    @_logs_faults
     def center(self) -> None:
         """Close slowly until contact (twice the gripper time); a gripped part is re-seated
         with its grasp frame on the tool frame."""
@@ -555,6 +582,7 @@ class Controller:
         """State of input ``n`` now (from the cell's script; off when not scripted)."""
         return self._signals.input(self._port(n), self.time)
 
+    @_logs_faults
     def wait_input(self, n: int, on: bool = True, *, timeout: float | None = None) -> bool:
         """Advance simulated time until input ``n`` is ``on`` (True) or off (False).
 
@@ -630,7 +658,6 @@ class Controller:
         self.log.append(Event(self.time, self._line, self._instruction, message))
 
     def _fault(self, reason: str, kind: str) -> ControllerFault:
-        self._log(f"fault ({kind}): {reason}")
         return ControllerFault(reason, kind)
 
     def _joints(self, q: object, name: str) -> np.ndarray:

@@ -86,10 +86,17 @@ class Parts:
         return self.arrival(name) <= t + 1e-12
 
     # ------------------------------------------------------------------ sensing
+    def _at(self, p: _Part, location: str) -> bool:
+        T = self._locations.get(location)
+        if T is None:
+            return False
+        return float(np.linalg.norm(p.pose[:3, 3] - T[:3, 3])) <= p.spec.grasp_tolerance
+
     def present(self, location: str, t: float) -> bool:
-        """True when an arrived part rests (not held) at ``location`` at time ``t``."""
+        """True when an arrived part rests (not held) at ``location`` (within its grasp
+        tolerance of the location's position) at time ``t``."""
         for name, p in self._parts.items():
-            if p.rest == location and not p.held and self.arrived(name, t):
+            if not p.held and self.arrived(name, t) and self._at(p, location):
                 return True
         return False
 
@@ -97,7 +104,7 @@ class Parts:
         """Arrival times in (t0, t1] of parts that appear at ``location``."""
         out = []
         for name, p in self._parts.items():
-            if p.rest == location and not p.held:
+            if not p.held and self._at(p, location):
                 a = self.arrival(name)
                 if t0 < a <= t1:
                     out.append(a)
