@@ -118,22 +118,29 @@ def test_pose_target_uses_ik_and_reaches_it(puma, down):
     assert np.allclose(ctl.pose[:3, 3], [0.65, 0.1, 0.4])
 
 
-def test_config_request_applies_at_next_joint_move(puma, down):
+def test_config_request_applies_at_next_joint_move(puma):
     ctl = Controller(puma)
     ctl.request_config("LEFTY")
     assert ctl.requested_config == {"LEFTY"}
     ctl.request_config("righty")               # replaces its pair
     assert ctl.requested_config == {"RIGHTY"}
-    ctl.request_config({"LEFTY", "BELOW"})
-    T = down(400, 300, 400)
-    try:
-        ctl.move(T)
-    except ControllerFault as f:           # that branch may be out of the limits
-        assert f.kind in ("joint_limit", "unreachable")
-        return
-    assert {"LEFTY", "BELOW"} <= ctl.config
-    assert ctl.requested_config == frozenset()
+    q = np.array([0.2, 0.5, -2.5, -0.8, -0.6, 0.3])
+    T = puma.fk(q)                             # reachable with the wrist FLIP and NOFLIP
+    ctl.move(T)
+    assert np.allclose(ctl.q, q, atol=1e-9) and "NOFLIP" in ctl.config
+    assert ctl.requested_config == frozenset()          # used up by that move
+    ctl.request_config("BELOW FLIP")
+    ctl.move(("joints", puma.poses["ready"]))           # a precision point does not use it
+    assert ctl.requested_config == {"BELOW", "FLIP"}
+    ctl.move(T)
+    assert {"BELOW", "FLIP"} <= ctl.config
     assert np.allclose(ctl.pose, T, atol=1e-9)
+    ctl.move(T @ np.diag([1.0, 1.0, 1.0, 1.0]))        # no request: nearest, keeps it
+    assert {"BELOW", "FLIP"} <= ctl.config
+    ctl.request_config("LEFTY")
+    with pytest.raises(ControllerFault) as err:         # that branch is outside the limits
+        ctl.move(T)
+    assert err.value.kind == "joint_limit" and "LEFTY" in err.value.reason
 
 
 def test_move_joints_delta_and_drive(puma):
