@@ -35,7 +35,7 @@ def vector(x: Any, what: str, n: int | None = None) -> np.ndarray:
         a = np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError):
         raise ShapeError(f"{what}: expected numbers, got {x!r}") from None
-    if a.ndim != 1 or (n is not None and a.shape[0] != n):
+    if a.ndim != 1 or (n is not None and a.shape[0] != n) or a.size == 0:
         want = f"{n} values" if n is not None else "a 1-D list of values"
         raise ShapeError(f"{what}: expected {want}, got shape {a.shape}")
     if not np.isfinite(a).all():

@@ -168,7 +168,9 @@ class Database:
                                                      if len(lines) > 3 else "")
                     raise CellError(f"cell {self.path} is damaged ({detail}); it was left "
                                     f"untouched: restore it from a backup or an export")
-            with self.write():
+            current = (kind == "armkit" and con.execute("PRAGMA user_version").fetchone()[0]
+                       == SCHEMA_VERSION)
+            with contextlib.nullcontext() if current else self.write():
                 app_id = con.execute("PRAGMA application_id").fetchone()[0]
                 version = con.execute("PRAGMA user_version").fetchone()[0]
                 tables = con.execute("SELECT count(*) FROM sqlite_master").fetchone()[0]
@@ -184,7 +186,7 @@ class Database:
                     con.execute(f"PRAGMA user_version = {k + 1}")
             if con.execute("PRAGMA journal_mode").fetchone()[0].lower() != "wal":
                 con.execute("PRAGMA journal_mode = WAL")
-            con.execute("PRAGMA synchronous = NORMAL")
+            con.execute("PRAGMA synchronous = FULL")  # a commit survives a power cut too
             con.execute("PRAGMA foreign_keys = ON")
         except sqlite3.DatabaseError as e:
             raise CellError(f"cell {self.path} is damaged or unreadable ({e}); it was left "

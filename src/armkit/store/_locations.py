@@ -64,6 +64,22 @@ def _path_point(p: Any, i: int) -> PathPoint:
     return PathPoint(pp.location, speed, dwell)
 
 
+def _number_lists(texts: Sequence[str | None]) -> list[Any]:
+    """JSON lists of numbers (or None) -> float64 arrays (or None), parsed in one go."""
+    present = [t for t in texts if t]
+    if not present:
+        return [None] * len(texts)
+    flat = np.fromstring(",".join(t[1:-1] for t in present), sep=",")
+    lens = [t.count(",") + 1 for t in present]
+    if flat.size != sum(lens):  # something unexpected in the text: take the slow road
+        return [None if t is None else np.array(loads(t), dtype=np.float64) for t in texts]
+    if min(lens) == max(lens):  # the usual case: all of one length, no slicing needed
+        parts = iter(flat.reshape(len(lens), lens[0]))
+    else:
+        parts = iter(np.split(flat, np.cumsum(lens)[:-1]))
+    return [next(parts) if t else None for t in texts]
+
+
 class LocationsMixin:
     """Locations, paths, frames."""
 
@@ -210,32 +226,38 @@ class LocationsMixin:
             sql = f"SELECT {_LOC_COLS} FROM locations"
             rows = self._db.query(sql + (" WHERE kind = ?" if kind else "") + " ORDER BY id",
                                   (kind,) if kind else ())
+        if not rows:
+            return []
+        # values are JSON lists of numbers: parse them all in one C call, then slice
+        values = _number_lists([r[2] for r in rows])
+        joints = _number_lists([r[3] for r in rows])
         trans = [i for i, r in enumerate(rows) if r[1] == "trans"]
-        poses = None
+        poses: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         if trans:
-            tr = np.array([_units.pad6(loads(rows[i][2])) for i in trans], dtype=np.float64)
+            tr = np.array([values[i] if values[i].size == 6 else _units.pad6(values[i])
+                           for i in trans], dtype=np.float64)
             scale = np.array(_units._trans_scales(units))
             tr = np.where(scale != 1.0, tr * scale, tr)
-            poses = _pose_of_trans(tr)
-        out: list[Location] = []
-        k = 0
-        masks: dict[tuple[Any, int], list[bool]] = {}
-        for r in rows:
-            name, kind_, value, joints, config, robot, by, at = r
-            cfg = frozenset(config.split(",")) if config else frozenset()
-            q = None
-            jv = loads(value) if kind_ == "precision" else (loads(joints) if joints else None)
+            T = _pose_of_trans(tr)
+            poses = {i: (T[k], tr[k]) for k, i in enumerate(trans)}
+        qs: dict[int, np.ndarray] = {}
+        groups: dict[tuple[Any, int], list[int]] = {}
+        for i, r in enumerate(rows):
+            jv = values[i] if r[1] == "precision" else joints[i]
             if jv is not None:
-                key = (robot, len(jv))
-                if key not in masks:
-                    masks[key] = self._revolute(robot, len(jv))
-                q = _units.joints_to_si(jv, masks[key], units)
-            if kind_ == "precision":
-                out.append(Location(name, kind_, None, None, q, cfg, robot, by, at))
-            else:
-                assert poses is not None
-                out.append(Location(name, kind_, poses[k], tr[k], q, cfg, robot, by, at))
-                k += 1
+                groups.setdefault((r[5], len(jv)), []).append(i)
+        for (robot, n), idx in groups.items():
+            scale = np.array(_units._joint_scales(self._revolute(robot, n), units))
+            a = np.array([values[i] if rows[i][1] == "precision" else joints[i] for i in idx],
+                         dtype=np.float64)
+            a = np.where(scale != 1.0, a * scale, a)
+            qs.update(zip(idx, a))
+        out: list[Location] = []
+        empty: frozenset[str] = frozenset()
+        for i, (name, kind_, _, _, config, robot, by, at) in enumerate(rows):
+            cfg = frozenset(config.split(",")) if config else empty
+            pose, trv = poses.get(i, (None, None))
+            out.append(Location(name, kind_, pose, trv, qs.get(i), cfg, robot, by, at))
         return out
 
     def rename_location(self, old: str, new: str) -> None:

@@ -229,11 +229,11 @@ class CellStore(LocationsMixin, HistoryMixin):
             if self.robot_name is not None:
                 out["robot"] = self.robot_name
             out["units"] = self.units
+            rows = self._db.query("SELECT name, kind, value FROM locations ORDER BY id")
+            values = loads("[" + ",".join(r[2] for r in rows) + "]")
             out["locations"] = {
-                n: loads(v) if (k == "trans") == (not n.startswith("#")) else
-                {"joints": loads(v)}
-                for n, k, v in self._db.query("SELECT name, kind, value FROM locations "
-                                              "ORDER BY id")}
+                n: v if (k == "trans") == (not n.startswith("#")) else {"joints": v}
+                for (n, k, _), v in zip(rows, values)}
             out.update(self.setup)
         return out
 

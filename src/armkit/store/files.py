@@ -57,9 +57,10 @@ def _yaml_dump(data: Any, path: str) -> None:
 def _yaml_load(path: str) -> Any:
     import yaml
 
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # the C loader is 5-10x faster
     try:
         with open(path, encoding="utf-8") as f:
-            return yaml.safe_load(f)
+            return yaml.load(f, Loader=loader)
     except yaml.YAMLError as e:
         raise CellError(f"{path}: not valid YAML ({e})") from None
     except UnicodeDecodeError:
