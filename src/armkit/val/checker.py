@@ -152,6 +152,8 @@ def _positive(e: Optional[isa.Expr], what: str, *, upper: Optional[float] = None
 
 def _check_instr(ins: isa.Instr, r: isa.Routine, unit: isa.Unit, n: Optional[int],
                  rname: str, max_gap: Optional[float]) -> None:
+    if isinstance(ins, isa.React):
+        _check_signal(ins.signal, "REACTI" if ins.immediate else "REACT")
     if isinstance(ins, (isa.CallRoutine, isa.React)):
         name = ins.name if isinstance(ins, isa.CallRoutine) else ins.routine
         if name not in r.blocks and name not in unit.routines:

@@ -99,11 +99,11 @@ class _Parser:
         raise self.fail(f"{what}, got {self.describe(t)}")
 
     def _joined(self, t: Token) -> Token:
-        """The notes write ``PATH 1`` and ``FRAME 1``: a name directly followed by digits
-        on the same line is read as one name (``PATH1``)."""
+        """The notes write ``PATH 1`` and ``FRAME 1``: the names PATH, FRAME and ROUTE
+        followed by digits on the same line are read as one name (``PATH1``)."""
         n = self.tok
         if (n.kind == "NUMBER" and n.text.isdigit() and n.line == t.line
-                and not self.is_op() and t.kind == "NAME" and t.value not in KEYWORDS):
+                and t.kind == "NAME" and t.value in ("PATH", "FRAME", "ROUTE")):
             self.advance()
             return Token(t.kind, f"{t.value}{n.text}", t.line, t.col, t.text + n.text)
         return t
@@ -123,14 +123,14 @@ class _Parser:
         while self.is_op(":"):
             t = self.advance()
             right = self.or_expr("expected a location after ':'")
-            left = ast.Compound(t.line, t.col, left, right)
+            left = ast.Compound(left.line, left.col, left, right)
         return left
 
     def or_expr(self, what: str) -> ast.Expr:
         left = self.and_expr(what)
         while self.is_word("OR"):
             t = self.advance()
-            left = ast.Binary(t.line, t.col, "OR", left, self.and_expr("expected an "
+            left = ast.Binary(left.line, left.col, "OR", left, self.and_expr("expected an "
                               "expression after OR"))
         return left
 
@@ -138,7 +138,7 @@ class _Parser:
         left = self.not_expr(what)
         while self.is_word("AND"):
             t = self.advance()
-            left = ast.Binary(t.line, t.col, "AND", left, self.not_expr("expected an "
+            left = ast.Binary(left.line, left.col, "AND", left, self.not_expr("expected an "
                               "expression after AND"))
         return left
 
@@ -154,7 +154,7 @@ class _Parser:
         if self.is_op(*_CMP):
             t = self.advance()
             op = "==" if t.value == "=" else str(t.value)
-            left = ast.Binary(t.line, t.col, op, left,
+            left = ast.Binary(left.line, left.col, op, left,
                               self.sum(f"expected an expression after {t.value!r}"))
         return left
 
@@ -162,7 +162,7 @@ class _Parser:
         left = self.term(what)
         while self.is_op("+", "-"):
             t = self.advance()
-            left = ast.Binary(t.line, t.col, str(t.value), left,
+            left = ast.Binary(left.line, left.col, str(t.value), left,
                               self.term(f"expected an expression after {t.value!r}"))
         return left
 
@@ -170,7 +170,7 @@ class _Parser:
         left = self.unary(what)
         while self.is_op("*", "/") or self.is_word("MOD"):
             t = self.advance()
-            left = ast.Binary(t.line, t.col, str(t.value), left,
+            left = ast.Binary(left.line, left.col, str(t.value), left,
                               self.unary(f"expected an expression after {t.value!r}"))
         return left
 
@@ -186,7 +186,7 @@ class _Parser:
         base = self.primary(what)
         if self.is_op("^"):
             t = self.advance()
-            return ast.Binary(t.line, t.col, "^", base,
+            return ast.Binary(base.line, base.col, "^", base,
                               self.unary("expected an exponent after '^'"))
         return base
 
@@ -262,7 +262,8 @@ class _Parser:
         raise self.fail(f"{what} needs a label (a number or a name), got {self.describe(t)}")
 
     # --------------------------------------------------------------------- statements
-    def block(self, ends: Callable[[], bool], opener: Token, what: str) -> list[ast.Stmt]:
+    def block(self, ends: Callable[[], bool], opener: Token, what: str,
+              closer: str = "") -> list[ast.Stmt]:
         body: list[ast.Stmt] = []
         while True:
             while self.tok.kind == "NEWLINE":
@@ -270,7 +271,8 @@ class _Parser:
             if self.tok.kind == "EOF" or self.tok.kind == "DIRECTIVE":
                 if ends():
                     return body
-                raise ValError(f"{what} (opened here) is not closed", opener.line, opener.col)
+                need = f"needs {closer}" if closer else "is not closed"
+                raise ValError(f"{what} (opened here) {need}", opener.line, opener.col)
             if ends():
                 return body
             body.extend(self.line())
@@ -300,7 +302,7 @@ class _Parser:
         if t.kind == "PNAME" or (t.kind == "NAME" and t.value not in KEYWORDS):
             name = self.expect_name("expected a name", allow_pname=True)
             if not self.is_op("="):
-                if name.kind == "NAME" and not self.is_op():
+                if name.kind == "NAME" and self.tok.kind != "OP":
                     raise self.fail(f"unknown instruction {name.text!r}", name)
                 raise self.fail(f"expected '=' after {name.text!r}, got "
                                 f"{self.describe(self.tok)}")
@@ -432,7 +434,8 @@ class _Parser:
     def s_ACCEL(self, t: Token, text: str) -> ast.Stmt:
         args = self.expr_list("ACCEL needs an acceleration percent")
         if len(args) > 2:
-            raise self.fail("ACCEL takes acceleration[, deceleration] percent")
+            raise ValError("ACCEL takes acceleration[, deceleration] percent", args[2].line,
+                           args[2].col)
         self.end_of("ACCEL")
         return ast.Accel(t.line, t.col, text, args[0], args[1] if len(args) > 1 else None)
 
@@ -560,14 +563,14 @@ class _Parser:
         if not self.is_word("THEN"):
             raise self.fail(f"IF condition needs THEN, got {self.describe(self.tok)}")
         self.advance()
-        then = self.block(lambda: self.is_word("ELSE", "END"), t, "IF")
+        then = self.block(lambda: self.is_word("ELSE", "END"), t, "IF", "END")
         if self.tok.kind in ("EOF", "DIRECTIVE"):
             raise ValError("IF (opened here) needs END", t.line, t.col)
         orelse: list[ast.Stmt] = []
         if self.is_word("ELSE"):
             e = self.advance()
             self.end_of("ELSE")
-            orelse = self.block(lambda: self.is_word("END"), e, "ELSE")
+            orelse = self.block(lambda: self.is_word("END"), e, "IF ... ELSE", "END")
             if not self.is_word("END"):
                 raise ValError("IF ... ELSE (opened here) needs END", e.line, e.col)
         self.close_end(t, "IF")
@@ -583,7 +586,7 @@ class _Parser:
 
     def s_DO(self, t: Token, text: str) -> ast.Stmt:
         self.end_of("DO (a loop: DO, then instructions on the next lines, then UNTIL)")
-        body = self.block(lambda: self.is_word("UNTIL"), t, "DO")
+        body = self.block(lambda: self.is_word("UNTIL"), t, "DO", "UNTIL condition")
         if not self.is_word("UNTIL"):
             raise ValError("DO (opened here) needs UNTIL condition", t.line, t.col)
         self.advance()
@@ -596,7 +599,7 @@ class _Parser:
         if self.is_word("DO"):
             self.advance()
         self.end_of("WHILE")
-        body = self.block(lambda: self.is_word("END"), t, "WHILE")
+        body = self.block(lambda: self.is_word("END"), t, "WHILE", "END")
         self.close_end(t, "WHILE")
         return ast.While(t.line, t.col, text, cond, tuple(body))
 
@@ -611,7 +614,7 @@ class _Parser:
             self.advance()
             step = self.expression("STEP needs a value")
         self.end_of("FOR")
-        body = self.block(lambda: self.is_word("END"), t, "FOR")
+        body = self.block(lambda: self.is_word("END"), t, "FOR", "END")
         self.close_end(t, "FOR")
         return ast.For(t.line, t.col, text, str(var.value), start, stop, step, tuple(body))
 
@@ -633,7 +636,7 @@ class _Parser:
         name = self.expect_name("BRANCH needs a name")
         self.end_of("BRANCH")
         body = self.block(lambda: self.is_word("END") and self.is_word(
-            "BRANCH", tok=self.ahead()), t, f"BRANCH {name.value}")
+            "BRANCH", tok=self.ahead()), t, f"BRANCH {name.value}", "END BRANCH")
         self.advance()
         self.advance()
         self.end_of("END BRANCH")
@@ -694,8 +697,7 @@ class _Parser:
             self.advance()
         if self.tok.kind != "DIRECTIVE":
             first = self.tok
-            body = self.block(lambda: False if self.tok.kind == "DIRECTIVE" else
-                              self.tok.kind == "EOF", first, "program")
+            body = self.block(lambda: self.tok.kind in ("EOF", "DIRECTIVE"), first, "program")
             if self.tok.kind == "DIRECTIVE":
                 raise self.fail(f"{self.tok.text} after instructions: put every instruction "
                                 "inside .PROGRAM name ... .END, or use no .PROGRAM at all")
@@ -715,7 +717,7 @@ class _Parser:
             if any(p.name == name.value for p in programs):
                 raise self.fail(f"program {name.value} is defined twice", name)
             body = self.block(lambda: self.tok.kind == "DIRECTIVE", d,
-                              f".PROGRAM {name.value}")
+                              f".PROGRAM {name.value}", ".END")
             if self.tok.value != ".END":
                 raise ValError(f".PROGRAM {name.value} (opened here) needs .END", d.line,
                                d.col)
