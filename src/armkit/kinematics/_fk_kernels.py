@@ -50,9 +50,10 @@ def pack(p: Any) -> np.ndarray:
     return P
 
 
-@njit
+@njit(inline="always")
 def _chain(q, s, P):  # type: ignore[no-untyped-def]
-    """T for the joint values q[s:s+n] (q flat); returns (finite, T rows 0..2 as 12 floats).
+    """T for the joint values q[s:s+n] (q flat); returns (finite, rows 0..2 of T as a
+    12-tuple, row-major). armkit's one compiled fk chain (the IK kernels use it too).
 
     The running transform is kept as its columns x (c0), y (c1), z (c2) and position p,
     and each link is applied as its elementary factors (Rz(theta) is a plane rotation of
@@ -128,15 +129,26 @@ def _chain(q, s, P):  # type: ignore[no-untyped-def]
     return finite, (x0, y0, z0, p0, x1, y1, z1, p1, x2, y2, z2, p2)
 
 
-@njit
+@njit(inline="always")
 def _store(o, s, R):  # type: ignore[no-untyped-def]
     """Write the 12 values R and the row (0, 0, 0, 1) as a 4x4 matrix into o[s:s+16]."""
-    for j in range(12):
-        o[s + j] = R[j]
-    o[s + 12] = 0.0
-    o[s + 13] = 0.0
-    o[s + 14] = 0.0
-    o[s + 15] = 1.0
+    o[s], o[s + 1], o[s + 2], o[s + 3] = R[0], R[1], R[2], R[3]
+    o[s + 4], o[s + 5], o[s + 6], o[s + 7] = R[4], R[5], R[6], R[7]
+    o[s + 8], o[s + 9], o[s + 10], o[s + 11] = R[8], R[9], R[10], R[11]
+    o[s + 12], o[s + 13], o[s + 14], o[s + 15] = 0.0, 0.0, 0.0, 1.0
+
+
+@njit
+def _rows(q, n, P, o, k0, k1):  # type: ignore[no-untyped-def]
+    """T for rows k0..k1-1 of the flat q (rows of n) into the flat o; False if any row
+    is not finite. A plain call in the threaded kernel: its per-row work stays out of
+    the parallel-loop analysis, and the arrays are passed once per chunk."""
+    good = True
+    for k in range(k0, k1):
+        ok, R = _chain(q, k * n, P)
+        _store(o, 16 * k, R)
+        good &= ok
+    return good
 
 
 def _signatures(ndim: int) -> list[Any]:
@@ -159,6 +171,10 @@ def _eager(*sigs: Any, **kw: Any) -> Callable[[Callable[..., Any]], Any]:
 OK, NONFINITE, BAD_LENGTH = 0, 1, 2
 
 
+#: rows per task of the threaded kernel
+CHUNK = 2048
+
+
 @_eager(*_signatures(1), nogil=False)
 def fk_one(q, P, out):  # type: ignore[no-untyped-def]
     """T (4, 4) for q (n,) into out; returns a status code."""
@@ -175,28 +191,20 @@ def fk_serial(Q, P, out):  # type: ignore[no-untyped-def]
     n = Q.shape[1]
     if n != int(P[_N]):
         return BAD_LENGTH
-    q = Q.reshape(Q.size)
-    o = out.reshape(out.size)
-    good = True
-    for k in range(Q.shape[0]):
-        ok, R = _chain(q, k * n, P)
-        _store(o, 16 * k, R)
-        good &= ok
-    return OK if good else NONFINITE
+    ok = _rows(Q.reshape(Q.size), n, P, out.reshape(out.size), 0, Q.shape[0])
+    return OK if ok else NONFINITE
 
 
 def _fk_threads(Q, P, out):  # type: ignore[no-untyped-def]
-    """T (N, 4, 4) for Q (N, n) into out, rows spread over threads; returns a status."""
-    n = Q.shape[1]
+    """T (N, 4, 4) for Q (N, n) into out, chunks of rows spread over threads."""
+    N, n = Q.shape
     if n != int(P[_N]):
         return BAD_LENGTH
     q = Q.reshape(Q.size)
     o = out.reshape(out.size)
     bad = 0
-    for k in prange(Q.shape[0]):
-        ok, R = _chain(q, k * n, P)
-        _store(o, 16 * k, R)
-        if not ok:
+    for c in prange((N + CHUNK - 1) // CHUNK):
+        if not _rows(q, n, P, o, c * CHUNK, min(N, (c + 1) * CHUNK)):
             bad += 1
     return OK if bad == 0 else NONFINITE
 

@@ -41,11 +41,11 @@ def fk(robot: "Robot", q: object) -> np.ndarray:
         P = robot._p._fk_packed
     except AttributeError:
         P = _packed(robot)
-    if type(q) is not np.ndarray or (q.dtype is not _F64 and q.dtype != _F64):
+    if type(q) is not _NDARRAY or (q.dtype is not _F64 and q.dtype != _F64):
         q = _as_q(robot, q)
     if P is not None:
         if q.ndim == 1:
-            out = np.empty((4, 4))
+            out = _EMPTY(_SHAPE44)
             try:
                 status = _ONE(q, P, out)
             except TypeError:  # not C-contiguous: the kernel is compiled for that only
@@ -53,7 +53,7 @@ def fk(robot: "Robot", q: object) -> np.ndarray:
             if not status:
                 return out
         elif q.ndim == 2:
-            out = np.empty((q.shape[0], 4, 4))
+            out = _EMPTY((q.shape[0], 4, 4))
             kernel = _SERIAL if q.shape[0] < _PARALLEL_MIN else _parallel()
             try:
                 status = kernel(q, P, out)
@@ -74,6 +74,7 @@ def _load_kernels(q: np.ndarray, P: np.ndarray, out: np.ndarray) -> int:
     return int(K.fk_one(q, P, out) if q.ndim == 1 else K.fk_serial(q, P, out))
 
 
+_NDARRAY, _EMPTY, _SHAPE44 = np.ndarray, np.empty, (4, 4)
 _ONE: Any = _load_kernels
 _SERIAL: Any = _load_kernels
 _PARALLEL_MIN = 1 << 62  # until the kernels are loaded
