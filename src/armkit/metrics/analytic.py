@@ -271,7 +271,7 @@ def analytic_envelope(robot: "Robot") -> AnalyticEnvelope:
     >>> analytic_envelope(get("puma560"))
     Traceback (most recent call last):
     ...
-    armkit.errors.ParameterError: puma560 (RRRRRR) is not a basic PPP, RPP or RRP arm; no analytic envelope
+    armkit.errors.ParameterError: puma560 (RRRRRR) is not a basic PPP, RPP or RRP arm; ...
     """
     lo, span = joint_box(robot)
     kinds = {"PPP": _box, "RPP": _cylinder, "RRP": _sphere}

@@ -174,7 +174,8 @@ def repeatability(robot: "Robot", q: object, *, bits: object, sigma: object, tri
     A = robot.fk(qc)[:3, 3]
     qa = qc + rng_joints.normal(0.0, 1.0, (trials, robot.n)) * s
     P = built.fk(qa)[:, :3, 3]
-    mean = P.mean(axis=0)
+    # mean about the first point: exact (zero spread) when every visit lands on the same point
+    mean = P[0] + (P - P[0]).mean(axis=0)
     lj = np.linalg.norm(P - mean, axis=1)
     l_mean = float(lj.mean())
     S_l = float(lj.std(ddof=1)) if trials > 1 else 0.0

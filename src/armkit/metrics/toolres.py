@@ -37,8 +37,8 @@ CHUNK = 20_000
 
 def _signs(n: int) -> np.ndarray:
     """The 2**(n-1) sign vectors with s_0 = +1 (the rest are their negatives)."""
-    rest = np.array(list(itertools.product((1.0, -1.0), repeat=n - 1))).reshape(-1, n - 1)
-    return np.hstack([np.ones((rest.shape[0], 1)), rest])
+    rows = [(1.0, *r) for r in itertools.product((1.0, -1.0), repeat=n - 1)]
+    return np.array(rows, dtype=np.float64).reshape(len(rows), n)
 
 
 def count_vectors(robot: "Robot", q: object, bits: object) -> np.ndarray:
@@ -59,7 +59,7 @@ def count_vectors(robot: "Robot", q: object, bits: object) -> np.ndarray:
     return np.swapaxes(J[..., :3, :], -1, -2) * steps[:, None]
 
 
-def diagonal(v: np.ndarray) -> np.ndarray:
+def diagonal(v: np.ndarray) -> Any:
     """The longest diagonal max_s |sum_i s_i v_i| of cells with edges v (..., n, 3).
 
     >>> diagonal(np.array([[3.0, 0, 0], [0, 4.0, 0]]))

@@ -46,7 +46,7 @@ def plot_envelope(ws: "WorkspaceResult", *, analytic: "AnalyticEnvelope | None" 
     unit = "mm" if mm else "m"
     p = ws.points[:max_points] * f
     r = np.hypot(p[:, 0], p[:, 1])
-    fig = figure(figsize=(11, 5))
+    fig: Any = figure(figsize=(11, 5))
     top, side = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
     top.scatter(p[:, 0], p[:, 1], s=0.5, alpha=0.3, color="tab:blue", rasterized=True)
     t = np.linspace(0, 2 * math.pi, 361)
@@ -126,7 +126,7 @@ def plot_repeatability(res: "RepeatabilityResult", *, path: object = None,
     xy = (res.points - res.A) @ E.T * f
     d = (res.D - res.A) @ E.T * f
     m = (res.mean - res.A) @ E.T * f
-    fig = figure(figsize=(6.5, 6))
+    fig: Any = figure(figsize=(6.5, 6))
     ax = fig.add_subplot(1, 1, 1)
     ax.scatter(xy[:, 0], xy[:, 1], s=4, alpha=0.5, color="tab:blue", label="attained R")
     ax.plot([0], [0], "x", color="tab:green", ms=10, mew=2, label="achievable A")
@@ -166,7 +166,7 @@ def plot_addressable_grid(grid: "AddressableGrid", *, target: object = None,
     ax_i = sorted(np.argsort(np.ptp(P, axis=0))[-2:].tolist())  # the two widest world axes
     names = "xyz"
     xy = P[:, ax_i] * f
-    fig = figure(figsize=(6.5, 6))
+    fig: Any = figure(figsize=(6.5, 6))
     ax = fig.add_subplot(1, 1, 1)
     ax.scatter(xy[:, 0], xy[:, 1], s=6, color="tab:blue", label="addressable points")
     if target is not None:
