@@ -42,7 +42,7 @@ BENCH = Path(__file__).resolve().parent
 if str(BENCH) not in sys.path:
     sys.path.insert(0, str(BENCH))
 
-from peers import ROOT, bench_args, load_peer_model, load_peers, print_table  # noqa: E402
+from peers import ROOT, bench_args, load_peer_model, load_peers, print_table
 
 ROBOTS = {"puma560": "Puma560", "panda": "Panda"}  # armkit zoo name -> rtb.models.DH class
 
@@ -185,7 +185,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         lo, hi = robot.qlim[:, 0], robot.qlim[:, 1]
         q = lo + (hi - lo) * rng.random(robot.n)
         labels = list(impl)
-        t1 = dict(zip(labels, best_us([lambda f=s: f(q) for s, _ in impl.values()],
+        t1 = dict(zip(labels, best_us([lambda f=s, q=q: f(q) for s, _ in impl.values()],
                                       repeat=repeat, min_time=min_time)))
         ta = t1["armkit fk"]
         for label in labels:
@@ -196,7 +196,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             runs = [(lb, b) for lb, (_, b) in impl.items() if b is not None]
             if N > 100_000:  # the Python loops of pin take seconds here: armkit and rtb only
                 runs = [(lb, b) for lb, b in runs if not lb.startswith("pin")]
-            tb = best_us([lambda f=b: f(Q) for _, b in runs],
+            tb = best_us([lambda f=b, Q=Q: f(Q) for _, b in runs],
                          repeat=max(2, repeat // 3) if N > 10_000 else repeat,
                          min_time=min_time)
             tbs = dict(zip([lb for lb, _ in runs], tb))

@@ -18,7 +18,8 @@ public ``fk`` then uses the vectorised numpy path instead.
 """
 from __future__ import annotations
 
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 

@@ -33,6 +33,28 @@ def fk(robot: "Robot", q: object) -> np.ndarray:
     Returns
     -------
     ndarray, shape (4, 4) or (N, 4, 4)
+
+    Raises
+    ------
+    ShapeError
+        q is not n joint values (or N rows of them).
+    NonFiniteError
+        q holds NaN or infinity.
+
+    Notes
+    -----
+    Compiled with numba (kernels cached on disk, numba imported on the first call, a
+    threaded kernel for batches of ``_fk_kernels.PARALLEL_MIN`` or more); with
+    ``ARMKIT_NO_NUMBA=1`` the same results come from vectorised numpy.
+
+    Examples
+    --------
+    >>> from armkit.models import get
+    >>> puma = get("puma560")
+    >>> fk(puma, np.zeros(6))[:3, 3].round(4)
+    array([ 0.4521, -0.15  ,  1.1036])
+    >>> fk(puma, np.zeros((3, 6))).shape
+    (3, 4, 4)
     """
     # hot path: a few type tests, one allocation, one compiled call. The length and
     # finiteness checks are fused into the kernel, which returns 0 when q was valid; any
@@ -86,7 +108,7 @@ def _parallel() -> Any:
     return K.fk_parallel()
 
 
-def _packed(robot: "Robot") -> "np.ndarray | None":
+def _packed(robot: Robot) -> np.ndarray | None:
     """The packed parameter vector of the kernels, cached on robot._p; None without numba."""
     from armkit import _accel
 
@@ -99,7 +121,7 @@ def _packed(robot: "Robot") -> "np.ndarray | None":
     return P
 
 
-def _as_q(robot: "Robot", q: object) -> np.ndarray:
+def _as_q(robot: Robot, q: object) -> np.ndarray:
     try:
         return np.asarray(q, dtype=np.float64)
     except (TypeError, ValueError):
@@ -107,7 +129,7 @@ def _as_q(robot: "Robot", q: object) -> np.ndarray:
                          f"{q!r}") from None
 
 
-def _fk_checked(robot: "Robot", q: np.ndarray) -> np.ndarray:
+def _fk_checked(robot: Robot, q: np.ndarray) -> np.ndarray:
     """fk in vectorised numpy after the full checks: the path without numba, and the one
     that raises ShapeError / NonFiniteError for what the kernels rejected."""
     q = check_q(robot, q)

@@ -1,0 +1,226 @@
+"""The fast fk path: compiled kernels vs the numpy path, fused checks, layouts, batch sizes,
+the path without numba (ARMKIT_NO_NUMBA=1) and the lazy numba import."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from tests.conftest import load_data
+
+from armkit import _accel, models
+from armkit.errors import NonFiniteError, ShapeError
+from armkit.kinematics import _fk_kernels as K
+from armkit.kinematics.fk import _fk_checked, fk
+from armkit.spatial import rotx, rotz, transl
+
+ZOO = models.names()
+BASE = transl([0.3, -0.2, 0.5]) @ rotz(0.7, homogeneous=True) @ rotx(-0.4, homogeneous=True)
+TOOL = transl([0.01, 0.02, 0.15]) @ rotx(1.1, homogeneous=True)
+needs_numba = pytest.mark.skipif(not _accel.ENABLED, reason="numba kernels disabled")
+
+
+def _random_q(robot, rng, N=None):
+    lo, hi = np.nan_to_num(robot.qlim, posinf=3.0, neginf=-3.0).T
+    shape = (robot.n,) if N is None else (N, robot.n)
+    return lo + (hi - lo) * rng.random(shape)
+
+
+def _variants(name):
+    r = models.get(name)
+    return [r, r.replace(base=BASE), r.replace(tool=TOOL), r.replace(base=BASE, tool=TOOL)]
+
+
+@pytest.mark.parametrize("name", ZOO)
+def test_kernel_agrees_with_numpy_path_for_every_zoo_robot(name):
+    rng = np.random.default_rng(7)
+    for r in _variants(name):
+        Q = _random_q(r, rng, 40)
+        ref = _fk_checked(r, Q)  # vectorised numpy: link_matrices chained with @
+        assert np.abs(fk(r, Q) - ref).max() < 1e-14
+        for q, T in zip(Q[:5], ref[:5]):
+            assert np.abs(fk(r, q) - T).max() < 1e-14
+
+
+@pytest.mark.parametrize("name", ["puma560", "panda", "stanford"])
+def test_reference_data_single_and_batch(name):
+    d = load_data(f"{name}_fk.json")
+    r = models.get(name)
+    Q, T = np.array(d["q"]), np.array(d["T"])
+    scale = np.maximum(1.0, np.abs(T))
+    assert (np.abs(r.fk(Q) - T) / scale).max() < 2e-15
+    assert (np.abs(np.array([r.fk(q) for q in Q]) - T) / scale).max() < 2e-15
+    big = np.tile(Q, (K.PARALLEL_MIN // len(Q) + 2, 1))  # the threaded kernel
+    reps = (len(big) // len(Q), 1, 1)
+    assert (np.abs(r.fk(big) - np.tile(T, reps)) / np.tile(scale, reps)).max() < 2e-15
+
+
+@settings(derandomize=True, max_examples=40)
+@given(st.lists(st.floats(-7.0, 7.0), min_size=7, max_size=7))
+def test_python_kernels_agree_with_compiled(qs):
+    """The kernels' own Python code (what runs without numba) gives the compiled result."""
+    for r in (models.get("panda").replace(base=BASE), models.get("stanford").replace(tool=TOOL)):
+        q = np.array(qs[: r.n])
+        P = K.pack(r._p)
+        out_py, out_nb = np.empty((4, 4)), np.empty((4, 4))
+        assert getattr(K.fk_one, "py_func", K.fk_one)(q, P, out_py) == K.OK
+        assert K.fk_one(q, P, out_nb) == K.OK
+        assert np.abs(out_py - out_nb).max() < 1e-14
+        assert np.abs(out_nb - _fk_checked(r, q)).max() < 1e-14
+        Q = np.stack([q, -q, 0.5 * q])
+        outs = np.empty((3, 4, 4))
+        assert getattr(K.fk_serial, "py_func", K.fk_serial)(Q, P, outs) == K.OK
+        assert np.abs(outs - fk(r, Q)).max() < 1e-14
+
+
+def test_last_row_exact_and_output_fresh():
+    r = models.get("puma560")
+    q = np.array([0.1, -0.5, 0.3, 1.0, -1.2, 2.0])
+    T1, T2 = r.fk(q), r.fk(q)
+    assert T1 is not T2 and not np.shares_memory(T1, T2)
+    assert T1.dtype == np.float64 and T1.flags.c_contiguous and T1.flags.writeable
+    assert T1[3].tolist() == [0.0, 0.0, 0.0, 1.0]
+    T1[:] = 0.0
+    assert np.array_equal(r.fk(q), T2)
+    TB = r.fk(np.stack([q] * 3))
+    assert TB[:, 3].tolist() == [[0.0, 0.0, 0.0, 1.0]] * 3
+
+
+@pytest.mark.parametrize("N", [0, 1, 2, 17, K.PARALLEL_MIN - 1, K.PARALLEL_MIN,
+                               K.PARALLEL_MIN + 1, 3 * K.CHUNK + 5])
+def test_batch_sizes_match_single_calls(N):
+    r = models.get("panda")
+    Q = _random_q(r, np.random.default_rng(N), N)
+    TB = r.fk(Q)
+    assert TB.shape == (N, 4, 4)
+    idx = sorted({0, N // 2, N - 1}) if N else []
+    for k in idx:
+        assert np.array_equal(TB[k], r.fk(Q[k]))
+
+
+def test_layouts_and_dtypes_give_the_same_result():
+    r = models.get("puma560")
+    rng = np.random.default_rng(3)
+    Q = _random_q(r, rng, 6)
+    ref = r.fk(Q)
+    wide = np.zeros((6, 12))
+    wide[:, ::2] = Q
+    ro = Q.copy()
+    ro.setflags(write=False)
+    cases = [np.asfortranarray(Q), wide[:, ::2], ro, Q.astype(">f8"), Q.tolist(), Q.T.copy().T]
+    for c in cases:
+        assert np.array_equal(r.fk(c), ref)
+    for k in range(6):
+        assert np.array_equal(r.fk(wide[k, ::2]), ref[k])  # strided 1-D
+        assert np.array_equal(r.fk(ro[k]), ref[k])  # read-only 1-D
+        assert np.array_equal(r.fk(tuple(Q[k])), ref[k])
+    ready = r.pose("ready")  # read-only array from the model
+    assert not ready.flags.writeable
+    assert np.array_equal(r.fk(ready), r.fk(ready.copy()))
+    q32 = Q[0].astype(np.float32)
+    assert np.array_equal(r.fk(q32), r.fk(q32.astype(np.float64)))
+    assert np.array_equal(r.fk([0, 0, 0, 0, 0, 0]), r.fk(np.zeros(6)))
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_nonfinite_joint_values_raise(bad):
+    r = models.get("stanford")  # revolute and prismatic joints
+    for j in range(r.n):
+        q = np.full(r.n, 0.2)
+        q[j] = bad
+        with pytest.raises(NonFiniteError, match="expected finite joint values"):
+            r.fk(q)
+    for N in (3, K.PARALLEL_MIN + 10):
+        Q = np.full((N, r.n), 0.2)
+        Q[N - 2, 2] = bad  # prismatic joint of one row
+        with pytest.raises(NonFiniteError, match="expected finite joint values"):
+            r.fk(Q)
+    assert np.isfinite(r.fk(np.full(r.n, 0.2))).all()  # and the next call is fine
+
+
+def test_shape_errors_keep_their_messages():
+    r = models.get("puma560")
+    msg = r"expected shape \(6,\) or \(N, 6\) for puma560"
+    for q in ([1.0, 2.0, 3.0], np.zeros(7), np.zeros((2, 5)), np.zeros((2, 2, 6)), 0.5,
+              np.zeros((0,))):
+        with pytest.raises(ShapeError, match=msg):
+            r.fk(q)
+    with pytest.raises(ShapeError, match="expected 6 joint values for puma560, got 'abc'"):
+        r.fk("abc")
+    with pytest.raises(ShapeError, match="expected 6 joint values"):
+        r.fk([[1, 2], [3]])
+    assert r.fk(np.zeros((0, 6))).shape == (0, 4, 4)
+    with pytest.raises(ShapeError):
+        r.fk(np.zeros((0, 5)))
+
+
+def test_packed_parameters_follow_the_robot():
+    r = models.get("puma560")
+    q = np.array([0.3, -0.2, 0.1, 0.4, 0.5, 0.6])
+    r2 = r.replace(tool=TOOL)
+    assert np.abs(r2.fk(q) - r.fk(q) @ TOOL).max() < 1e-14
+    assert np.abs(r.replace(base=BASE).fk(q) - BASE @ r.fk(q)).max() < 1e-14
+    P = K.pack(r._p)
+    assert P.shape == (K._LINKS + K._STRIDE * r.n,) and P[K._N] == r.n
+
+
+def _run(code, env_extra, *args):
+    env = {k: v for k, v in os.environ.items() if k != "ARMKIT_NO_NUMBA"}
+    env.update(env_extra)
+    out = subprocess.run([sys.executable, "-c", textwrap.dedent(code), *args], env=env,
+                         capture_output=True, text=True, timeout=120, check=False)
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def test_without_numba_same_results_and_errors():
+    d = load_data("panda_fk.json")
+    Q = np.array(d["q"])
+    code = """
+        import json, sys
+        import numpy as np
+        from armkit.models import get
+        from armkit.errors import NonFiniteError
+        r = get("panda")
+        Q = np.array(json.loads(sys.argv[1]))
+        TB, T1 = r.fk(Q), np.array([r.fk(q) for q in Q])
+        try:
+            r.fk(np.full(7, np.nan)); nan = "no error"
+        except NonFiniteError as e:
+            nan = str(e)
+        print(json.dumps({"TB": TB.tolist(), "T1": T1.tolist(), "nan": nan,
+                          "numba": "numba" in sys.modules}))
+    """
+    got = _run(code, {"ARMKIT_NO_NUMBA": "1"}, json.dumps(Q.tolist()))
+    assert got["numba"] is False
+    assert got["nan"].startswith("q: expected finite joint values")
+    r = models.get("panda")
+    for key in ("TB", "T1"):
+        assert np.abs(np.array(got[key]) - r.fk(Q)).max() < 1e-14
+        assert np.abs(np.array(got[key]) - np.array(d["T"])).max() < 1e-14
+
+
+@needs_numba
+def test_numba_is_imported_only_when_fk_first_runs():
+    code = """
+        import json, sys
+        import numpy as np
+        import armkit
+        import armkit.kinematics.fk
+        r = armkit.models.get("puma560")
+        before = "numba" in sys.modules
+        r.fk(np.zeros(6))
+        small = "numba" in sys.modules
+        from armkit.kinematics import _fk_kernels as K
+        parallel_loaded_small = bool(K._PARALLEL)
+        r.fk(np.zeros((10, 6)))
+        parallel_loaded_10 = bool(K._PARALLEL)
+        print(json.dumps([before, small, parallel_loaded_small, parallel_loaded_10]))
+    """
+    assert _run(code, {}) == [False, True, False, False]
