@@ -527,7 +527,13 @@ class Machine:
                 parts.append(e.value)
             else:
                 parts.append(f"{self.ev.num(e):g}")
-        self.typed.append((float(self.ctl.time), i.line, "".join(parts)))
+        text = "".join(parts)
+        self.typed.append((float(self.ctl.time), i.line, text))
+        log = getattr(self.ctl, "log", None)
+        if isinstance(log, list):
+            from armkit.controller import Event
+
+            log.append(Event(float(self.ctl.time), i.line, i.text, f"typed: {text}"))
 
     def x_Pause(self, i: isa.Pause) -> None:
         raise _Pause

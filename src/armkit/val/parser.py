@@ -33,6 +33,7 @@ OPERATE SIGNAL WAIT REACT REACTI IGNORE IFSIG GOTO IF THEN ELSE END DO UNTIL WHI
 STEP CALL GOSUB RETURN BRANCH SET SETI POINT DEFINE HERE TYPE PAUSE PROCEED STOP HALT NOP
 VIA BY AND OR NOT MOD ALWAYS
 """.split())
+_VALUE_WORDS = ("POINT", "HERE")      # instructions that are also location functions
 _JOINT_REF = re.compile(r"^J(\d+)$")
 _CMP = ("==", "=", "<>", "<", ">", "<=", ">=")
 
@@ -208,7 +209,7 @@ class _Parser:
             e = self.expression()
             self.expect_op(")", "unbalanced parentheses")
             return e
-        if t.kind == "NAME" and t.value not in KEYWORDS:
+        if t.kind == "NAME" and (t.value not in KEYWORDS or t.value in _VALUE_WORDS):
             self.advance()
             if self.is_op("("):
                 return self.call(t)
