@@ -99,6 +99,20 @@ class _Watch:
         self.on, self.immediate, self.callback, self.last = on, immediate, callback, last
 
 
+def _transform(T: object, name: str) -> np.ndarray:
+    """A (4, 4) rigid transform, checked cheaply (shape, finite, bottom row, R^T R = I)."""
+    a = np.asarray(T, dtype=np.float64)
+    if a.shape == (4, 4) and np.isfinite(a).all():
+        R = a[:3, :3]
+        if (abs(a[3, 0]) + abs(a[3, 1]) + abs(a[3, 2]) + abs(a[3, 3] - 1.0) < 1e-9
+                and np.abs(R.T @ R - _I3).max() < 1e-6 and np.linalg.det(R) > 0):
+            return a
+    return check_transform(a, name)           # raises with its detailed message
+
+
+_I3 = np.eye(3)
+
+
 def _logs_faults(fn: Callable[..., Any]) -> Callable[..., Any]:
     """Log a ControllerFault raised by a public operation (once), then let it propagate."""
 
@@ -145,6 +159,12 @@ class Controller:
         Starting joints (default: the robot's ``ready`` pose).
     grasp_angle_tol : float
         Largest angle (rad) between the tool's and a part's z axes for a pick.
+    line_tolerance : float
+        Largest distance (m) the tool may leave a straight line between the IK knots
+        (default 0.1 mm).
+    plan_dt : float
+        Spacing (s) of the IK knots of a straight line (at least ``sample_dt``; made
+        denser when the line tolerance needs it).
 
     Examples
     --------
@@ -157,8 +177,11 @@ class Controller:
 
     def __init__(self, robot: Any, cell: Any = None, *, speed: float = 100.0,
                  sample_dt: float = 0.01, max_time: float = 3600.0, q0: object = None,
-                 grasp_angle_tol: float = math.radians(15.0)) -> None:
+                 grasp_angle_tol: float = math.radians(15.0), line_tolerance: float = 1e-4,
+                 plan_dt: float = 0.04) -> None:
         self.robot = robot
+        self.line_tolerance = float(line_tolerance)
+        self.plan_dt = float(plan_dt)
         self.cell: Cell = Cell() if cell is None else load_cell(cell)
         self._monitor = _percent(speed, "monitor speed")
         try:
@@ -396,19 +419,25 @@ class Controller:
         """Straight-line motion of the tool point to pose ``T`` (4, 4) at the tool speed,
         orientation interpolated along the way (``trajectory.cartesian_line``).
 
-        A line that would need a change of configuration (a pending request that differs,
-        or a different configuration at the end) faults with kind ``"config"``.
+        The line keeps the current configuration at every sample (``cartesian_line`` holds
+        the IK branch). A line that would need a change of configuration (a pending
+        request that differs, or an end pose reachable only in another configuration)
+        faults with kind ``"config"``.
         """
-        from armkit.trajectory import cartesian_line
+        try:
+            from armkit.trajectory import cartesian_line
+        except ImportError:            # before the trajectory package exports it
+            from armkit.trajectory.cartesian import cartesian_line
 
-        T1 = check_transform(T, "MOVES target")
+        T1 = _transform(T, "MOVES target")
         T0 = self.pose
-        current = self.config
-        if self._config_request and not self._config_request <= current:
-            raise self._fault(f"a straight-line motion cannot change the configuration "
-                              f"({' '.join(sorted(current))} -> "
-                              f"{' '.join(sorted(self._config_request))}); use a joint "
-                              f"motion (MOVE) first", "config")
+        if self._config_request:
+            current = self.config
+            if not self._config_request <= current:
+                raise self._fault(f"a straight-line motion cannot change the configuration "
+                                  f"({' '.join(sorted(current))} -> "
+                                  f"{' '.join(sorted(self._config_request))}); use a joint "
+                                  f"motion (MOVE) first", "config")
         frac = self._check_speed()
         dist, ang = (float(np.linalg.norm(e)) for e in pose_error(T0, T1))
         v = (self._tool_speed if self._tool_speed is not None
@@ -417,23 +446,40 @@ class Controller:
         if duration == 0.0:
             self._run(joint_motion(self._q, self._q, *self._limits(), self._dt), "line")
             return
-        plan = cartesian_line(self._arm, T0, T1, duration=max(duration, self._dt),
-                              dt=self._dt, q0=self._q)
+        duration = max(duration, self._dt)
+        # IK knots every plan_dt (the joint spline between them stays within
+        # line_tolerance of the line, else the knots are made denser), samples every tick
+        plan_dt = min(max(self._dt, self.plan_dt), duration)
+        for _ in range(6):
+            plan = cartesian_line(self._arm, T0, T1, duration=duration, dt=plan_dt,
+                                  q0=self._q, floor=None, self_collision=False,
+                                  max_deviation=self.line_tolerance)
+            status = getattr(plan.status, "name", "")
+            if plan.ok:
+                break
+            if status == "JOINT_STEP":
+                duration *= 2.0              # too fast for a joint: give it more time
+            elif status == "DEVIATION" and plan_dt > self._dt:
+                plan_dt = max(self._dt, plan_dt / 4)
+            else:
+                break
         if not plan.ok:
             failure = plan.failure
             reason = getattr(failure, "reason", None) or str(failure)
-            kind = "singular" if "singular" in reason.lower() else (
-                "joint_limit" if "limit" in reason.lower() else "unreachable")
+            kind = {"SINGULARITY": "singular", "JOINT_LIMITS": "joint_limit",
+                    "JOINT_STEP": "singular"}.get(status, "unreachable")
+            current = self.config
+            if kind != "singular":
+                other = self._arm.ik(T1, q0=self._q)
+                if other.ok and frozenset(other.config) != current:
+                    raise self._fault(
+                        f"the straight line to {self._where(T1)} would need a change of "
+                        f"configuration ({' '.join(sorted(current))} -> "
+                        f"{' '.join(sorted(other.config))}): {reason}", "config")
             raise self._fault(f"straight line to {self._where(T1)}: {reason}", kind)
         vmax, amax = self._limits()
         m = timed_motion(plan.trajectory, vmax, amax, self._dt, "straight", self._q)
         check_limits(self.robot.qlim, m.q, "the straight line")
-        if m.ticks:
-            end_cfg = frozenset(self.robot.config_of(m.q_end))
-            if end_cfg != current:
-                raise self._fault(f"the straight line to {self._where(T1)} would change the "
-                                  f"configuration ({' '.join(sorted(current))} -> "
-                                  f"{' '.join(sorted(end_cfg))})", "config")
         self._run(m, "line")
 
     @_logs_faults
@@ -737,7 +783,7 @@ class Controller:
         if kind != "pose":
             raise ParameterError(f"{what}: target kind must be 'pose' or 'joints', got "
                                  f"{kind!r}")
-        T = check_transform(arr, f"{what} target")
+        T = _transform(arr, f"{what} target")
         request = self._config_request or None
         res = self._arm.ik(T, q0=self._q, config=request)
         if not res.ok:

@@ -119,9 +119,34 @@ def via_motion(q0: np.ndarray, qv: np.ndarray, q1: np.ndarray, vmax: np.ndarray,
 
 def timed_motion(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: float, kind: str,
                  q0: np.ndarray) -> Motion:
-    """Sample a planned trajectory, slowed uniformly where it would exceed the limits."""
-    f = stretch_factor(traj, vmax, amax, dt)
-    return sample(traj, traj.duration * f * (1 + 1e-9), dt, kind, q0)
+    """Sample a planned trajectory, slowed uniformly where it would exceed the limits.
+
+    The samples on the tick grid serve as the check: when their speeds and accelerations
+    are within the limits they are the motion; otherwise the trajectory is stretched by the
+    needed factor (speeds scale with 1/f, accelerations with 1/f^2) and sampled again.
+
+    >>> from armkit.trajectory import cubic
+    >>> m = timed_motion(cubic(0.0, 1.0, 1.0), np.ones(()), np.full((), 100.0), 0.01,
+    ...                  "straight", np.zeros(1))
+    >>> m.ticks, bool(np.abs(m.qd).max() <= 1.0)
+    (150, True)
+    """
+    if traj.duration <= 0.0:
+        return sample(traj, 0.0, dt, kind, q0)
+    K = max(1, int(math.ceil(traj.duration / dt - 1e-9)))
+    s = traj.duration / (K * dt)
+    tau = np.arange(1, K + 1, dtype=np.float64) * (dt * s)
+    tau[-1] = traj.duration
+    q, qd, qdd = traj(np.concatenate([[0.0], tau]))
+    qd = qd.reshape(K + 1, -1) * s
+    qdd = qdd.reshape(K + 1, -1) * (s * s)
+    fv = float(np.max(np.abs(qd).max(axis=0) / vmax))
+    fa = float(np.max(np.abs(qdd).max(axis=0) / amax))
+    f = max(fv, math.sqrt(fa))
+    if f <= 1.0:
+        q = q.reshape(K + 1, -1)[1:]
+        return Motion(kind, q, qd[1:], K, q[-1].copy())
+    return sample(traj, K * dt * f, dt, kind, q0)
 
 
 # ------------------------------------------------------------------------------ checks
