@@ -11,6 +11,8 @@ out), time is in seconds from 0, and times outside ``[0, duration]`` clamp to th
 from __future__ import annotations
 
 from armkit.trajectory._core import Peaks, Samples, Trajectory, concatenate
+from armkit.trajectory.cartesian import (CartesianPlan, PlanFailure, PlanStatus, cartesian_arc,
+                                         cartesian_line)
 from armkit.trajectory.lspb import lspb, trapezoid, trapezoid_time
 from armkit.trajectory.polynomial import cubic, cubic_time, quintic
 from armkit.trajectory.scurve import scurve, scurve_time
@@ -22,4 +24,5 @@ __all__ = [
     "lspb", "trapezoid", "trapezoid_time",
     "scurve", "scurve_time",
     "via", "heuristic_velocities",
+    "cartesian_line", "cartesian_arc", "CartesianPlan", "PlanFailure", "PlanStatus",
 ]

@@ -1,0 +1,430 @@
+"""Cartesian paths: straight lines and circular arcs between poses, turned into joint
+trajectories by inverse kinematics at every sample (notes, Figs. 5.2, 5.3 and 5.6).
+
+The tool position moves along the path with a speed profile in path length (LSPB by
+default, or quintic; ``"linear"`` is constant speed as in Fig. 5.6), the orientation by
+slerp between the end orientations. At every sample the IK branch is the one of the start
+configuration (the VAL configuration when ``config`` is given), revolute angles are
+unwrapped to stay continuous, and the plan fails at the first sample that is
+
+* out of reach, or outside the joint limits (``IK`` says so),
+* a joint step too large for the joint's ``qd_max`` (the Fig. 5.3(b) problem, a branch jump
+  or a singularity: the reason names the joint and the smallest singular value of J),
+* a collision with the floor or of the arm with itself (links as capsules, see
+  :mod:`armkit.trajectory.collision`; Fig. 5.3(a)).
+
+Between samples the joints are interpolated, so the tool leaves the exact path a little:
+the plan reports that deviation (``max_deviation``, metres).
+"""
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from armkit.errors import ParameterError, PlanningError, ShapeError
+from armkit.trajectory import _checks
+from armkit.trajectory._core import Samples, Trajectory, _make
+from armkit.trajectory.collision import first_collision
+from armkit.trajectory.lspb import lspb
+from armkit.trajectory.polynomial import quintic
+from armkit.trajectory.via import via
+
+PROFILES = ("lspb", "quintic", "linear")
+
+
+class PlanStatus(enum.Enum):
+    """Outcome of a Cartesian plan."""
+
+    OK = "ok"
+    OUT_OF_REACH = "out of reach"
+    JOINT_LIMITS = "joint limits"
+    NO_IK = "no IK solution"
+    JOINT_STEP = "joint step too large"
+    SINGULARITY = "singularity"
+    FLOOR = "floor collision"
+    SELF_COLLISION = "self collision"
+    DEVIATION = "deviation from the path"
+
+
+@dataclass(frozen=True)
+class PlanFailure:
+    """Where a plan fails: the sample index, its time (s), the status and the reason."""
+
+    sample: int
+    time: float
+    status: PlanStatus
+    reason: str
+
+    def __str__(self) -> str:
+        return f"sample {self.sample} (t = {self.time:.4g} s): {self.reason}"
+
+
+@dataclass(frozen=True, eq=False)
+class CartesianPlan:
+    """Result of :func:`cartesian_line` / :func:`cartesian_arc` (frozen).
+
+    Attributes
+    ----------
+    ok : bool
+    status : PlanStatus
+    trajectory : Trajectory or None
+        Joint-space trajectory through the IK samples (a C2 cubic spline, piecewise linear
+        for the constant-speed profile). When the plan fails it covers the samples before
+        the failure (None when the very first sample fails).
+    failure : PlanFailure or None
+    samples : Samples
+        The IK joint samples (t, q, qd, qdd of ``trajectory`` at the sample times), up to
+        the failure.
+    poses : ndarray, shape (K, 4, 4)
+        The Cartesian targets of all samples.
+    deviation : ndarray, shape (K - 1,)
+        Largest distance (m) of the tool from the exact path between consecutive samples.
+    max_deviation : float
+        ``deviation.max()`` (0 for a single sample).
+    """
+
+    ok: bool
+    status: PlanStatus
+    trajectory: Trajectory | None
+    failure: PlanFailure | None
+    samples: Samples
+    poses: np.ndarray
+    deviation: np.ndarray
+    max_deviation: float
+
+    def raise_if_failed(self) -> Trajectory:
+        """The trajectory, or :class:`~armkit.errors.PlanningError` when the plan failed."""
+        if not self.ok or self.trajectory is None:
+            raise PlanningError(f"{self.status.value}: {self.failure}", self)
+        return self.trajectory
+
+
+# ----------------------------------------------------------------------------- paths
+class _Line:
+    def __init__(self, p0: np.ndarray, p1: np.ndarray) -> None:
+        self.p0, self.d = p0, p1 - p0
+        self.length = float(np.linalg.norm(self.d))
+
+    def points(self, s: np.ndarray) -> np.ndarray:
+        return self.p0 + s[:, None] * self.d
+
+    def distance(self, p: np.ndarray) -> np.ndarray:
+        if self.length == 0.0:
+            return np.linalg.norm(p - self.p0, axis=-1)
+        u = self.d / self.length
+        r = p - self.p0
+        along = np.clip(r @ u, 0.0, self.length)
+        return np.linalg.norm(r - along[:, None] * u, axis=-1)
+
+
+class _Arc:
+    def __init__(self, p0: np.ndarray, pm: np.ndarray, p1: np.ndarray) -> None:
+        a, b = pm - p0, p1 - p0
+        n = np.cross(a, b)
+        nn = float(n @ n)
+        scale = max(float(a @ a), float(b @ b), 1e-300)
+        if nn <= 1e-18 * scale * scale:
+            raise ParameterError("cartesian_arc: the three points are on one line (or two "
+                                 "coincide); use cartesian_line")
+        c = p0 + (np.cross(n, a) * float(b @ b) + np.cross(b, n) * float(a @ a)) / (2.0 * nn)
+        self.c, self.n = c, n / math.sqrt(nn)
+        self.r = float(np.linalg.norm(p0 - c))
+        self.e1 = (p0 - c) / self.r
+        self.e2 = np.cross(self.n, self.e1)
+        ang = math.atan2(float((p1 - c) @ self.e2), float((p1 - c) @ self.e1)) % (2 * math.pi)
+        self.angle = ang
+        self.length = self.r * ang
+
+    def points(self, s: np.ndarray) -> np.ndarray:
+        th = s * self.angle
+        return self.c + self.r * (np.cos(th)[:, None] * self.e1 + np.sin(th)[:, None] * self.e2)
+
+    def distance(self, p: np.ndarray) -> np.ndarray:
+        r = p - self.c
+        h = r @ self.n
+        inplane = r - h[:, None] * self.n
+        rho = np.linalg.norm(inplane, axis=-1)
+        return np.hypot(rho - self.r, h)
+
+
+# ----------------------------------------------------------------------------- planning
+def _times(duration: float, dt: Any) -> np.ndarray:
+    step = _checks.duration(dt, "dt")
+    n = int(math.floor(duration / step * (1 + 1e-12) + 1e-9))
+    t = np.arange(n + 1) * step
+    t[-1] = min(t[-1], duration)
+    if duration - t[-1] > 1e-9 * max(1.0, duration):
+        t = np.append(t, duration)
+    return t
+
+
+def _fraction(profile: str, duration: float, t: np.ndarray) -> np.ndarray:
+    if profile == "lspb":
+        return lspb(0.0, 1.0, duration)(t)[0]
+    if profile == "quintic":
+        return quintic(0.0, 1.0, duration)(t)[0]
+    return t / duration
+
+
+def _joint_trajectory(t: np.ndarray, q: np.ndarray, profile: str) -> Trajectory:
+    if t.size == 1:
+        c = np.zeros((1, 1, q.shape[1]))
+        c[0, 0] = q[0]
+        return _make(np.array([0.0, 0.0]), c, (q.shape[1],), "cartesian")
+    if profile == "linear":
+        h = np.diff(t)
+        c = np.empty((t.size - 1, 2, q.shape[1]))
+        c[:, 0] = q[:-1]
+        c[:, 1] = np.diff(q, axis=0) / h[:, None]
+        return _make(t.copy(), c, (q.shape[1],), "cartesian")
+    tr = via(q, t, mode="spline")
+    return Trajectory(tr._breaks, tr._c, tr.shape, "cartesian")
+
+
+def _unwrap(robot: Any, q: np.ndarray) -> np.ndarray:
+    """Revolute angles shifted by whole turns so that each sample is nearest the previous."""
+    rev = np.array([lk.revolute for lk in robot.links])
+    if q.shape[0] < 2 or not rev.any():
+        return q
+    d = np.diff(q[:, rev], axis=0)
+    d -= 2 * np.pi * np.round(d / (2 * np.pi))
+    out = q.copy()
+    out[1:, rev] = q[0, rev] + np.cumsum(d, axis=0)
+    return out
+
+
+def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: float, dt: Any,
+          q0: Any, config: Any, profile: str, floor: float | None, self_collision: bool,
+          max_step: float, max_deviation: float | None, T_first: np.ndarray,
+          start_tol: float = 1e-6) -> CartesianPlan:
+    from armkit.spatial import q2r, r2q, slerp
+
+    T = _checks.duration(duration, "duration")
+    if profile not in PROFILES:
+        raise ParameterError(f"profile must be one of {PROFILES}; got {profile!r}")
+    t = _times(T, dt)
+    s = _fraction(profile, T, t)
+    K = t.size
+    poses = np.empty((K, 4, 4))
+    poses[:, 3] = (0.0, 0.0, 0.0, 1.0)
+    poses[:, :3, 3] = path.points(s)
+    poses[:, :3, :3] = q2r(slerp(r2q(R0), r2q(R1), s))
+    n = robot.n
+    if q0 is None:
+        start = robot.ik(T_first, config=config)
+        if not start.ok:
+            return _failed(robot, 0, t, poses, _status_of(start), start.message or
+                           f"no IK solution at the start ({start.status.name})")
+        qs = np.asarray(start.q, dtype=np.float64)
+    else:
+        qs = np.asarray(q0, dtype=np.float64)
+        if qs.shape != (n,) or not np.isfinite(qs).all():
+            raise ShapeError(f"q0 must be {n} finite joint values for {robot.name}; got "
+                             f"shape {qs.shape}")
+        from armkit.spatial import pose_error
+        dp, dr = pose_error(robot.fk(qs), T_first)
+        if dp > start_tol or dr > start_tol:
+            raise ParameterError(f"q0 puts the tool {float(dp):.3g} m and {float(dr):.3g} rad "
+                                 f"away from T0; give the joints of the start pose (or "
+                                 f"q0=None to solve for them)")
+    if config is None:
+        labels = robot.config_of(qs)
+        config = labels if labels else None
+    sol = robot.ik(poses, q0=qs, config=config)
+    bad = np.flatnonzero(~np.asarray(sol.ok))
+    first_bad = int(bad[0]) if bad.size else K
+    q = _unwrap(robot, np.where(np.asarray(sol.ok)[:, None], sol.q, 0.0)
+                if first_bad < K else np.asarray(sol.q, dtype=np.float64))
+    if first_bad > 0:                    # whole turns: sample 0 nearest the start joints
+        q = q + 2 * np.pi * np.round((qs - q[0]) / (2 * np.pi)) * \
+            np.array([lk.revolute for lk in robot.links])
+    failure: tuple[int, PlanStatus, str] | None = None
+    if first_bad < K:
+        r = sol[first_bad]
+        failure = (first_bad, _status_of(r), r.message or r.status.name)
+    good = first_bad
+    # joint limits after unwrapping
+    lo, hi = robot.qlim[:, 0], robot.qlim[:, 1]
+    out = np.flatnonzero(((q[:good] < lo - 1e-9) | (q[:good] > hi + 1e-9)).any(axis=1))
+    if out.size:
+        k = int(out[0])
+        j = int(np.flatnonzero((q[k] < lo - 1e-9) | (q[k] > hi + 1e-9))[0])
+        failure = (k, PlanStatus.JOINT_LIMITS, f"joint {j + 1} = {q[k, j]:.4g} is outside its "
+                   f"limits [{lo[j]:.4g}, {hi[j]:.4g}] (continuing the start branch)")
+        good = k
+    # joint steps against the speed limits (and the start joints)
+    if good > 0:
+        prev = np.vstack([qs[None], q[:good - 1]])
+        dts = np.diff(np.append(0.0, t[:good]))
+        dts[0] = max(dts[0], t[1] - t[0] if K > 1 else 1.0)
+        qd_max = np.asarray(robot.qd_max, dtype=np.float64)
+        allow = np.where(np.isfinite(qd_max), qd_max * dts[:, None], max_step)
+        step = np.abs(q[:good] - prev)
+        over = np.flatnonzero((step > allow * (1 + 1e-9) + 1e-12).any(axis=1))
+        if over.size:
+            k = int(over[0])
+            j = int(np.argmax(step[k] / allow[k]))
+            sv = float(np.linalg.svd(robot.jacobian(q[k]), compute_uv=False)[-1])
+            near = sv < 1e-3
+            status = PlanStatus.SINGULARITY if near else PlanStatus.JOINT_STEP
+            rate = step[k, j] / dts[k]
+            failure = (k, status, f"joint {j + 1} would have to move {step[k, j]:.4g} in "
+                       f"{dts[k]:.4g} s ({rate:.4g}/s; limit {qd_max[j]:.4g}/s)"
+                       + (f": near a singularity (smallest singular value of J {sv:.2g})"
+                          if near else f" (smallest singular value of J {sv:.2g})"))
+            good = k
+    # collisions
+    if good > 0 and (floor is not None or self_collision):
+        hit = first_collision(robot, q[:good], floor=floor, self_collision=self_collision)
+        if hit is not None:
+            failure = (hit.sample, PlanStatus.FLOOR if hit.kind == "floor" else
+                       PlanStatus.SELF_COLLISION, hit.reason)
+            good = hit.sample
+    if good == 0:
+        k, st, why = failure  # type: ignore[misc]
+        return _failed(robot, k, t, poses, st, why)
+    traj = _joint_trajectory(t[:good], q[:good], profile)
+    dev = _deviation(robot, path, traj, t[:good])
+    if failure is None and max_deviation is not None and dev.size and dev.max() > max_deviation:
+        k = int(np.argmax(dev > max_deviation)) + 1
+        failure = (k, PlanStatus.DEVIATION, f"the tool leaves the path by {dev.max():.3g} m "
+                   f"between samples (allowed {max_deviation:g} m): use a smaller dt")
+    qs_, qd_, qdd_ = traj(t[:good])
+    samples = Samples(t[:good].copy(), qs_, qd_, qdd_)
+    mdev = float(dev.max()) if dev.size else 0.0
+    if failure is None:
+        return CartesianPlan(True, PlanStatus.OK, traj, None, samples, poses, dev, mdev)
+    k, st, why = failure
+    return CartesianPlan(False, st, traj, PlanFailure(k, float(t[k]), st, why), samples, poses,
+                         dev, mdev)
+
+
+def _deviation(robot: Any, path: Any, traj: Trajectory, t: np.ndarray) -> np.ndarray:
+    """Largest tool distance from the path at 4 points inside each sample interval."""
+    if t.size < 2:
+        return np.zeros(0)
+    frac = np.array([0.2, 0.4, 0.6, 0.8])
+    tm = (t[:-1, None] + np.diff(t)[:, None] * frac).reshape(-1)
+    p = robot.fk(traj(tm)[0])[:, :3, 3]
+    return path.distance(p).reshape(-1, frac.size).max(axis=1)
+
+
+def _status_of(r: Any) -> PlanStatus:
+    name = r.status.name
+    if name == "OUT_OF_REACH":
+        return PlanStatus.OUT_OF_REACH
+    if name == "JOINT_LIMITS":
+        return PlanStatus.JOINT_LIMITS
+    return PlanStatus.NO_IK
+
+
+def _failed(robot: Any, k: int, t: np.ndarray, poses: np.ndarray, status: PlanStatus,
+            reason: str) -> CartesianPlan:
+    empty = np.zeros((0, robot.n))
+    return CartesianPlan(False, status, None, PlanFailure(k, float(t[k]), status, reason),
+                         Samples(np.zeros(0), empty, empty, empty), poses, np.zeros(0), 0.0)
+
+
+def _pose(T: Any, name: str) -> np.ndarray:
+    from armkit.spatial import check_transform
+
+    return check_transform(T, name)
+
+
+def cartesian_line(robot: Any, T0: Any, T1: Any, *, duration: float, dt: float,
+                   q0: Any = None, config: Any = None, profile: str = "lspb",
+                   floor: float | None = 0.0, self_collision: bool = True,
+                   max_step: float = 0.5, max_deviation: float | None = None
+                   ) -> CartesianPlan:
+    """Straight-line motion of the tool from pose ``T0`` to pose ``T1``.
+
+    Parameters
+    ----------
+    robot : Robot
+    T0, T1 : array_like, shape (4, 4)
+        Start and end tool poses (base frame, metres).
+    duration : float
+        Seconds, > 0.
+    dt : float
+        Sample step (s); the end time is always a sample.
+    q0 : array_like, shape (n,), optional
+        Start joints (should satisfy fk(q0) = T0); None: IK of T0 (nearest the ready pose).
+    config : str or collection of str, optional
+        IK configuration labels to keep (``"RIGHTY ABOVE NOFLIP"``); default: those of q0.
+    profile : {"lspb", "quintic", "linear"}
+        Speed profile along the path (path length fraction against time).
+    floor : float or None
+        Floor height (m, world z) for the collision check; None: no floor.
+    self_collision : bool
+        Check the links (capsules) against each other.
+    max_step : float
+        Largest accepted joint change between samples (rad or m) for joints without a
+        ``qd_max``.
+    max_deviation : float, optional
+        Fail when the tool leaves the line by more than this between samples (m).
+
+    Returns
+    -------
+    CartesianPlan
+        ``ok``, ``trajectory``, ``failure`` (sample, time, reason), ``max_deviation``,
+        ``raise_if_failed()``.
+
+    Examples
+    --------
+    >>> import armkit, numpy as np
+    >>> puma = armkit.models.get("puma560")
+    >>> q_start = np.array([0.8, 0.6, 0.2, 0.3, 0.7, -0.2])
+    >>> T0 = puma.fk(q_start)
+    >>> T1 = T0.copy(); T1[:3, 3] += [0.1, -0.05, 0.1]
+    >>> plan = cartesian_line(puma, T0, T1, duration=1.0, dt=0.01, q0=q_start)
+    >>> plan.ok, plan.samples.t.size, bool(plan.max_deviation < 1e-4)
+    (True, 101, True)
+    >>> np.allclose(puma.fk(plan.trajectory(1.0)[0]), T1)
+    True
+    """
+    A0, A1 = _pose(T0, "T0"), _pose(T1, "T1")
+    return _plan(robot, _Line(A0[:3, 3], A1[:3, 3]), A0[:3, :3], A1[:3, :3], duration=duration,
+                 dt=dt, q0=q0, config=config, profile=profile, floor=floor,
+                 self_collision=self_collision, max_step=max_step,
+                 max_deviation=max_deviation, T_first=A0)
+
+
+def cartesian_arc(robot: Any, T0: Any, p_via: Any, T1: Any, *, duration: float, dt: float,
+                  q0: Any = None, config: Any = None, profile: str = "lspb",
+                  floor: float | None = 0.0, self_collision: bool = True,
+                  max_step: float = 0.5, max_deviation: float | None = None
+                  ) -> CartesianPlan:
+    """Circular-arc motion of the tool through three points: T0's position, ``p_via``
+    (a point, shape (3,), or a pose whose position is used) and T1's position; the
+    orientation goes by slerp from T0 to T1. Parameters as for :func:`cartesian_line`.
+
+    Examples
+    --------
+    >>> import armkit, numpy as np
+    >>> puma = armkit.models.get("puma560")
+    >>> q_start = np.array([0.8, 0.6, 0.2, 0.3, 0.7, -0.2])
+    >>> T0 = puma.fk(q_start)
+    >>> mid = T0[:3, 3] + [0.05, 0.05, 0.0]
+    >>> T1 = T0.copy(); T1[:3, 3] += [0.1, 0.0, 0.0]
+    >>> plan = cartesian_arc(puma, T0, mid, T1, duration=2.0, dt=0.01, q0=q_start)
+    >>> plan.ok, bool(plan.max_deviation < 1e-4)
+    (True, True)
+    """
+    A0, A1 = _pose(T0, "T0"), _pose(T1, "T1")
+    pv = np.asarray(p_via, dtype=np.float64)
+    if pv.shape == (4, 4):
+        pv = _pose(pv, "p_via")[:3, 3]
+    if pv.shape != (3,) or not np.isfinite(pv).all():
+        raise ParameterError(f"p_via must be a finite point (3,) or a pose (4, 4); got "
+                             f"shape {pv.shape}")
+    return _plan(robot, _Arc(A0[:3, 3], pv, A1[:3, 3]), A0[:3, :3], A1[:3, :3],
+                 duration=duration, dt=dt, q0=q0, config=config, profile=profile, floor=floor,
+                 self_collision=self_collision, max_step=max_step,
+                 max_deviation=max_deviation, T_first=A0)
+
+
+__all__ = ["cartesian_line", "cartesian_arc", "CartesianPlan", "PlanFailure", "PlanStatus"]

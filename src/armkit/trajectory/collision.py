@@ -1,0 +1,173 @@
+"""Links as capsules: floor and self-collision checks for joint samples (batched).
+
+Link i is the capsule around the segment from the origin of frame i - 1 to the origin of
+frame i (the robot's ``link_poses``), with the radius the robot file gives (``radius``,
+metres; 0 means the link is not checked). The tool is the segment from the last frame to
+the tool point, with the last link's radius.
+
+* **Floor**: a capsule dips below the plane z = ``floor`` (world frame). The first link
+  stands on the base and is not checked against the floor.
+* **Self**: two capsules that are not neighbours in the chain come closer than the sum of
+  their radii. Pairs that already touch in the robot's ``ready`` pose are taken as built
+  that way (like an allowed-collision matrix) and not checked.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+
+def segment_distance(p1: np.ndarray, q1: np.ndarray, p2: np.ndarray, q2: np.ndarray
+                     ) -> np.ndarray:
+    """Shortest distance between segments p1-q1 and p2-q2 (arrays (..., 3)), batched.
+
+    Examples
+    --------
+    >>> segment_distance(np.array([0.0, 0, 0]), np.array([1.0, 0, 0]),
+    ...                  np.array([0.5, 1, 0]), np.array([0.5, 2, 0])).item()
+    1.0
+    """
+    d1 = q1 - p1
+    d2 = q2 - p2
+    r = p1 - p2
+    a = np.einsum("...i,...i->...", d1, d1)
+    e = np.einsum("...i,...i->...", d2, d2)
+    f = np.einsum("...i,...i->...", d2, r)
+    c = np.einsum("...i,...i->...", d1, r)
+    b = np.einsum("...i,...i->...", d1, d2)
+    tiny = 1e-18
+    pa, pe = a <= tiny, e <= tiny
+    denom = a * e - b * b
+    s = np.where(denom > tiny * np.maximum(a * e, tiny),
+                 np.clip((b * f - c * e) / np.where(denom > 0, denom, 1.0), 0.0, 1.0), 0.0)
+    t = (b * s + f) / np.where(pe, 1.0, e)
+    safe_a = np.where(pa, 1.0, a)
+    s = np.where(t < 0.0, np.clip(-c / safe_a, 0.0, 1.0),
+                 np.where(t > 1.0, np.clip((b - c) / safe_a, 0.0, 1.0), s))
+    t = np.clip(t, 0.0, 1.0)
+    # degenerate segments (points)
+    s = np.where(pa, 0.0, np.where(pe, np.clip(-c / safe_a, 0.0, 1.0), s))
+    t = np.where(pe, 0.0, np.where(pa, np.clip(f / np.where(pe, 1.0, e), 0.0, 1.0), t))
+    gap = (p1 + s[..., None] * d1) - (p2 + t[..., None] * d2)
+    return np.sqrt(np.einsum("...i,...i->...", gap, gap))
+
+
+@dataclass(frozen=True)
+class Contact:
+    """The first collision found in a batch of joint samples.
+
+    Attributes
+    ----------
+    sample : int
+        Index of the sample.
+    kind : str
+        ``"floor"`` or ``"self"``.
+    reason : str
+        Which links, and by how much.
+    """
+
+    sample: int
+    kind: str
+    reason: str
+
+
+def _segments(robot: Any, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Capsule end points (K, m, 3) x 2 and radii (m,), m = n + 1 (links and the tool)."""
+    frames = robot.link_poses(q)                         # (K, n + 1, 4, 4)
+    origins = frames[..., :3, 3]
+    tip = robot.fk(q)[..., :3, 3]                        # (K, 3)
+    starts = origins
+    ends = np.concatenate([origins[:, 1:], tip[:, None]], axis=1)
+    radii = np.array([lk.radius for lk in robot.links] + [robot.links[-1].radius])
+    return starts, ends, radii
+
+
+_PAIRS: dict[int, tuple[Any, bytes, tuple[np.ndarray, np.ndarray]]] = {}
+
+
+def _free_pairs(robot: Any, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Index arrays (I, J) of the non-neighbour capsule pairs that do not touch in the
+    ready pose (cached per robot and radii)."""
+    key = radii.tobytes()
+    hit = _PAIRS.get(id(robot))
+    if hit is not None and hit[0] is robot and hit[1] == key:
+        return hit[2]
+    out = _pairs_for(robot, radii)
+    if len(_PAIRS) > 64:
+        _PAIRS.clear()
+    _PAIRS[id(robot)] = (robot, key, out)
+    return out
+
+
+def _pairs_for(robot: Any, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    m = radii.size
+    pairs = [(i, j) for i in range(m) for j in range(i + 2, m) if radii[i] > 0 and radii[j] > 0]
+    if not pairs:
+        return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp)
+    ready = np.asarray(robot.poses["ready"], dtype=np.float64)[None]
+    a, b, _ = _segments(robot, ready)
+    I = np.array([p[0] for p in pairs])
+    J = np.array([p[1] for p in pairs])
+    d = segment_distance(a[0, I], b[0, I], a[0, J], b[0, J])
+    keep = d > radii[I] + radii[J]
+    return I[keep], J[keep]
+
+
+def first_collision(robot: Any, q: np.ndarray, *, floor: float | None = 0.0,
+                    self_collision: bool = True, margin: float = 0.0) -> Contact | None:
+    """The first sample of ``q`` (K, n) where the arm hits the floor or itself, or None.
+
+    Parameters
+    ----------
+    robot : Robot
+    q : ndarray, shape (K, n)
+    floor : float or None
+        Height of the floor (m, world z); None: no floor.
+    self_collision : bool
+        Check non-neighbouring links against each other.
+    margin : float
+        Extra clearance (m) added to every radius.
+
+    Examples
+    --------
+    >>> import armkit
+    >>> puma = armkit.models.get("puma560")
+    >>> first_collision(puma, np.array([puma.poses["ready"]])) is None
+    True
+    """
+    q = np.asarray(q, dtype=np.float64)
+    starts, ends, radii = _segments(robot, q)
+    radii = np.where(radii > 0, radii + margin, 0.0)
+    K = q.shape[0]
+    first, found = K, None
+    if floor is not None:
+        low = np.minimum(starts[:, 1:, 2], ends[:, 1:, 2]) - radii[1:]   # skip link 1
+        checked = radii[1:] > 0
+        checked[-1] = True                        # the tool point itself
+        hit = (low < floor) & checked
+        rows = np.flatnonzero(hit.any(axis=1))
+        if rows.size:
+            k = int(rows[0])
+            i = int(np.flatnonzero(hit[k])[0]) + 1
+            what = "the tool" if i == radii.size - 1 else f"link {i + 1}"
+            first, found = k, Contact(k, "floor", f"{what} goes {floor - low[k, i - 1]:.3g} m "
+                                                  f"below the floor (z = {floor:g} m)")
+    if self_collision:
+        I, J = _free_pairs(robot, radii)
+        if I.size:
+            d = segment_distance(starts[:, I], ends[:, I], starts[:, J], ends[:, J])
+            hit = d < radii[I] + radii[J]
+            rows = np.flatnonzero(hit.any(axis=1))
+            if rows.size and rows[0] < first:
+                k = int(rows[0])
+                p = int(np.flatnonzero(hit[k])[0])
+                name = [f"link {x + 1}" if x < radii.size - 1 else "the tool"
+                        for x in (I[p], J[p])]
+                found = Contact(k, "self", f"{name[0]} and {name[1]} collide (their capsules "
+                                           f"overlap by {radii[I[p]] + radii[J[p]] - d[k, p]:.3g} m)")
+    return found
+
+
+__all__ = ["segment_distance", "first_collision", "Contact"]
