@@ -238,4 +238,11 @@ class CellStore(LocationsMixin, HistoryMixin):
         return out
 
 
+    def to_cell(self) -> dict[str, Any]:
+        """The cell description dict (as :meth:`description`), for code that builds a
+        controller cell from any object with ``to_cell()`` (``armkit.val`` does:
+        ``load_cell(store.to_cell())``)."""
+        return self.description()
+
+
 __all__ = ["CellStore"]
