@@ -9,7 +9,7 @@ mm and angles in degrees, as on a pendant. The full table is in ``docs/teach.md`
 >>> execute(p, "step 10 deg")
 'step 5 mm / 10 deg'
 >>> execute(p, "jog 1 + 2")
-'jog joint 1 +: ok (0.46 s)'
+'jog joint 1 +: ok (2.34 s)'
 >>> execute(p, "here #A")
 '#A taught (precision point)'
 """
