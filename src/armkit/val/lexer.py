@@ -82,7 +82,10 @@ def tokenize(source: str) -> list[Token]:
                 out.append(Token("NEWLINE", "\n", line, col, text))
             line, start = line + 1, pos
         elif kind == "NUMBER":
-            out.append(Token(kind, float(text), line, col, text))
+            value = float(text)
+            if value == float("inf"):
+                raise ValError(f"the number {text} is too large", line, col)
+            out.append(Token(kind, value, line, col, text))
         elif kind == "STRING":
             out.append(Token(kind, text[1:-1], line, col, text))
         elif kind in ("NAME", "PNAME", "DIRECTIVE"):

@@ -739,7 +739,10 @@ def parse(source: str) -> ast.Module:
     ValError
         With line and column, on a syntax error.
     """
-    return _Parser(source).module()
+    try:
+        return _Parser(source).module()
+    except RecursionError:
+        raise ValError("the program is nested too deeply (parentheses or blocks)") from None
 
 
 def parse_statement(source: str) -> list[ast.Stmt]:
