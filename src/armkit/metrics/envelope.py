@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING, Callable, Iterator
 import numpy as np
 
 from armkit.errors import ParameterError
+from armkit.metrics._kernels import accumulate, new_stats
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
@@ -290,21 +291,20 @@ def workspace(robot: "Robot", *, samples: int, seed: int = 0, voxel: float | Non
     Rb, tb = robot.base[:3, :3], robot.base[:3, 3]
     kept = np.empty((min(keep, samples), 3))
     nk = 0
-    r_max, r_min, z_max, z_min = -np.inf, np.inf, -np.inf, np.inf
-    bmin, bmax = np.full(3, np.inf), np.full(3, -np.inf)
+    stats = new_stats()
     q_r = q_z = np.zeros(k)
     grid = np.zeros(0, dtype=np.bool_)
     h, m, origin = 0.0, 0, 0.0
     done = 0
     for q in sample_joints(sub, samples, seed=seed, chunk=chunk):
-        p = sub.fk(q)[:, :3, 3]
+        T = sub.fk(q)
         if nk < kept.shape[0]:
-            t = min(kept.shape[0] - nk, p.shape[0])
-            kept[nk:nk + t] = p[:t]
+            t = min(kept.shape[0] - nk, T.shape[0])
+            kept[nk:nk + t] = T[:t, :3, 3]
             nk += t
-        pb = (p - tb) @ Rb
         if done == 0:  # the first chunk sizes the voxel grid
-            h = float(voxel) if voxel is not None else default_voxel(pb, samples, B)
+            h = float(voxel) if voxel is not None else default_voxel(
+                (T[:, :3, 3] - tb) @ Rb, samples, B)
             m = int(math.ceil(2.0 * B / h)) + 2
             if m ** 3 > MAX_VOXELS:
                 if voxel is None:
@@ -316,22 +316,17 @@ def workspace(robot: "Robot", *, samples: int, seed: int = 0, voxel: float | Non
                         f"{MAX_VOXELS}); use voxel >= {2 * B / (MAX_VOXELS ** (1 / 3) - 3):.3g}")
             grid = np.zeros(m ** 3, dtype=np.bool_)
             origin = -B - h  # the grid's corner in the base frame
-        r = np.hypot(pb[:, 0], pb[:, 1])
-        i, j = int(np.argmax(r)), int(np.argmax(pb[:, 2]))
-        if r[i] > r_max:
-            r_max, q_r = float(r[i]), q[i].copy()
-        if pb[j, 2] > z_max:
-            z_max, q_z = float(pb[j, 2]), q[j].copy()
-        r_min = min(r_min, float(r.min()))
-        z_min = min(z_min, float(pb[:, 2].min()))
-        np.minimum(bmin, pb.min(axis=0), out=bmin)
-        np.maximum(bmax, pb.max(axis=0), out=bmax)
-        idx = ((pb - origin) / h).astype(np.int64)
-        np.clip(idx, 0, m - 1, out=idx)
-        grid[(idx[:, 0] * m + idx[:, 1]) * m + idx[:, 2]] = True
+        i_r, i_z = accumulate(T, Rb, tb, origin, h, m, grid, stats)
+        if i_r >= 0:
+            q_r = q[i_r].copy()
+        if i_z >= 0:
+            q_z = q[i_z].copy()
         done += q.shape[0]
         if progress is not None:
             progress(done, samples)
+    r_max, r_min, z_max, z_min = (float(v) for v in stats[:4])
+    bmin = np.array([stats[4], stats[6], z_min])
+    bmax = np.array([stats[5], stats[7], z_max])
     g = grid.reshape(m, m, m)
     inner = g[1:-1, 1:-1, 1:-1] & g[:-2, 1:-1, 1:-1] & g[2:, 1:-1, 1:-1] \
         & g[1:-1, :-2, 1:-1] & g[1:-1, 2:, 1:-1] & g[1:-1, 1:-1, :-2] & g[1:-1, 1:-1, 2:]
