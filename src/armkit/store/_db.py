@@ -115,7 +115,7 @@ def _refuse(path: str, kind: str) -> CellError:
     if kind == "sqlite":
         return CellError(f"{path} is a SQLite database but not an armkit cell (its "
                          f"application_id is not armkit's); it was left untouched. Give a "
-                         f"new file name, or run 'armkit cell init NEW.db'")
+                         f"new file name, or run 'armkit cell init --cell NEW.db'")
     return CellError(f"{path} is not an armkit cell (not a SQLite database: a YAML cell "
                      f"description, or a damaged file?); it was left untouched")
 
@@ -139,7 +139,7 @@ class Database:
         self.path = os.fspath(path)
         kind = identify(self.path)
         if kind == "missing" and not create:
-            raise CellError(f"no cell at {self.path}; create it with 'armkit cell init "
+            raise CellError(f"no cell at {self.path}; create it with 'armkit cell init --cell "
                             f"{self.path}' (or open(..., create=True))")
         if kind not in ("missing", "empty", "armkit"):
             raise _refuse(self.path, kind)
