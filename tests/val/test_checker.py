@@ -15,8 +15,8 @@ CHECK_ERRORS = [
     ("MOVE PALLETT", 1, 6, "undefined location PALLETT"),
     ("MOVE #HOME", 1, 6, "undefined precision point #HOME"),
     ("TYPE N", 1, 6, "undefined variable N"),
-    ("N = 3\nTYPE N-1", 2, 6, "undefined variable N-1 (names may contain '-': to subtract, "
-                              "write N - 1)"),
+    ("N = 3\nTYPE N-1", 2, 6,
+     "undefined variable N-1 (names may contain '-': to subtract, write N - 1)"),
     ("MOVE PICK-UPP", 1, 6, "undefined location PICK-UPP"),
     ("CALL NOWHERE", 1, 1, "CALL: no program or BRANCH named NOWHERE"),
     ("REACT 3, SAFETY", 1, 1, "REACT: no program or BRANCH named SAFETY"),

@@ -23,17 +23,17 @@ documented in ``docs/val.md``.
 """
 from __future__ import annotations
 
-from typing import Any, Optional
+from typing import Any
 
 from armkit.errors import ValError
 from armkit.val.interpreter import DEFAULT_MAX_INSTRUCTIONS, Status
 from armkit.val.result import RunResult
 
-__all__ = ["run", "check", "parse", "RunResult", "Status", "ValError", "Session"]
+__all__ = ["RunResult", "Session", "Status", "ValError", "check", "parse", "run"]
 
 
 def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.0,
-        program: Optional[str] = None, cycles: int = 1, sample_dt: float = 0.01,
+        program: str | None = None, cycles: int = 1, sample_dt: float = 0.01,
         max_time: float = 3600.0,
         max_instructions: int = DEFAULT_MAX_INSTRUCTIONS) -> RunResult:
     """Check and run a VAL program.

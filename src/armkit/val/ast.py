@@ -14,14 +14,54 @@ instruction set of :mod:`armkit.val.isa`, produced from this tree by
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Optional, Union
 
 __all__ = [
-    "Node", "Expr", "Num", "Str", "Name", "PName", "Call", "Shift", "Unary", "Binary",
-    "Compound", "Stmt", "Label", "Motion", "AxisMove", "DMove", "Drive", "Speed", "Accel",
-    "Config", "Tool", "Base", "Hand", "Grasp", "Operate", "Signal", "Wait", "React", "Ignore",
-    "IfSig", "Goto", "IfGoto", "IfBlock", "DoUntil", "While", "For", "CallProg", "Gosub",
-    "Return", "Branch", "Assign", "Here", "TypeOut", "Simple", "Program", "Module",
+    "Accel",
+    "Assign",
+    "AxisMove",
+    "Base",
+    "Binary",
+    "Branch",
+    "Call",
+    "CallProg",
+    "Compound",
+    "Config",
+    "DMove",
+    "DoUntil",
+    "Drive",
+    "Expr",
+    "For",
+    "Gosub",
+    "Goto",
+    "Grasp",
+    "Hand",
+    "Here",
+    "IfBlock",
+    "IfGoto",
+    "IfSig",
+    "Ignore",
+    "Label",
+    "Module",
+    "Motion",
+    "Name",
+    "Node",
+    "Num",
+    "Operate",
+    "PName",
+    "Program",
+    "React",
+    "Return",
+    "Shift",
+    "Signal",
+    "Simple",
+    "Speed",
+    "Stmt",
+    "Str",
+    "Tool",
+    "TypeOut",
+    "Unary",
+    "Wait",
+    "While",
 ]
 
 
@@ -118,8 +158,8 @@ class Motion(Stmt):
     """MOVE, MOVES, APPRO, APPROS, DEPART, DEPARTS, DRAW, READY, ALIGN, DELAY."""
 
     verb: str
-    target: Optional[Expr] = None
-    via: Optional[Expr] = None
+    target: Expr | None = None
+    via: Expr | None = None
     args: tuple[Expr, ...] = ()
 
 
@@ -154,7 +194,7 @@ class Speed(Stmt):
 @dataclass(frozen=True)
 class Accel(Stmt):
     accel: Expr
-    decel: Optional[Expr]
+    decel: Expr | None
 
 
 @dataclass(frozen=True)
@@ -164,7 +204,7 @@ class Config(Stmt):
 
 @dataclass(frozen=True)
 class Tool(Stmt):
-    loc: Optional[Expr]
+    loc: Expr | None
 
 
 @dataclass(frozen=True)
@@ -177,14 +217,14 @@ class Hand(Stmt):
     """OPEN, OPENI, CLOSE, CLOSEI (optionally ``n MM`` or ``n LB``), CENTER, RELAX."""
 
     verb: str
-    amount: Optional[Expr] = None
+    amount: Expr | None = None
     unit: str = ""     # "", "MM" or "LB"
 
 
 @dataclass(frozen=True)
 class Grasp(Stmt):
     width: Expr
-    label: Optional[str]
+    label: str | None
 
 
 @dataclass(frozen=True)
@@ -196,15 +236,15 @@ class Operate(Stmt):
 class Signal(Stmt):
     """``SIGNAL n, -m`` or ``SIGNAL n, ON``: (channel expression, explicit state or None)."""
 
-    items: tuple[tuple[Expr, Optional[bool]], ...]
+    items: tuple[tuple[Expr, bool | None], ...]
 
 
 @dataclass(frozen=True)
 class Wait(Stmt):
     """``WAIT n``, ``WAIT n, ON|OFF`` (items) or ``WAIT condition`` (cond)."""
 
-    items: tuple[tuple[Expr, Optional[bool]], ...] = ()
-    cond: Optional[Expr] = None
+    items: tuple[tuple[Expr, bool | None], ...] = ()
+    cond: Expr | None = None
 
 
 @dataclass(frozen=True)
@@ -221,7 +261,7 @@ class Ignore(Stmt):
 
 @dataclass(frozen=True)
 class IfSig(Stmt):
-    items: tuple[tuple[Expr, Optional[bool]], ...]
+    items: tuple[tuple[Expr, bool | None], ...]
     label: str
 
 
@@ -260,7 +300,7 @@ class For(Stmt):
     var: str
     start: Expr
     stop: Expr
-    step: Optional[Expr]
+    step: Expr | None
     body: tuple[Stmt, ...]
 
 
@@ -341,4 +381,4 @@ class Module(Node):
 
 
 Stmts = tuple[Stmt, ...]
-AnyNode = Union[Expr, Stmt]
+AnyNode = Expr | Stmt

@@ -16,7 +16,8 @@ armkit.errors.ValError: line 1, col 6: undefined location PICK
 """
 from __future__ import annotations
 
-from typing import Any, Iterable, Iterator, Optional
+from collections.abc import Iterable, Iterator
+from typing import Any
 
 from armkit.errors import ValError
 from armkit.val import isa
@@ -47,7 +48,7 @@ def expressions(e: isa.Expr) -> Iterator[isa.Expr]:
             yield from expressions(a)
 
 
-def _const(e: Optional[isa.Expr]) -> Optional[float]:
+def _const(e: isa.Expr | None) -> float | None:
     """The value of a constant number expression (with unary minus), else None."""
     if isinstance(e, isa.Const) and not isinstance(e.value, str):
         return float(e.value)
@@ -63,7 +64,7 @@ def _dash_hint(name: str) -> str:
 
 
 def check_unit(unit: isa.Unit, *, locations: Iterable[str] = (), reals: Iterable[str] = (),
-               robot: Any = None, max_gap: Optional[float] = None) -> isa.Unit:
+               robot: Any = None, max_gap: float | None = None) -> isa.Unit:
     """Check compiled code; returns ``unit`` unchanged or raises :class:`ValError`.
 
     Parameters
@@ -94,7 +95,7 @@ def check_unit(unit: isa.Unit, *, locations: Iterable[str] = (), reals: Iterable
     return unit
 
 
-def _check_expr(e: isa.Expr, locs: set[str], nums: set[str], n: Optional[int],
+def _check_expr(e: isa.Expr, locs: set[str], nums: set[str], n: int | None,
                 rname: str) -> None:
     if isinstance(e, isa.Loc) and e.name not in locs:
         kind = "precision point" if e.name.startswith("#") else "location"
@@ -128,7 +129,7 @@ def _check_signal(e: isa.Expr, what: str) -> None:
                        e.line, e.col)
 
 
-def _check_joint(j: Optional[float], e_line: int, e_col: int, what: str, n: Optional[int],
+def _check_joint(j: float | None, e_line: int, e_col: int, what: str, n: int | None,
                  rname: str) -> None:
     if j is None:
         return
@@ -138,7 +139,7 @@ def _check_joint(j: Optional[float], e_line: int, e_col: int, what: str, n: Opti
                        f"joints {rng})", e_line, e_col)
 
 
-def _positive(e: Optional[isa.Expr], what: str, *, upper: Optional[float] = None,
+def _positive(e: isa.Expr | None, what: str, *, upper: float | None = None,
               allow_zero: bool = False) -> None:
     v = _const(e)
     if v is None or e is None:
@@ -150,8 +151,8 @@ def _positive(e: Optional[isa.Expr], what: str, *, upper: Optional[float] = None
         raise ValError(f"{what} takes at most {upper:g}, got {v:g}", e.line, e.col)
 
 
-def _check_instr(ins: isa.Instr, r: isa.Routine, unit: isa.Unit, n: Optional[int],
-                 rname: str, max_gap: Optional[float]) -> None:
+def _check_instr(ins: isa.Instr, r: isa.Routine, unit: isa.Unit, n: int | None,
+                 rname: str, max_gap: float | None) -> None:
     if isinstance(ins, isa.React):
         _check_signal(ins.signal, "REACTI" if ins.immediate else "REACT")
     if isinstance(ins, (isa.CallRoutine, isa.React)):
@@ -210,7 +211,7 @@ def _check_instr(ins: isa.Instr, r: isa.Routine, unit: isa.Unit, n: Optional[int
 
 
 def check_source(source: str, *, locations: Iterable[str] = (), reals: Iterable[str] = (),
-                 robot: Any = None, max_gap: Optional[float] = None) -> isa.Unit:
+                 robot: Any = None, max_gap: float | None = None) -> isa.Unit:
     """Parse, compile and check VAL source; returns the compiled :class:`isa.Unit`.
 
     Raises

@@ -15,11 +15,9 @@ duplicate labels raise :class:`armkit.errors.ValError` with the line and column.
 from __future__ import annotations
 
 import dataclasses
-from typing import Optional
 
 from armkit.errors import ValError
-from armkit.val import ast
-from armkit.val import isa
+from armkit.val import ast, isa
 
 __all__ = ["compile_module", "compile_statements", "location_names"]
 
@@ -45,9 +43,7 @@ def location_names(module: ast.Module) -> set[str]:
     def walk(body: tuple[ast.Stmt, ...]) -> None:
         for s in body:
             if isinstance(s, ast.Assign) and (s.kind == "loc" or (
-                    s.kind == "auto" and _is_loc_syntax(s.expr, out))):
-                out.add(s.name)
-            elif isinstance(s, ast.Here):
+                    s.kind == "auto" and _is_loc_syntax(s.expr, out))) or isinstance(s, ast.Here):
                 out.add(s.name)
             for f in ("then", "orelse", "body"):
                 sub = getattr(s, f, None)
@@ -186,7 +182,7 @@ class _Compiler:
         for s in stmts:
             self.stmt(s)
 
-    def stmt(self, s: ast.Stmt) -> None:  # noqa: C901 - one dispatch on the node type
+    def stmt(self, s: ast.Stmt) -> None:
         P = (s.line, s.col, s.text)
         if isinstance(s, ast.Label):
             self.user_label(s)
@@ -290,8 +286,8 @@ class _Compiler:
                 raise ValError(f"BRANCH {s.name} is defined twice", s.line, s.col)
             start = self.emit(isa.Nop(*P))
             self.body(s.body)
-            end = self.emit(isa.EndBlock(*P, s.name))
-            self.blocks[s.name] = (start, end)
+            last = self.emit(isa.EndBlock(*P, s.name))
+            self.blocks[s.name] = (start, last)
         elif isinstance(s, ast.Assign):
             self.assign(s, P)
         elif isinstance(s, ast.Here):
@@ -366,7 +362,7 @@ class _Compiler:
             self.emit(isa.SetReal(*P, s.name, self.num(s.expr, f"{s.name} ="),
                                   kind == "int"))
 
-    def items(self, items: tuple[tuple[ast.Expr, Optional[bool]], ...], what: str
+    def items(self, items: tuple[tuple[ast.Expr, bool | None], ...], what: str
               ) -> isa.SignalItems:
         return tuple((self.num(e, what), st) for e, st in items)
 
@@ -375,12 +371,12 @@ class _Compiler:
         for i, fld, label, L, C in self.fixups:
             if label not in self.labels:
                 raise ValError(f"undefined label {label}", L, C)
-            code[i] = dataclasses.replace(code[i], **{fld: self.labels[label]})
+            code[i] = dataclasses.replace(code[i], **{fld: self.labels[label]})  # type: ignore
         labels = {k: v for k, v in self.labels.items() if not k.startswith("%")}
         return isa.Routine(name, tuple(code), labels, dict(self.blocks), line)
 
 
-def compile_module(module: ast.Module, loc_names: Optional[set[str]] = None) -> isa.Unit:
+def compile_module(module: ast.Module, loc_names: set[str] | None = None) -> isa.Unit:
     """Compile every program of ``module``; the first is the main one.
 
     ``loc_names``: extra names known to be locations (cell, monitor), for ``A = B``.
@@ -394,7 +390,7 @@ def compile_module(module: ast.Module, loc_names: Optional[set[str]] = None) -> 
     return isa.Unit(routines, module.programs[0].name)
 
 
-def compile_statements(stmts: list[ast.Stmt], loc_names: Optional[set[str]] = None
+def compile_statements(stmts: list[ast.Stmt], loc_names: set[str] | None = None
                        ) -> isa.Routine:
     """Compile statements typed at the monitor into a routine named ``DO``."""
     c = _Compiler(set(loc_names or ()))

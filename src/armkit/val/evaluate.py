@@ -12,7 +12,8 @@ are described in :mod:`armkit.val.locations`.
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 

@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import enum
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable, Optional
+from typing import Any
 
 import numpy as np
 
@@ -23,7 +24,7 @@ from armkit.val import isa
 from armkit.val import locations as L
 from armkit.val.evaluate import Evaluator
 
-__all__ = ["Machine", "Outcome", "Status", "DEFAULT_MAX_INSTRUCTIONS"]
+__all__ = ["DEFAULT_MAX_INSTRUCTIONS", "Machine", "Outcome", "Status"]
 
 DEFAULT_MAX_INSTRUCTIONS = 1_000_000
 LB = 4.4482216152605       # N per pound-force
@@ -42,7 +43,7 @@ class Status(enum.Enum):
 @dataclass(frozen=True)
 class Outcome:
     status: Status
-    error: Optional[ValError] = None
+    error: ValError | None = None
     cycles: int = 0
     instructions: int = 0
 
@@ -84,8 +85,8 @@ class Machine:
         runaway loop), not a hang.
     """
 
-    def __init__(self, ctl: Any, unit: isa.Unit, *, locations: Optional[dict] = None,
-                 reals: Optional[dict] = None,
+    def __init__(self, ctl: Any, unit: isa.Unit, *, locations: dict | None = None,
+                 reals: dict | None = None,
                  max_instructions: int = DEFAULT_MAX_INSTRUCTIONS) -> None:
         self.ctl = ctl
         self.unit = unit
@@ -98,12 +99,12 @@ class Machine:
         self.reacts: dict[int, tuple[str, bool]] = {}
         self.config: dict[int, str] = {}
         self.stack: list[_Frame] = []
-        self.routine: Optional[isa.Routine] = None
+        self.routine: isa.Routine | None = None
         self.pc = 0
         self.count = 0
         self.cycles_left = 0
         self.cycles_done = 0
-        self.current: Optional[isa.Instr] = None
+        self.current: isa.Instr | None = None
         self._cycle_routine = unit.main_name
         self._dispatch: dict[type, Callable[[Any], None]] = {
             getattr(isa, k): getattr(self, "x_" + k) for k in dir(isa)
@@ -136,7 +137,7 @@ class Machine:
         return int(n)
 
     # ------------------------------------------------------------------------- running
-    def start(self, name: Optional[str] = None, cycles: int = 1) -> None:
+    def start(self, name: str | None = None, cycles: int = 1) -> None:
         """Prepare to run routine ``name`` (default: the main one) ``cycles`` times
         (a negative number: until HALT or the budget)."""
         name = (name or self.unit.main_name).upper()
@@ -150,7 +151,7 @@ class Machine:
         self.cycles_done = 0
         self.count = 0
 
-    def run(self, name: Optional[str] = None, cycles: int = 1) -> Outcome:
+    def run(self, name: str | None = None, cycles: int = 1) -> Outcome:
         """Run to the end, a PAUSE or a fault.
 
         >>> # see armkit.val.run for a full example
@@ -208,7 +209,7 @@ class Machine:
             except (ArithmeticError, ValueError) as err:  # e.g. math domain errors
                 return self._fault(f"arithmetic error: {err}", "error")
 
-    def _fault(self, reason: str, kind: str, err: Optional[ValError] = None) -> Outcome:
+    def _fault(self, reason: str, kind: str, err: ValError | None = None) -> Outcome:
         ins = self.current
         if err is not None and err.line:
             line, col = err.line, err.column

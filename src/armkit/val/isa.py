@@ -16,15 +16,55 @@ with its labels and named blocks; a :class:`Unit` is a set of routines.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Optional, Union
 
 __all__ = [
-    "Expr", "Const", "Real", "Loc", "Fn", "Op", "Instr", "MoveTo", "Depart", "Translate",
-    "MoveJoints", "Drive", "Ready", "Align", "Delay", "SetSpeed", "SetAccel", "SetConfig",
-    "SetTool", "SetBase", "Gripper", "Grasp", "OperateTool", "SetSignals", "WaitSignals",
-    "WaitUntil", "React", "Ignore", "Jump", "JumpIf", "JumpIfSignals", "CallRoutine",
-    "Gosub", "Return", "EndBlock", "SetReal", "SetLoc", "Here", "Type", "Pause", "Stop",
-    "Halt", "Nop", "Routine", "Unit", "FUNCTIONS", "LOCATION_FUNCTIONS",
+    "FUNCTIONS",
+    "LOCATION_FUNCTIONS",
+    "Align",
+    "CallRoutine",
+    "Const",
+    "Delay",
+    "Depart",
+    "Drive",
+    "EndBlock",
+    "Expr",
+    "Fn",
+    "Gosub",
+    "Grasp",
+    "Gripper",
+    "Halt",
+    "Here",
+    "Ignore",
+    "Instr",
+    "Jump",
+    "JumpIf",
+    "JumpIfSignals",
+    "Loc",
+    "MoveJoints",
+    "MoveTo",
+    "Nop",
+    "Op",
+    "OperateTool",
+    "Pause",
+    "React",
+    "Ready",
+    "Real",
+    "Return",
+    "Routine",
+    "SetAccel",
+    "SetBase",
+    "SetConfig",
+    "SetLoc",
+    "SetReal",
+    "SetSignals",
+    "SetSpeed",
+    "SetTool",
+    "Stop",
+    "Translate",
+    "Type",
+    "Unit",
+    "WaitSignals",
+    "WaitUntil",
 ]
 
 
@@ -37,7 +77,7 @@ class Expr:
 
 @dataclass(frozen=True, slots=True)
 class Const(Expr):
-    value: Union[float, str, bool]
+    value: float | str | bool
 
 
 @dataclass(frozen=True, slots=True)
@@ -103,8 +143,8 @@ class MoveTo(Instr):
 
     target: Expr
     straight: bool = False
-    approach: Optional[Expr] = None
-    via: Optional[Expr] = None
+    approach: Expr | None = None
+    via: Expr | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -164,7 +204,7 @@ class SetSpeed(Instr):
 @dataclass(frozen=True, slots=True)
 class SetAccel(Instr):
     accel: Expr
-    decel: Optional[Expr] = None
+    decel: Expr | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -174,7 +214,7 @@ class SetConfig(Instr):
 
 @dataclass(frozen=True, slots=True)
 class SetTool(Instr):
-    loc: Optional[Expr]
+    loc: Expr | None
 
 
 @dataclass(frozen=True, slots=True)
@@ -191,7 +231,7 @@ class Gripper(Instr):
 
     action: str
     immediate: bool = False
-    amount: Optional[Expr] = None
+    amount: Expr | None = None
     unit: str = ""
 
 
@@ -200,7 +240,7 @@ class Grasp(Instr):
     """Close; jump to ``target`` when the fingers close below ``width`` mm (no part)."""
 
     width: Expr
-    target: Optional[int] = None
+    target: int | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -208,7 +248,7 @@ class OperateTool(Instr):
     rpm: Expr
 
 
-SignalItems = tuple[tuple[Expr, Optional[bool]], ...]
+SignalItems = tuple[tuple[Expr, bool | None], ...]
 
 
 @dataclass(frozen=True, slots=True)

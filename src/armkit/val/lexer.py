@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Union
 
 from armkit.errors import ValError
 
@@ -30,7 +29,7 @@ class Token:
     operator; ``line`` and ``col`` are 1-based."""
 
     kind: str
-    value: Union[str, float]
+    value: str | float
     line: int
     col: int
     text: str = ""

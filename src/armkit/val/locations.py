@@ -21,8 +21,8 @@ adds world offsets to a's position and keeps its orientation.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence, Union
 
 import numpy as np
 
@@ -30,9 +30,24 @@ from armkit.errors import ValError
 from armkit.spatial import angvec2r, r2zyz, zyz2tr
 
 __all__ = [
-    "PrecisionPoint", "Path", "Value", "trans", "decompose", "shift", "frame", "inverse",
-    "compose", "null", "approach", "depart", "align", "joint_scale", "ppoint",
-    "joints_user", "describe", "is_transform_value",
+    "Path",
+    "PrecisionPoint",
+    "Value",
+    "align",
+    "approach",
+    "compose",
+    "decompose",
+    "depart",
+    "describe",
+    "frame",
+    "inverse",
+    "is_transform_value",
+    "joint_scale",
+    "joints_user",
+    "null",
+    "ppoint",
+    "shift",
+    "trans",
 ]
 
 MM = 1e-3
@@ -64,13 +79,13 @@ class Path:
     2
     """
 
-    points: tuple["Value", ...]
+    points: tuple[Value, ...]
 
     def __len__(self) -> int:
         return len(self.points)
 
 
-Value = Union[np.ndarray, PrecisionPoint, Path]
+Value = np.ndarray | PrecisionPoint | Path
 
 
 def is_transform_value(v: object) -> bool:

@@ -27,9 +27,11 @@ done at 0.64 s
 """
 from __future__ import annotations
 
+import math
 import os
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable, Optional
+from typing import Any
 
 import numpy as np
 
@@ -37,7 +39,7 @@ from armkit.errors import ArmkitError, ValError
 from armkit.val import locations as L
 from armkit.val.interpreter import Status
 from armkit.val.result import RunResult
-from armkit.val.session import Session
+from armkit.val.session import Session, _has_directive
 
 __all__ = ["Monitor", "store_text"]
 
@@ -45,7 +47,7 @@ HISTORY_FILE = "~/.armkit_val_history"
 
 
 def _fmt(v: float) -> str:
-    return f"{v:.6f}".rstrip("0").rstrip(".") if v == v else "nan"
+    return f"{v:.6f}".rstrip("0").rstrip(".") if math.isfinite(v) else str(v)
 
 
 def store_text(session: Session) -> str:
@@ -69,13 +71,13 @@ def store_text(session: Session) -> str:
             for p in v.points:
                 if isinstance(p, L.PrecisionPoint):
                     continue
-                pts.append("TRANS(" + ", ".join(_fmt(x) for x in L.decompose(p)) + ")")
+                pts.append("TRANS(" + ", ".join(_fmt(x) for x in L.decompose(np.asarray(p))) + ")")
             if pts:
                 body.append(f"  SET {name} = PATH({', '.join(pts)})")
         else:
             body.append(f"  SET {name} = TRANS(" + ", ".join(
                 _fmt(x + 0.0) for x in np.round(L.decompose(v), 9)) + ")")
-    out = [p if p.lstrip().upper().startswith(".PROGRAM") else
+    out = [p if _has_directive(p) else
            f".PROGRAM {n}\n{p}\n.END" for n, p in zip(
                [n for n in session.sources if n != "LOCATIONS"], parts)]
     out.append(".PROGRAM LOCATIONS\n" + "\n".join(body) + "\n.END")
@@ -86,7 +88,7 @@ class Monitor:
     """The monitor's commands over a :class:`Session`. :meth:`command` returns the text
     to print (and raises nothing for user mistakes: they come back as text)."""
 
-    def __init__(self, session: Optional[Session] = None) -> None:
+    def __init__(self, session: Session | None = None) -> None:
         self.session = session or Session()
         self.done = False
 
@@ -96,7 +98,7 @@ class Monitor:
             return ""
         word, _, rest = text.partition(" ")
         word, rest = word.upper(), rest.strip()
-        handler: Optional[Callable[[str], str]] = {
+        handler: Callable[[str], str] | None = {
             "EXECUTE": self.c_execute, "EX": self.c_execute, "PROCEED": self.c_proceed,
             "PRO": self.c_proceed, "DO": self.c_do, "HERE": self.c_here,
             "WHERE": self.c_where, "W": self.c_where, "POINT": self.c_point,
@@ -245,15 +247,17 @@ class Monitor:
         return ""
 
     # ---------------------------------------------------------------------------- loop
-    def loop(self, read: Callable[[str], str] = input, write: Callable[[str], Any] = print,
-             *, history: bool = True) -> None:
+    def loop(self, read: Callable[[str], str] | None = None,
+             write: Callable[[str], Any] = print, *, history: bool = True) -> None:
         """Read commands until QUIT or end of input (readline history when available)."""
+        read = read or input
         hist = os.path.expanduser(HISTORY_FILE)
-        rl = None
+        rl: Any = None
         if history:
             try:
-                import readline as rl  # type: ignore[no-redef]
+                import readline
 
+                rl = readline
                 if os.path.exists(hist):
                     rl.read_history_file(hist)
             except (ImportError, OSError):

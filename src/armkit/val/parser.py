@@ -17,22 +17,16 @@ armkit.errors.ValError: line 1, col 9: APPRO needs a distance after the location
 from __future__ import annotations
 
 import re
-from typing import Callable, Optional
+from collections.abc import Callable
 
 from armkit.errors import ValError
 from armkit.val import ast
 from armkit.val.lexer import Token, tokenize
 
-__all__ = ["parse", "parse_statement", "parse_expression", "KEYWORDS"]
+__all__ = ["KEYWORDS", "parse", "parse_expression", "parse_statement"]
 
 CONFIG_WORDS = ("LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP")
-KEYWORDS = frozenset("""
-MOVE MOVES APPRO APPROS DEPART DEPARTS DRAW READY ALIGN DELAY DMOVE DRIVE SPEED ACCEL
-LEFTY RIGHTY ABOVE BELOW FLIP NOFLIP TOOL BASE OPEN OPENI CLOSE CLOSEI CENTER RELAX GRASP
-OPERATE SIGNAL WAIT REACT REACTI IGNORE IFSIG GOTO IF THEN ELSE END DO UNTIL WHILE FOR TO
-STEP CALL GOSUB RETURN BRANCH SET SETI POINT DEFINE HERE TYPE PAUSE PROCEED STOP HALT NOP
-VIA BY AND OR NOT MOD ALWAYS
-""".split())
+KEYWORDS = frozenset(["MOVE", "MOVES", "APPRO", "APPROS", "DEPART", "DEPARTS", "DRAW", "READY", "ALIGN", "DELAY", "DMOVE", "DRIVE", "SPEED", "ACCEL", "LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP", "TOOL", "BASE", "OPEN", "OPENI", "CLOSE", "CLOSEI", "CENTER", "RELAX", "GRASP", "OPERATE", "SIGNAL", "WAIT", "REACT", "REACTI", "IGNORE", "IFSIG", "GOTO", "IF", "THEN", "ELSE", "END", "DO", "UNTIL", "WHILE", "FOR", "TO", "STEP", "CALL", "GOSUB", "RETURN", "BRANCH", "SET", "SETI", "POINT", "DEFINE", "HERE", "TYPE", "PAUSE", "PROCEED", "STOP", "HALT", "NOP", "VIA", "BY", "AND", "OR", "NOT", "MOD", "ALWAYS"])
 _VALUE_WORDS = ("POINT", "HERE")      # instructions that are also location functions
 _JOINT_REF = re.compile(r"^J(\d+)$")
 _CMP = ("==", "=", "<>", "<", ">", "<=", ">=")
@@ -58,7 +52,7 @@ class _Parser:
             self.pos += 1
         return t
 
-    def is_word(self, *words: str, tok: Optional[Token] = None) -> bool:
+    def is_word(self, *words: str, tok: Token | None = None) -> bool:
         t = tok or self.tok
         return t.kind == "NAME" and t.value in words
 
@@ -68,7 +62,7 @@ class _Parser:
     def at_eol(self) -> bool:
         return self.tok.kind in ("NEWLINE", "EOF")
 
-    def fail(self, message: str, tok: Optional[Token] = None) -> ValError:
+    def fail(self, message: str, tok: Token | None = None) -> ValError:
         t = tok or self.tok
         return ValError(message, t.line, t.col)
 
@@ -122,7 +116,7 @@ class _Parser:
     def expression(self, what: str = "expected an expression") -> ast.Expr:
         left = self.or_expr(what)
         while self.is_op(":"):
-            t = self.advance()
+            self.advance()
             right = self.or_expr("expected a location after ':'")
             left = ast.Compound(left.line, left.col, left, right)
         return left
@@ -130,7 +124,7 @@ class _Parser:
     def or_expr(self, what: str) -> ast.Expr:
         left = self.and_expr(what)
         while self.is_word("OR"):
-            t = self.advance()
+            self.advance()
             left = ast.Binary(left.line, left.col, "OR", left, self.and_expr("expected an "
                               "expression after OR"))
         return left
@@ -138,7 +132,7 @@ class _Parser:
     def and_expr(self, what: str) -> ast.Expr:
         left = self.not_expr(what)
         while self.is_word("AND"):
-            t = self.advance()
+            self.advance()
             left = ast.Binary(left.line, left.col, "AND", left, self.not_expr("expected an "
                               "expression after AND"))
         return left
@@ -239,11 +233,11 @@ class _Parser:
             out.append(self.expression(f"expected an expression after ',' ({what})"))
         return out
 
-    def signal_items(self, verb: str) -> tuple[tuple[ast.Expr, Optional[bool]], ...]:
-        items: list[tuple[ast.Expr, Optional[bool]]] = []
+    def signal_items(self, verb: str) -> tuple[tuple[ast.Expr, bool | None], ...]:
+        items: list[tuple[ast.Expr, bool | None]] = []
         while True:
             e = self.expression(f"{verb} needs a signal number")
-            state: Optional[bool] = None
+            state: bool | None = None
             if self.is_op(",") and self.is_word("ON", "OFF", tok=self.ahead()):
                 self.advance()
                 state = self.advance().value == "ON"

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 
@@ -53,7 +53,7 @@ class RunResult:
 
     ok: bool
     status: Status
-    error: Optional[ValError]
+    error: ValError | None
     q: np.ndarray
     pose: np.ndarray
     time: float
@@ -68,7 +68,7 @@ class RunResult:
     instructions: int = 0
     config: tuple[str, ...] = ()
 
-    def raise_if_failed(self) -> "RunResult":
+    def raise_if_failed(self) -> RunResult:
         """Return self, or raise :class:`armkit.errors.RunFailedError` after a fault.
 
         >>> import armkit.val
@@ -90,8 +90,9 @@ class RunResult:
         """
         from armkit.val.locations import describe
 
-        lines = [f"{self.status.value} in {self.time:.2f} s (simulated), "
-                 f"{self.instructions} instructions"]
+        head = (f"{self.status.value} in {self.time:.2f} s (simulated), "
+                f"{self.instructions} instructions")
+        lines = [head]
         lines.append("tool at " + describe(self.pose, "R"))
         for name, p in self.parts.items():
             where = ("held" if p.held else (p.location or

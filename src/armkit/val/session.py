@@ -7,11 +7,11 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 
-from armkit.errors import ParameterError, ValError
+from armkit.errors import ValError
 from armkit.val import isa
 from armkit.val import locations as L
 from armkit.val.checker import check_source, check_unit
@@ -20,7 +20,7 @@ from armkit.val.interpreter import DEFAULT_MAX_INSTRUCTIONS, Machine, Outcome, S
 from armkit.val.parser import parse_statement
 from armkit.val.result import RunResult
 
-__all__ = ["Session", "resolve_robot", "resolve_cell", "read_source"]
+__all__ = ["Session", "read_source", "resolve_cell", "resolve_robot"]
 
 
 def resolve_robot(robot: Any, cell: Any = None) -> Any:
@@ -113,9 +113,9 @@ class Session:
         self.unit = isa.Unit({}, "")
         self.sources: dict[str, str] = {}
         self.max_instructions = int(max_instructions)
-        self.machine: Optional[Machine] = None
+        self.machine: Machine | None = None
         self.typed: list[tuple[float, int, str]] = []
-        self.last: Optional[Outcome] = None
+        self.last: Outcome | None = None
 
     # ------------------------------------------------------------------------ programs
     def check(self, source: str) -> isa.Unit:
@@ -151,7 +151,7 @@ class Session:
         self.machine = m
         return m
 
-    def execute(self, name: Optional[str] = None, cycles: int = 1) -> RunResult:
+    def execute(self, name: str | None = None, cycles: int = 1) -> RunResult:
         """Run program ``name`` (default: the last loaded main program) ``cycles`` times."""
         if not self.unit.routines:
             raise ValError("no program loaded")
@@ -194,7 +194,7 @@ class Session:
             if isinstance(v, L.PrecisionPoint):
                 locs[k] = v.q.copy()
             elif isinstance(v, L.Path):
-                locs[k] = tuple(p.q.copy() if isinstance(p, L.PrecisionPoint) else p.copy()
+                locs[k] = tuple(p.q.copy() if isinstance(p, L.PrecisionPoint) else np.array(p, copy=True)
                                 for p in v.points)
             else:
                 locs[k] = np.array(v, copy=True)
@@ -210,7 +210,8 @@ class Session:
 
 
 def _program_text(text: str, name: str, count: int) -> str:
-    if count == 1:
+    """The source of program ``name`` (its .PROGRAM block; the whole text without one)."""
+    if not _has_directive(text):
         return text
     lines, out, on = text.splitlines(), [], False
     for ln in lines:
@@ -224,5 +225,5 @@ def _program_text(text: str, name: str, count: int) -> str:
     return "\n".join(out) + "\n"
 
 
-def _unused(x: Any) -> None:  # keep ParameterError imported for type checkers
-    del x, ParameterError
+def _has_directive(text: str) -> bool:
+    return any(ln.strip().upper().startswith(".PROGRAM") for ln in text.splitlines())
