@@ -133,3 +133,17 @@ def test_example_cells_agree_with_the_programs():
     pal = load_cell(EXAMPLES / "palletise.yaml")
     assert {"CHUTE", "PICK-UP", "PALLET"} <= set(pal.locations)
     assert len(pal.parts) == 12 and pal.inputs[12].kind == "sensor"
+
+
+def test_the_example_in_docs_cell_md_loads():
+    import re
+
+    text = (EXAMPLES.parents[1] / "docs" / "cell.md").read_text(encoding="utf-8")
+    block = re.search(r"```yaml\n(.*?)```", text, re.S).group(1)
+    cell = load_cell(block)
+    assert {"INTER", "PICK-UP", "PALLET", "HIGH", "#SAFE", "PARK"} <= set(cell.locations)
+    assert cell.location("PARK").kind == "joints"
+    assert cell.inputs[14].initial and cell.inputs[16].invert
+    assert cell.inputs[17].kind == "sensor"
+    assert len(cell.parts) == 4 + 12
+    assert np.allclose(cell.tool[:3, 3], [0, 0, 0.12])

@@ -442,7 +442,8 @@ class Controller:
         dist, ang = (float(np.linalg.norm(e)) for e in pose_error(T0, T1))
         v = (self._tool_speed if self._tool_speed is not None
              else NOMINAL_TOOL_SPEED * self._program_speed / 100.0) * self._monitor / 100.0
-        duration = max(dist / v, ang / (NOMINAL_TURN_SPEED * frac), 0.0)
+        # cartesian_line's LSPB profile cruises at 1.5 x the mean speed (blends of T/3)
+        duration = 1.5 * max(dist / v, ang / (NOMINAL_TURN_SPEED * frac), 0.0)
         if duration == 0.0:
             self._run(joint_motion(self._q, self._q, *self._limits(), self._dt), "line")
             return

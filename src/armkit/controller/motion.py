@@ -7,6 +7,7 @@ its limits. A :class:`Motion` holds the samples at ticks 1..K (tick 0 is where i
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 from typing import Any
 
@@ -170,6 +171,31 @@ def check_limits(qlim: np.ndarray, q: np.ndarray, what: str) -> None:
             "joint_limit")
 
 
+_SUBCHAINS: "weakref.WeakKeyDictionary[Any, list[Any]]" = weakref.WeakKeyDictionary()
+
+
+def link_heights(arm: Any, q: np.ndarray) -> np.ndarray:
+    """World z of the origins of links 1..n at joints q (K, n) -> (K, n).
+
+    Each origin is the end of a sub-chain (links 1..i, no tool), evaluated with ``fk``
+    (its compiled batch kernel), which is several times faster than ``link_poses`` for the
+    hundreds of samples of one motion.
+
+    >>> from armkit.models import get
+    >>> link_heights(get("puma560"), np.zeros((1, 6))).round(4).tolist()
+    [[0.6718, 0.6718, 0.6718, 1.1036, 1.1036, 1.1036]]
+    """
+    subs = _SUBCHAINS.get(arm)
+    if subs is None:
+        from armkit.model.robot import Robot
+
+        subs = [Robot(arm.links[:i], convention=arm.convention, base=arm.base)
+                for i in range(1, arm.n + 1)]
+        _SUBCHAINS[arm] = subs
+    return np.stack([r.fk(np.ascontiguousarray(q[:, :i + 1]))[:, 2, 3]
+                     for i, r in enumerate(subs)], axis=1)
+
+
 def check_floor(arm: Any, q: np.ndarray, floor_z: float, what: str) -> None:
     """Raise ``ControllerFault(kind="floor")`` if the tool point or a link origin (links
     1..n; the base frame is mounted, not moving) is at or below ``floor_z`` at any sample.
@@ -182,9 +208,8 @@ def check_floor(arm: Any, q: np.ndarray, floor_z: float, what: str) -> None:
     """
     if q.shape[0] == 0:
         return
-    frames = arm.link_poses(q)                   # (K, n + 1, 4, 4)
-    z_links = frames[:, 1:, 2, 3]
-    z_tool = (frames[:, -1] @ arm.tool)[:, 2, 3]
+    z_links = link_heights(arm, q)
+    z_tool = arm.fk(q)[:, 2, 3]
     low_links = z_links <= floor_z
     low_tool = z_tool <= floor_z
     if low_links.any() or low_tool.any():
