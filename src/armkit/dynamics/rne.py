@@ -21,8 +21,8 @@ robot's base transform is expressed in); None means ``robot.gravity``.
 >>> inverse_dynamics(r, [0.0, 0.0], [0.0, 0.0], [0.0, 0.0]).round(6)   # holding it level
 array([19.62 ,  4.905])
 >>> mass_matrix(r, [0.0, 0.0]).round(6)
-array([[3.666667, 1.166667],
-       [1.166667, 0.333333]])
+array([[2.666667, 0.833333],
+       [0.833333, 0.333333]])
 """
 from __future__ import annotations
 
@@ -107,7 +107,7 @@ def inverse_dynamics(robot: "Robot", q: object, qd: object, qdd: object, *,
     >>> from armkit.models import get
     >>> r = get("planar2")
     >>> inverse_dynamics(r, [0.0, 0.0], [0.0, 0.0], [1.0, 0.0], gravity=[0, 0, 0]).round(6)
-    array([3.666667, 1.166667])
+    array([2.666667, 0.833333])
     """
     P = _P(robot, friction, motor_inertia, payload, gravity)
     try:
