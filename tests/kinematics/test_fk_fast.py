@@ -224,3 +224,35 @@ def test_numba_is_imported_only_when_fk_first_runs():
         print(json.dumps([before, small, parallel_loaded_small, parallel_loaded_10]))
     """
     assert _run(code, {}) == [False, True, False, False]
+
+
+def test_sincos_matches_libm():
+    x = np.concatenate([np.linspace(-7.0, 7.0, 20001), np.arange(-64, 65) * np.pi / 4,
+                        np.random.default_rng(5).uniform(-K.SINCOS_MAX, K.SINCOS_MAX, 5000),
+                        [0.0, -0.0, 1e-300, 5e-324, np.pi, -np.pi / 2, 1e6, -3e7]])
+    out = np.array([K._sincos(v) for v in x])  # compiled (inlined into a caller: py_func)
+    sc = getattr(K._sincos, "py_func", K._sincos)
+    out_py = np.array([sc(v) for v in x[::50]])
+    assert np.abs(out[:, 0] - np.sin(x)).max() <= 1.2e-16
+    assert np.abs(out[:, 1] - np.cos(x)).max() <= 1.2e-16
+    assert np.array_equal(out_py, out[::50])
+    nan = K._sincos(np.nan)
+    assert np.isnan(nan).all() and np.isnan(K._sincos(np.inf)).all()
+
+
+@pytest.mark.parametrize("name", ["puma560", "stanford", "panda"])
+def test_vector_blocks_and_row_fallback_agree(name):
+    """Blocks of moderate joint values take the vectorised path, others (huge values, NaN)
+    the row-by-row one: every row still equals the single call, bit for bit."""
+    r = models.get(name)
+    rng = np.random.default_rng(11)
+    Q = rng.uniform(-4.0, 4.0, (5 * K._B + 3, r.n))
+    Q[K._B + 5] *= 2e4  # beyond the block bound
+    Q[3 * K._B + 1, 0] = 3e5  # beyond the polynomial range: libm
+    TB = r.fk(Q)
+    for k in range(len(Q)):
+        assert np.array_equal(TB[k], r.fk(Q[k]))
+    assert np.abs(TB - _fk_checked(r, Q)).max() < 1e-14 * max(1.0, np.abs(Q).max())
+    Q[2 * K._B + 7, 1] = np.nan
+    with pytest.raises(NonFiniteError):
+        r.fk(Q)

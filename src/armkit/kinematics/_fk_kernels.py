@@ -1,7 +1,7 @@
-"""Compiled forward-kinematics kernels (private). Scalar code, no allocation per link.
+"""Compiled forward-kinematics kernels (private).
 
 The kernels compute T = base . A1 ... An . tool into a caller-supplied output and return
-whether every joint value was finite. A link's A matrix:
+a status (valid, not finite, wrong length). A link's A matrix:
 
 * standard DH:  Rz(theta) Tz(d) Tx(a) Rx(alpha)
 * modified DH:  Rx(alpha) Tx(a) Rz(theta) Tz(d)   (row i holds a_{i-1}, alpha_{i-1})
@@ -12,6 +12,12 @@ kernels are compiled eagerly for C-contiguous float64 arrays only (writable or r
 q); any other layout raises ``TypeError`` at dispatch, and the caller copies. The batch
 kernel that uses threads is compiled (or loaded from the on-disk cache) only when the
 first large batch arrives, so small calls never pay for the threading layer.
+
+Batches run link by link over blocks of configurations (:func:`_rows`), so that the
+compiler vectorises the arithmetic across configurations; sine and cosine come from
+:func:`_sincos` (fdlibm's kernels, branch-free, so they vectorise too) and agree with libm
+to 1.2e-16 absolute. One configuration runs the same operations in the same order
+(:func:`_chain`), so a batch row and a single call give bit-identical results.
 
 Without numba (or with ``ARMKIT_NO_NUMBA=1``) the same functions run as plain Python; the
 public ``fk`` then uses the vectorised numpy path instead.
@@ -51,6 +57,50 @@ def pack(p: Any) -> np.ndarray:
     return P
 
 
+# sin and cos: argument reduction by pi/2 in three parts (Cody-Waite, fdlibm's constants;
+# exact for |k| < 2**20) and fdlibm's minimax polynomials on [-pi/4, pi/4].
+_INVPIO2 = 6.36619772367581382433e-01
+_PIO2_1, _PIO2_2, _PIO2_3 = 1.57079632673412561417e+00, 6.07710050630396597660e-11, \
+    2.02226624871116645580e-21
+_S1, _S2, _S3, _S4, _S5, _S6 = (-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                -2.50507602534068634195e-08, 1.58969099521155010221e-10)
+_C1, _C2, _C3, _C4, _C5, _C6 = (4.16666666666666019037e-02, -1.38888888888741095749e-03,
+                                2.48015872894767294178e-05, -2.75573143513906633035e-07,
+                                2.08757232129817482790e-09, -1.13596475577881948265e-11)
+#: |angle| up to which the polynomial path is used (libm beyond, NaN and inf included)
+SINCOS_MAX = 1.0e5
+#: a block of a batch takes the vector path when every |q| and every |theta| + |offset|
+#: is at most this (so that every angle is within SINCOS_MAX)
+_BLOCK_Q_MAX = 4.0e4
+
+
+@njit(inline="always")
+def _sincos_poly(x):  # type: ignore[no-untyped-def]
+    """(sin x, cos x) for |x| <= SINCOS_MAX, branch-free (absolute error <= 1.2e-16)."""
+    k = np.rint(x * _INVPIO2)
+    r = ((x - k * _PIO2_1) - k * _PIO2_2) - k * _PIO2_3
+    z = r * r
+    s = r + r * z * (_S1 + z * (_S2 + z * (_S3 + z * (_S4 + z * (_S5 + z * _S6)))))
+    c = 1.0 - (0.5 * z - z * z * (_C1 + z * (_C2 + z * (_C3 + z * (_C4 + z * (_C5 + z * _C6))))))
+    m = int(k) & 3
+    sn = c if m & 1 else s
+    cs = s if m & 1 else c
+    if m == 1 or m == 2:
+        cs = -cs
+    if m >= 2:
+        sn = -sn
+    return sn, cs
+
+
+@njit(inline="always")
+def _sincos(x):  # type: ignore[no-untyped-def]
+    """(sin x, cos x): the polynomial path, libm for |x| > SINCOS_MAX (and NaN, inf)."""
+    if abs(x) <= SINCOS_MAX:
+        return _sincos_poly(x)
+    return np.sin(x), np.cos(x)
+
+
 @njit(inline="always")
 def _chain(q, s, P):  # type: ignore[no-untyped-def]
     """T for the joint values q[s:s+n] (q flat); returns (finite, rows 0..2 of T as a
@@ -85,8 +135,7 @@ def _chain(q, s, P):  # type: ignore[no-untyped-def]
         else:
             th = P[j + 4] + qi + P[j + 5]
             di = P[j + 3]
-        ct = np.cos(th)
-        st = np.sin(th)
+        st, ct = _sincos(th)
         ai = P[j]
         ca = P[j + 1]
         sa = P[j + 2]
@@ -139,16 +188,113 @@ def _store(o, s, R):  # type: ignore[no-untyped-def]
     o[s + 12], o[s + 13], o[s + 14], o[s + 15] = 0.0, 0.0, 0.0, 1.0
 
 
+#: configurations per block of a batch; the block state lives in one scratch vector W:
+#: W[r * _B + j] holds entry r of the 3x4 (x0 y0 z0 p0 x1 ... p2) for row j of the block,
+#: then the block's joint values link by link from W[_WQ + i * _B + j]
+_B = 64
+_WQ = 12 * _B
+
+
+@njit(inline="always")
+def _block(W, m, n, P):  # type: ignore[no-untyped-def]
+    """T rows 0..2 of the m (<= _B) configurations of a block, from W's joint values into
+    W's state: the operations of :func:`_chain` in the same order (bit-identical), but
+    link by link over the block, so that each loop over the block vectorises."""
+    modified = P[_MOD] > 0.5
+    for r in range(12):
+        v = P[_BASE + r] if P[_BASE_ID] < 0.5 else (1.0 if r == 0 or r == 5 or r == 10
+                                                     else 0.0)
+        for j in range(m):
+            W[r * _B + j] = v
+    for i in range(n):
+        L = _LINKS + _STRIDE * i
+        prism = P[L + 6] > 0.5
+        ai, ca, sa, d0, th0, off = P[L], P[L + 1], P[L + 2], P[L + 3], P[L + 4], P[L + 5]
+        twist = sa != 0.0 or ca != 1.0
+        qo = _WQ + i * _B
+        for j in range(m):
+            qi = W[qo + j]
+            th = th0 if prism else th0 + qi + off
+            di = d0 + qi + off if prism else d0
+            st, ct = _sincos_poly(th)
+            x0, y0, z0, p0 = W[j], W[_B + j], W[2 * _B + j], W[3 * _B + j]
+            x1, y1, z1, p1 = W[4 * _B + j], W[5 * _B + j], W[6 * _B + j], W[7 * _B + j]
+            x2, y2, z2, p2 = W[8 * _B + j], W[9 * _B + j], W[10 * _B + j], W[11 * _B + j]
+            if modified:
+                if twist:
+                    y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
+                    y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
+                    y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+                p0 += ai * x0
+                p1 += ai * x1
+                p2 += ai * x2
+                x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
+                x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
+                x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
+                p0 += di * z0
+                p1 += di * z1
+                p2 += di * z2
+            else:
+                x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
+                x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
+                x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
+                p0 += di * z0 + ai * x0
+                p1 += di * z1 + ai * x1
+                p2 += di * z2 + ai * x2
+                if twist:
+                    y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
+                    y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
+                    y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+            W[j], W[_B + j], W[2 * _B + j], W[3 * _B + j] = x0, y0, z0, p0
+            W[4 * _B + j], W[5 * _B + j], W[6 * _B + j], W[7 * _B + j] = x1, y1, z1, p1
+            W[8 * _B + j], W[9 * _B + j], W[10 * _B + j], W[11 * _B + j] = x2, y2, z2, p2
+    if P[_TOOL_ID] < 0.5:
+        t = _TOOL
+        t00, t01, t02, t03 = P[t], P[t + 1], P[t + 2], P[t + 3]
+        t10, t11, t12, t13 = P[t + 4], P[t + 5], P[t + 6], P[t + 7]
+        t20, t21, t22, t23 = P[t + 8], P[t + 9], P[t + 10], P[t + 11]
+        for r in range(0, 12, 4):
+            for j in range(m):
+                x, y, z, p = W[r * _B + j], W[(r + 1) * _B + j], W[(r + 2) * _B + j], \
+                    W[(r + 3) * _B + j]
+                W[r * _B + j] = x * t00 + y * t10 + z * t20
+                W[(r + 1) * _B + j] = x * t01 + y * t11 + z * t21
+                W[(r + 2) * _B + j] = x * t02 + y * t12 + z * t22
+                W[(r + 3) * _B + j] = x * t03 + y * t13 + z * t23 + p
+
+
 @njit
 def _rows(q, n, P, o, k0, k1):  # type: ignore[no-untyped-def]
     """T for rows k0..k1-1 of the flat q (rows of n) into the flat o; False if any row
-    is not finite. A plain call in the threaded kernel: its per-row work stays out of
+    is not finite. Blocks of _B rows whose joint values are all finite and moderate
+    (the polynomial sine's range) go through :func:`_block`, any other block row by row
+    through :func:`_chain`. A plain call in the threaded kernel: its work stays out of
     the parallel-loop analysis, and the arrays are passed once per chunk."""
+    W = np.empty(_WQ + n * _B)
+    big = 0.0
+    for i in range(n):
+        big = max(big, abs(P[_LINKS + _STRIDE * i + 4]) + abs(P[_LINKS + _STRIDE * i + 5]))
     good = True
-    for k in range(k0, k1):
-        ok, R = _chain(q, k * n, P)
-        _store(o, 16 * k, R)
-        good &= ok
+    for b in range(k0, k1, _B):
+        m = min(_B, k1 - b)
+        inside = big <= _BLOCK_Q_MAX
+        for j in range(m):
+            for i in range(n):
+                qi = q[(b + j) * n + i]
+                W[_WQ + i * _B + j] = qi
+                inside &= abs(qi) <= _BLOCK_Q_MAX  # False for NaN too
+        if inside:
+            _block(W, m, n, P)
+            for j in range(m):
+                s = 16 * (b + j)
+                for r in range(12):
+                    o[s + r] = W[r * _B + j]
+                o[s + 12], o[s + 13], o[s + 14], o[s + 15] = 0.0, 0.0, 0.0, 1.0
+        else:
+            for k in range(b, b + m):
+                ok, R = _chain(q, k * n, P)
+                _store(o, 16 * k, R)
+                good &= ok
     return good
 
 
