@@ -1,0 +1,111 @@
+"""VAL benchmark: the palletising program simulated faster than real time.
+
+    .venv-bench/bin/python bench/bench_val.py [--quick]
+
+Issue 7 asks the palletising program (examples/val/palletise.val against
+examples/cells/palletise.yaml), with its trajectory sampled at 100 Hz, to simulate at least
+200x faster than real time. Rows:
+
+* ``armkit.val.run`` of the palletising program: parse, check, interpret, plan and check
+  every motion, sample at 100 Hz; ``x real time`` = simulated s / wall s (best of rounds);
+* the same motions through the controller API directly (no language layer), and the
+  parse + check step alone: what the language layer costs on top of the controller;
+* interpreter throughput on a motion-free loop (FOR, arithmetic, IF), in instructions per
+  second, against CPython running the equivalent loop (no peer library has a VAL
+  interpreter, so plain Python is the reference; ``x armkit`` < 1 means armkit is slower).
+"""
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from peers import bench_args, print_table, ratio  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+TARGET_X = 200.0
+
+LOOP_VAL = """
+S = 0
+FOR I = 1 TO {n}
+  S = S + I * 2
+  IF S > 1000000 THEN
+    S = S - 1000000
+  END
+END
+"""
+
+
+def loop_py(n: int) -> float:
+    s = 0.0
+    i = 1.0
+    while i <= n:
+        s = s + i * 2
+        if s > 1000000:
+            s = s - 1000000
+        i += 1
+    return s
+
+
+def best(fn: Callable[[], Any], rounds: int) -> tuple[float, Any]:
+    """(best wall seconds, last result) of ``fn()`` over ``rounds`` runs after a warm-up."""
+    fn()
+    wall, out = float("inf"), None
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        out = fn()
+        wall = min(wall, time.perf_counter() - t0)
+    return wall, out
+
+
+def main(argv: Sequence[str] | None = None) -> None:
+    args = bench_args(argv, __doc__ or "")
+    rounds = 3 if args.quick else 7
+    from armkit import val
+    from armkit.controller import load_cell
+    from armkit.models import get
+    from armkit.val.checker import check_source
+
+    src = (ROOT / "examples" / "val" / "palletise.val").read_text(encoding="utf-8")
+    cell = load_cell(ROOT / "examples" / "cells" / "palletise.yaml")
+    puma = get("puma560")
+
+    wall, res = best(lambda: val.run(src, cell=cell, sample_dt=0.01), rounds)
+    res.raise_if_failed()
+    x = res.time / wall
+    rows: list[tuple[Any, ...]] = [(
+        "palletise.val, armkit.val.run", res.time, len(res.trajectory.t), res.instructions,
+        wall * 1e3, x, "yes" if x >= TARGET_X else "NO")]
+    try:
+        from bench_controller import palletise_by_api
+    except ImportError:  # pragma: no cover - the controller bench is a sibling script
+        palletise_by_api = None
+    if palletise_by_api is not None:
+        w_api, ctl = best(lambda: palletise_by_api(puma, cell), rounds)
+        rows.append(("same motions, controller API only", ctl.time, len(ctl.samples), "-",
+                     w_api * 1e3, ctl.time / w_api, ""))
+    w_chk, _ = best(lambda: check_source(src, locations=cell.locations, robot=puma), rounds)
+    rows.append(("parse + compile + check only", "-", "-", "-", w_chk * 1e3, "-", ""))
+    print_table(rows, ["run (100 Hz samples)", "simulated s", "samples", "instructions",
+                       "wall ms", "x real time", f">= {TARGET_X:g}x"],
+                title="VAL: palletising a 3 x 4 pallet (PUMA 560)")
+
+    n = 5_000 if args.quick else 20_000
+    loop_src = LOOP_VAL.format(n=n)
+    w_val, r = best(lambda: val.run(loop_src, max_instructions=10**8), rounds)
+    r.raise_if_failed()
+    w_py, s_py = best(lambda: loop_py(n), rounds)
+    assert abs(r.variables["S"] - s_py) < 1e-6, (r.variables["S"], s_py)
+    ips = r.instructions / w_val
+    ips_py = r.instructions / w_py
+    print_table([("FOR loop with arithmetic and IF", r.instructions, w_val * 1e3, w_py * 1e3,
+                  f"{ips / 1e6:.2f} M", ratio(w_py, w_val))],
+                ["motion-free program", "instructions", "armkit.val ms", "CPython ms",
+                 "instructions/s", "x armkit"],
+                title="VAL: interpreter throughput")
+
+
+if __name__ == "__main__":
+    main()
