@@ -168,6 +168,31 @@ def simulate(robot: "Robot", q0: object, qd0: object, *, t_end: float, dt: float
     raise ParameterError(f"method: expected 'rk4' or 'adaptive', got {method!r}")
 
 
+def integrate_rk4(f: Callable[[float, np.ndarray], np.ndarray], y0: object,
+                  t: object) -> np.ndarray:
+    """Classical fixed-step Runge-Kutta for y' = f(t, y) on the sample times t; (K, m).
+
+    A general helper for small ODEs (the robot path uses compiled kernels instead).
+
+    >>> import numpy as np
+    >>> y = integrate_rk4(lambda t, y: -y, [1.0], np.linspace(0, 1, 11))
+    >>> round(float(y[-1, 0]), 6), round(float(np.exp(-1)), 6)
+    (0.36788, 0.367879)
+    """
+    ts = np.asarray(t, dtype=np.float64)
+    Y = np.empty((ts.shape[0],) + np.shape(y0))
+    Y[0] = y0
+    for k in range(ts.shape[0] - 1):
+        h = ts[k + 1] - ts[k]
+        y = Y[k]
+        k1 = f(ts[k], y)
+        k2 = f(ts[k] + h / 2, y + h / 2 * k1)
+        k3 = f(ts[k] + h / 2, y + h / 2 * k2)
+        k4 = f(ts[k] + h, y + h * k3)
+        Y[k + 1] = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return Y
+
+
 def _rk4_const(q0: np.ndarray, qd0: np.ndarray, tau: np.ndarray, P: np.ndarray,
                t: np.ndarray) -> SimResult:
     n = q0.shape[0]
