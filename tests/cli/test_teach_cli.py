@@ -1,0 +1,104 @@
+"""armkit teach: scripts on standard input, exit codes, two pendants at once."""
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import armkit.store as store
+
+ARMKIT = [sys.executable, "-c", "import sys; from armkit.cli import main; "
+          "sys.exit(main(sys.argv[1:]))"]
+
+SCRIPT = """\
+mode joint
+step 10 deg
+jog 2 + 2
+jog 3 - 3
+here P1
+jog 1 + 3
+here #P2
+record R1 25
+jog 1 - 6
+stop
+play 50
+program DEMO
+"""
+
+
+def teach(db, text, *extra, user="ann"):
+    env = {**os.environ, "ARMKIT_USER": user}
+    return subprocess.run([*ARMKIT, "teach", "puma560", "--cell",
+                           db, *extra], input=text, capture_output=True, text=True, env=env,
+                          timeout=120)
+
+
+def test_script_on_stdin(tmp_path):
+    db = os.fspath(tmp_path / "c.db")
+    r = teach(db, SCRIPT)
+    assert r.returncode == 0, r.stderr
+    assert "P1 taught (transformation)" in r.stdout
+    assert "saved recording R1" in r.stdout
+    with store.open(db) as c:
+        assert c.path("TAUGHT").locations == ("P1", "#P2")
+        assert c.location("P1").taught_by == "ann"
+        assert c.recording("R1").rate == 25
+        assert c.program("DEMO").source.splitlines()[-3:] == ["MOVE P1", "MOVE #P2", ".END"]
+
+
+def test_exit_codes(tmp_path):
+    db = os.fspath(tmp_path / "c.db")
+    r = teach(db, "here A\nfly\nhere B\n")
+    assert r.returncode == 2 and "line 2" in r.stderr and "unknown command" in r.stderr
+    with store.open(db) as c:
+        assert c.has_location("A") and not c.has_location("B")
+    r = teach(db, "jog 3 + 100\nhere C\n")
+    assert r.returncode == 1 and "FAULT JOINT_LIMIT" in r.stdout
+    with store.open(db) as c:
+        assert c.has_location("C")
+    r = teach(db, "here D\n", "--robot-is-not-an-option")
+    assert r.returncode == 2
+
+
+def test_refuses_yaml_and_unknown_robot(tmp_path):
+    y = tmp_path / "cell.yaml"
+    y.write_text("armkit_cell: 1\nlocations: {}\n")
+    r = teach(os.fspath(y), "here A\n")
+    assert r.returncode == 2 and "armkit cell import" in r.stderr
+    assert y.read_text() == "armkit_cell: 1\nlocations: {}\n"
+    r = subprocess.run([*ARMKIT, "teach", "r2d2", "--cell",
+                        os.fspath(tmp_path / "x.db")], input="", capture_output=True,
+                       text=True, timeout=60)
+    assert r.returncode == 2 and "unknown robot" in r.stderr
+
+
+def test_two_pendants_teaching_into_one_cell(tmp_path):
+    db = os.fspath(tmp_path / "c.db")
+    store.open(db).close()
+    n = 15
+
+    def script(tag):
+        lines = ["step 3 deg"]
+        for i in range(n):
+            lines += [f"jog {1 + i % 3} {'+' if i % 2 else '-'}", f"here {tag}{i}"]
+        return "\n".join(lines) + "\n"
+
+    env = dict(os.environ)
+    procs = [subprocess.Popen([*ARMKIT, "teach", "puma560",
+                               "--cell", db, "--path", f"PATH{tag}", "--user", tag],
+                              stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True, env=env)
+             for tag in ("A", "B")]
+    for p, tag in zip(procs, ("A", "B")):
+        p.stdin.write(script(tag))
+        p.stdin.close()
+    for p in procs:
+        p.wait(timeout=120)
+        assert p.returncode == 0, p.stderr.read()
+    with store.open(db) as c:
+        names = {x.name for x in c.locations()}
+        assert names == {f"{t}{i}" for t in "AB" for i in range(n)}
+        assert c.path("PATHA").locations == tuple(f"A{i}" for i in range(n))
+        assert c.path("PATHB").locations == tuple(f"B{i}" for i in range(n))
+        assert {c.location("B3").taught_by, c.location("A3").taught_by} == {"A", "B"}
