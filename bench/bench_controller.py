@@ -21,13 +21,14 @@ from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from peers import bench_args, load_peers, print_table, ratio, timeit_us  # noqa: E402
+from peers import bench_args, load_peers, print_table, ratio, timeit_us
 
 ROOT = Path(__file__).resolve().parent.parent
 PROGRAMS = ("palletise", "pick_and_place", "chute_to_box")
@@ -84,7 +85,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     for name in PROGRAMS:
         src = (ROOT / "examples" / "val" / f"{name}.val").read_text(encoding="utf-8")
         cell = load_cell(ROOT / "examples" / "cells" / f"{name}.yaml")
-        wall, cpu, res = best(lambda: val.run(src, cell=cell), rounds)
+        wall, cpu, res = best(lambda s=src, c=cell: val.run(s, cell=c), rounds)
         if not res.ok:
             raise SystemExit(f"{name}.val failed: {res.error}")
         rows.append((f"{name}.val (armkit.val.run)", res.time, len(res.trajectory.t),

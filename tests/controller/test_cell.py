@@ -139,7 +139,7 @@ def test_the_example_in_docs_cell_md_loads():
     import re
 
     text = (EXAMPLES.parents[1] / "docs" / "cell.md").read_text(encoding="utf-8")
-    block = re.search(r"```yaml\n(.*?)```", text, re.S).group(1)
+    block = re.search(r"```yaml\n(.*?)```", text, re.DOTALL).group(1)
     cell = load_cell(block)
     assert {"INTER", "PICK-UP", "PALLET", "HIGH", "#SAFE", "PARK"} <= set(cell.locations)
     assert cell.location("PARK").kind == "joints"

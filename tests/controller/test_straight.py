@@ -114,3 +114,15 @@ def test_palletise_cell_by_the_controller_api(puma, examples):
     assert xy == expect
     assert ctl.outputs[7] is True
     assert np.all(np.abs(ctl.samples.qd) <= puma.qd_max * (1 + 1e-6))
+
+
+def test_line_whose_end_needs_another_configuration_faults(puma):
+    q0 = np.array([-2.057, 1.364, -1.41, -1.292, 0.395, 2.619])      # BELOW FLIP RIGHTY
+    q1 = np.array([0.415, 0.352, 0.025, 0.456, 0.03, 1.88])          # reachable ABOVE
+    ctl = Controller(puma, q0=q0)
+    with pytest.raises(ControllerFault) as err:
+        ctl.move_straight(puma.fk(q1))
+    assert err.value.kind == "config" and "BELOW" in err.value.reason
+    assert np.array_equal(ctl.q, q0)
+    ctl.move(puma.fk(q1))                        # a joint move may change it
+    assert np.allclose(ctl.pose, puma.fk(q1), atol=1e-9)

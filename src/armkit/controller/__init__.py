@@ -10,13 +10,28 @@ VAL and AML programs drive a :class:`Controller`; a :class:`Cell` (YAML, see
 (True, 1.0)
 """
 from armkit.controller.cell import (
-    Cell, GripperSpec, InputSpec, Location, PartSpec, load_cell,
+    Cell,
+    GripperSpec,
+    InputSpec,
+    Location,
+    PartSpec,
+    load_cell,
 )
 from armkit.controller.controller import Controller, Event, Reaction, SampleRecord
 from armkit.controller.gripper import GripperState
 from armkit.controller.parts import PartState
 
 __all__ = [
-    "Controller", "Cell", "load_cell", "Event", "Reaction", "SampleRecord", "GripperState",
-    "PartState", "Location", "InputSpec", "GripperSpec", "PartSpec",
+    "Cell",
+    "Controller",
+    "Event",
+    "GripperSpec",
+    "GripperState",
+    "InputSpec",
+    "Location",
+    "PartSpec",
+    "PartState",
+    "Reaction",
+    "SampleRecord",
+    "load_cell",
 ]

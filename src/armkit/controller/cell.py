@@ -7,9 +7,10 @@ millimetres and degrees, in the same format (see ``docs/cell.md``).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -272,7 +273,7 @@ class _Reader:
         self.A = ANGLE_UNITS[au]
         self.units = (str(lu), str(au))
 
-    def fail(self, key: str, why: str) -> None:
+    def fail(self, key: str, why: str) -> NoReturn:
         raise CellError(f"{self.source}: {key}: {why}")
 
     def number(self, key: str, v: Any, *, positive: bool = False, nonneg: bool = False
@@ -539,4 +540,4 @@ def _build(raw: Mapping[str, Any], source: str) -> Cell:
         units=r.units)
 
 
-__all__ = ["Cell", "Location", "InputSpec", "GripperSpec", "PartSpec", "load_cell"]
+__all__ = ["Cell", "GripperSpec", "InputSpec", "Location", "PartSpec", "load_cell"]

@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any, Callable, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -21,7 +22,12 @@ from armkit.controller.cell import Cell, load_cell
 from armkit.controller.gripper import Gripper, GripperAction, GripperState
 from armkit.controller.io import Signals
 from armkit.controller.motion import (
-    Motion, check_floor, check_limits, joint_motion, timed_motion, via_motion,
+    Motion,
+    check_floor,
+    check_limits,
+    joint_motion,
+    timed_motion,
+    via_motion,
 )
 from armkit.controller.parts import Parts, PartState
 from armkit.errors import ControllerFault, NonFiniteError, ParameterError, ShapeError
@@ -92,7 +98,7 @@ class SampleRecord:
 
 
 class _Watch:
-    __slots__ = ("on", "immediate", "callback", "last")
+    __slots__ = ("callback", "immediate", "last", "on")
 
     def __init__(self, on: bool, immediate: bool, callback: Callable[[Reaction], Any] | None,
                  last: bool) -> None:
@@ -117,7 +123,7 @@ def _logs_faults(fn: Callable[..., Any]) -> Callable[..., Any]:
     """Log a ControllerFault raised by a public operation (once), then let it propagate."""
 
     @functools.wraps(fn)
-    def wrapper(self: "Controller", *args: Any, **kwargs: Any) -> Any:
+    def wrapper(self: Controller, *args: Any, **kwargs: Any) -> Any:
         try:
             return fn(self, *args, **kwargs)
         except ControllerFault as fault:
@@ -314,12 +320,8 @@ class Controller:
         >>> sorted(Controller(get("puma560")).snapshot())
         ['config', 'gripper', 'outputs', 'parts', 'pose', 'q', 'time']
         """
-        try:
-            config = sorted(self.config)
-        except Exception:          # a robot without configuration labels
-            config = []
         return {"q": self.q, "pose": self.pose, "time": self.time, "gripper": self.gripper,
-                "outputs": self.outputs, "parts": self.parts, "config": config}
+                "outputs": self.outputs, "parts": self.parts, "config": sorted(self.config)}
 
     # ================================================================== settings
     def set_speed(self, percent: float, *, always: bool = False) -> None:
@@ -479,6 +481,7 @@ class Controller:
                         f"{' '.join(sorted(other.config))}): {reason}", "config")
             raise self._fault(f"straight line to {self._where(T1)}: {reason}", kind)
         vmax, amax = self._limits()
+        assert plan.trajectory is not None
         m = timed_motion(plan.trajectory, vmax, amax, self._dt, "straight", self._q)
         check_limits(self.robot.qlim, m.q, "the straight line")
         self._run(m, "line")
@@ -948,4 +951,4 @@ class Controller:
             self._log(f"picked {name}")
 
 
-__all__ = ["Controller", "Event", "Reaction", "SampleRecord", "NOMINAL_TOOL_SPEED"]
+__all__ = ["NOMINAL_TOOL_SPEED", "Controller", "Event", "Reaction", "SampleRecord"]

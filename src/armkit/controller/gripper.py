@@ -77,4 +77,4 @@ class Gripper:
         self.relaxed = False
 
 
-__all__ = ["GripperState", "GripperAction", "Gripper"]
+__all__ = ["Gripper", "GripperAction", "GripperState"]

@@ -40,7 +40,7 @@ class Motion:
     ticks: int
     q_end: np.ndarray
 
-    def truncated(self, k: int) -> "Motion":
+    def truncated(self, k: int) -> Motion:
         """The first ``k`` ticks of this motion (a stop at tick ``k``, velocity zeroed)."""
         q, qd = self.q[:k].copy(), self.qd[:k].copy()
         if k:
@@ -65,7 +65,7 @@ def sample(traj: Trajectory, duration: float, dt: float, kind: str, q0: np.ndarr
     tau = np.arange(1, K + 1, dtype=np.float64) * (dt * s)
     tau[-1] = traj.duration
     q, qd, _ = traj(tau)
-    q = q.reshape(K, -1)
+    q = np.ascontiguousarray(q.reshape(K, -1))        # the fk kernels want C order
     return Motion(kind, q, qd.reshape(K, -1) * s, K, q[-1].copy())
 
 
@@ -145,7 +145,7 @@ def timed_motion(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: float
     fa = float(np.max(np.abs(qdd).max(axis=0) / amax))
     f = max(fv, math.sqrt(fa))
     if f <= 1.0:
-        q = q.reshape(K + 1, -1)[1:]
+        q = np.ascontiguousarray(q.reshape(K + 1, -1)[1:])
         return Motion(kind, q, qd[1:], K, q[-1].copy())
     return sample(traj, K * dt * f, dt, kind, q0)
 
@@ -171,7 +171,7 @@ def check_limits(qlim: np.ndarray, q: np.ndarray, what: str) -> None:
             "joint_limit")
 
 
-_SUBCHAINS: "weakref.WeakKeyDictionary[Any, list[Any]]" = weakref.WeakKeyDictionary()
+_SUBCHAINS: weakref.WeakKeyDictionary[Any, list[Any]] = weakref.WeakKeyDictionary()
 
 
 def link_heights(arm: Any, q: np.ndarray) -> np.ndarray:
@@ -209,7 +209,7 @@ def check_floor(arm: Any, q: np.ndarray, floor_z: float, what: str) -> None:
     if q.shape[0] == 0:
         return
     z_links = link_heights(arm, q)
-    z_tool = arm.fk(q)[:, 2, 3]
+    z_tool = arm.fk(np.ascontiguousarray(q))[:, 2, 3]
     low_links = z_links <= floor_z
     low_tool = z_tool <= floor_z
     if low_links.any() or low_tool.any():
@@ -224,5 +224,14 @@ def check_floor(arm: Any, q: np.ndarray, floor_z: float, what: str) -> None:
             f"(z = {floor_z * 1e3:.1f} mm)", "floor")
 
 
-__all__ = ["Motion", "sample", "joint_motion", "via_motion", "timed_motion", "stretch_factor",
-           "check_limits", "check_floor", "LIMIT_TOL"]
+__all__ = [
+    "LIMIT_TOL",
+    "Motion",
+    "check_floor",
+    "check_limits",
+    "joint_motion",
+    "sample",
+    "stretch_factor",
+    "timed_motion",
+    "via_motion",
+]

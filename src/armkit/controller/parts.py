@@ -36,7 +36,7 @@ class PartState:
 
 
 class _Part:
-    __slots__ = ("spec", "pose", "rest", "held", "grip", "picked_at")
+    __slots__ = ("grip", "held", "picked_at", "pose", "rest", "spec")
 
     def __init__(self, spec: PartSpec) -> None:
         self.spec = spec
