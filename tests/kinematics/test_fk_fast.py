@@ -236,8 +236,8 @@ def test_sincos_matches_libm():
     assert np.abs(out[:, 0] - np.sin(x)).max() <= 1.2e-16
     assert np.abs(out[:, 1] - np.cos(x)).max() <= 1.2e-16
     assert np.array_equal(out_py, out[::50])
-    nan = K._sincos(np.nan)
-    assert np.isnan(nan).all() and np.isnan(K._sincos(np.inf)).all()
+    with np.errstate(invalid="ignore"):  # the plain-Python kernels (no numba) use numpy
+        assert np.isnan(K._sincos(np.nan)).all() and np.isnan(K._sincos(np.inf)).all()
 
 
 @pytest.mark.parametrize("name", ["puma560", "stanford", "panda"])

@@ -360,7 +360,22 @@ _PARALLEL: list[Callable[..., Any]] = []
 
 
 def fk_parallel() -> Callable[..., Any]:
-    """The multi-threaded batch kernel, compiled or loaded from cache on first request."""
+    """The multi-threaded batch kernel, compiled or loaded from cache on first request.
+
+    Its chunks of rows are handed to the threads one at a time (numba's chunk size 1,
+    set around each call), so that a core busy with other work does not stall the call.
+    """
     if not _PARALLEL:
-        _PARALLEL.append(_eager(*_signatures(2), parallel=True)(_fk_threads))
+        import numba
+
+        kernel = _eager(*_signatures(2), parallel=True)(_fk_threads)
+
+        def threaded(Q: np.ndarray, P: np.ndarray, out: np.ndarray) -> int:
+            old = numba.set_parallel_chunksize(1)
+            try:
+                return int(kernel(Q, P, out))
+            finally:
+                numba.set_parallel_chunksize(old)
+
+        _PARALLEL.append(threaded)
     return _PARALLEL[0]
