@@ -492,3 +492,21 @@ def test_undefined_at_run_time_is_a_fault_not_a_crash() -> None:
     r = run("IF 0 THEN 10\nGOTO 20\n10 X = 1\n20 TYPE X")
     assert not r.ok and "variable X has no value yet" in r.error.reason
     assert (r.error.line, r.error.column) == (4, 9)
+
+
+def test_absurd_targets_and_overflow_are_faults_with_positions() -> None:
+    r = run("DRAW 1e300")
+    assert not r.ok and r.error.kind == "unreachable" and "cannot be reached" in r.error.reason
+    r = run("X = 1e300\nSET P = TRANS(X, X, X)\nY = DISTANCE(P, NULL)")
+    assert not r.ok and "arithmetic overflow" in r.error.reason
+    assert (r.error.line, r.error.column) == (3, 5)
+    r = run("X = 1e200 * 1e200")
+    assert not r.ok and "not a finite number" in r.error.reason
+
+
+def test_session_programs_can_call_earlier_loaded_ones() -> None:
+    s = Session()
+    s.load(".PROGRAM TWICE\nN = N * 2\n.END")
+    s.load("N = 3\nCALL TWICE\nCALL TWICE")
+    assert s.execute().variables["N"] == 12
+    assert s.execute("TWICE").variables["N"] == 24

@@ -49,6 +49,13 @@ class Evaluator:
     # ---------------------------------------------------------------------------- numbers
     def num(self, e: isa.Expr) -> float:
         """Value of a numeric expression."""
+        try:
+            with np.errstate(all="raise"):
+                return self._num(e)
+        except FloatingPointError as err:
+            raise ValError(f"arithmetic overflow ({err})", e.line, e.col) from None
+
+    def _num(self, e: isa.Expr) -> float:
         t = type(e)
         if t is isa.Const:
             v = e.value  # type: ignore[attr-defined]
@@ -75,17 +82,20 @@ class Evaluator:
     def truth(self, e: isa.Expr) -> bool:
         return self.num(e) != 0.0
 
+    def _truth(self, e: isa.Expr) -> bool:
+        return self._num(e) != 0.0
+
     def _op(self, e: isa.Op) -> float:
         op, a = e.op, e.args
         if op == "NEG":
-            return -self.num(a[0])
+            return -self._num(a[0])
         if op == "NOT":
-            return 0.0 if self.truth(a[0]) else 1.0
+            return 0.0 if self._truth(a[0]) else 1.0
         if op == "AND":
-            return 1.0 if self.truth(a[0]) and self.truth(a[1]) else 0.0
+            return 1.0 if self._truth(a[0]) and self._truth(a[1]) else 0.0
         if op == "OR":
-            return 1.0 if self.truth(a[0]) or self.truth(a[1]) else 0.0
-        x, y = self.num(a[0]), self.num(a[1])
+            return 1.0 if self._truth(a[0]) or self._truth(a[1]) else 0.0
+        x, y = self._num(a[0]), self._num(a[1])
         if op == "+":
             return _finite(x + y, e)
         if op == "-":
@@ -114,18 +124,18 @@ class Evaluator:
     def _fn(self, e: isa.Fn) -> float:
         n, a = e.name, e.args
         if n in ("DX", "DY", "DZ"):
-            T = self.transform(a[0], n)
+            T = self._transform(a[0], n)
             return float(T["XYZ".index(n[1]), 3] / L.MM)
         if n == "DISTANCE":
-            p, q = self.transform(a[0], n), self.transform(a[1], n)
-            return float(np.linalg.norm(p[:3, 3] - q[:3, 3]) / L.MM)
+            p, q = self._transform(a[0], n), self._transform(a[1], n)
+            return _finite(float(np.linalg.norm(p[:3, 3] - q[:3, 3]) / L.MM), e)
         if n == "PI":
             return math.pi
         if n == "TIMER":
             return float(self.m.time())
         if n == "SIG":
-            return 1.0 if all(self.m.signal_state(self.num(x), x) for x in a) else 0.0
-        v = [self.num(x) for x in a]
+            return 1.0 if all(self.m.signal_state(self._num(x), x) for x in a) else 0.0
+        v = [self._num(x) for x in a]
         if n == "SIN":
             return math.sin(v[0] * _DEG)
         if n == "COS":
@@ -154,7 +164,14 @@ class Evaluator:
     def transform(self, e: isa.Expr, what: str) -> np.ndarray:
         """A location expression that must be one transformation (a precision point is
         converted through the robot's forward kinematics)."""
-        v = self.loc(e)
+        try:
+            with np.errstate(all="raise"):
+                return self._transform(e, what)
+        except FloatingPointError as err:
+            raise ValError(f"arithmetic overflow ({err})", e.line, e.col) from None
+
+    def _transform(self, e: isa.Expr, what: str) -> np.ndarray:
+        v = self._loc(e)
         if isinstance(v, L.PrecisionPoint):
             return np.asarray(self.m.pose_of(v.q))
         if isinstance(v, L.Path):
@@ -163,6 +180,13 @@ class Evaluator:
 
     def loc(self, e: isa.Expr) -> L.Value:
         """Value of a location expression."""
+        try:
+            with np.errstate(all="raise"):
+                return self._loc(e)
+        except FloatingPointError as err:
+            raise ValError(f"arithmetic overflow ({err})", e.line, e.col) from None
+
+    def _loc(self, e: isa.Expr) -> L.Value:
         t = type(e)
         if t is isa.Loc:
             try:
@@ -182,7 +206,7 @@ class Evaluator:
         raise ValError("expected a location, got a number", e.line, e.col)
 
     def _compose(self, e: isa.Op) -> L.Value:
-        a, b = self.loc(e.args[0]), self.loc(e.args[1])
+        a, b = self._loc(e.args[0]), self._loc(e.args[1])
         if isinstance(a, L.PrecisionPoint) or isinstance(b, L.PrecisionPoint):
             raise ValError("a precision point cannot be part of a compound transformation",
                            e.line, e.col)
@@ -203,23 +227,23 @@ class Evaluator:
     def _loc_fn(self, e: isa.Fn) -> L.Value:
         n, a = e.name, e.args
         if n in ("TRANS", "POINT"):
-            return L.trans(*[self.num(x) for x in a])
+            return L.trans(*[self._num(x) for x in a])
         if n == "PPOINT":
-            return L.ppoint([self.num(x) for x in a], self.m.joint_types)
+            return L.ppoint([self._num(x) for x in a], self.m.joint_types)
         if n == "NULL":
             return L.null()
         if n == "HERE":
             return np.array(self.m.here(), dtype=float)
         if n == "SHIFT":
-            return L.shift(self.transform(a[0], "SHIFT"), *[self.num(x) for x in a[1:]])
+            return L.shift(self._transform(a[0], "SHIFT"), *[self._num(x) for x in a[1:]])
         if n == "FRAME":
-            return L.frame(*[self.transform(x, "FRAME") for x in a])
+            return L.frame(*[self._transform(x, "FRAME") for x in a])
         if n == "INVERSE":
-            return L.inverse(self.transform(a[0], "INVERSE"))
+            return L.inverse(self._transform(a[0], "INVERSE"))
         if n == "PATH":
             pts: list[L.Value] = []
             for x in a:
-                v = self.loc(x)
+                v = self._loc(x)
                 pts.extend(v.points if isinstance(v, L.Path) else (v,))
             return L.Path(tuple(pts))
         raise ValError(f"unknown location function {n}", e.line, e.col)

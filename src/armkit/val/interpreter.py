@@ -68,6 +68,20 @@ class _Frame:
     block: str = ""
 
 
+#: no robot reaches farther than this (m): a target beyond it is unreachable at once
+FAR = 1e6
+
+
+def _sane(T: np.ndarray) -> np.ndarray:
+    """T, or a fault when its position is not finite or absurdly far (before the controller
+    does arithmetic on it)."""
+    p = T[:3, 3]
+    if not (np.isfinite(T).all() and float(np.max(np.abs(p))) < FAR):
+        raise ControllerFault(f"a target {float(np.max(np.abs(p))) * 1e3:.3g} mm from the "
+                              "origin cannot be reached", "unreachable")
+    return T
+
+
 class Machine:
     """Runs compiled VAL (or AML) code on a controller.
 
@@ -207,7 +221,7 @@ class Machine:
             except ArmkitInputError as err:   # a bad value reached the controller
                 return self._fault(str(err), "error")
             except (ArithmeticError, ValueError) as err:  # e.g. math domain errors
-                return self._fault(f"arithmetic error: {err}", "error")
+                return self._fault(f"run-time error: {err}", "error")
 
     def _fault(self, reason: str, kind: str, err: ValError | None = None) -> Outcome:
         ins = self.current
@@ -242,7 +256,9 @@ class Machine:
         """A controller move target from a location value."""
         if isinstance(v, L.PrecisionPoint):
             return ("joints", v.q)
-        return v
+        if isinstance(v, L.Path):
+            raise ValError("expected one location, got a path")
+        return _sane(v)
 
     def _seq(self, e: isa.Expr) -> tuple[L.Value, ...]:
         v = self.ev.loc(e)
@@ -267,7 +283,7 @@ class Machine:
         for p in points:
             if i.approach is not None:
                 T = self.pose_of(p.q) if isinstance(p, L.PrecisionPoint) else p
-                tgt: Any = L.approach(np.asarray(T), self.ev.num(i.approach))
+                tgt: Any = _sane(L.approach(np.asarray(T), self.ev.num(i.approach)))
             else:
                 tgt = self.target_of(p)
             if i.straight:
@@ -280,12 +296,12 @@ class Machine:
                 ctl.move(tgt)
 
     def x_Depart(self, i: isa.Depart) -> None:
-        T = L.depart(np.asarray(self.ctl.pose), self.ev.num(i.distance))
+        T = _sane(L.depart(np.asarray(self.ctl.pose), self.ev.num(i.distance)))
         (self.ctl.move_straight if i.straight else self.ctl.move)(T)
 
     def x_Translate(self, i: isa.Translate) -> None:
         d = [self.ev.num(e) for e in i.offsets]
-        T = L.shift(np.asarray(self.ctl.pose), *d)
+        T = _sane(L.shift(np.asarray(self.ctl.pose), *d))
         self.ctl.move_straight(T)
 
     def _joint(self, j: float, e: isa.Expr) -> int:

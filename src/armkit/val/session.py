@@ -14,10 +14,10 @@ import numpy as np
 from armkit.errors import ValError
 from armkit.val import isa
 from armkit.val import locations as L
-from armkit.val.checker import check_source, check_unit
-from armkit.val.compiler import compile_statements
+from armkit.val.checker import check_unit
+from armkit.val.compiler import compile_module, compile_statements
 from armkit.val.interpreter import DEFAULT_MAX_INSTRUCTIONS, Machine, Outcome, Status
-from armkit.val.parser import parse_statement
+from armkit.val.parser import parse, parse_statement
 from armkit.val.result import RunResult
 
 __all__ = ["Session", "read_source", "resolve_cell", "resolve_robot"]
@@ -118,31 +118,29 @@ class Session:
         self.last: Outcome | None = None
 
     # ------------------------------------------------------------------------ programs
-    def check(self, source: str) -> isa.Unit:
-        """Parse, compile and check ``source`` against this session (raises ValError)."""
-        text = read_source(source)
-        unit = check_source(text, locations=self.locations, reals=self.reals,
-                            robot=self.robot, max_gap=self.ctl.cell.gripper.max_gap)
-        return self._with_known(unit)
+    def _compile(self, text: str) -> tuple[isa.Unit, list[str]]:
+        """Parse and compile ``text``, merge it with the loaded programs, check the lot."""
+        module = parse(text)
+        unit = compile_module(module, set(self.locations))
+        merged = isa.Unit({**self.unit.routines, **unit.routines}, unit.main_name)
+        check_unit(merged, locations=self.locations, reals=self.reals, robot=self.robot,
+                   max_gap=self.ctl.cell.gripper.max_gap)
+        return merged, [p.name for p in module.programs]
 
-    def _with_known(self, unit: isa.Unit) -> isa.Unit:
-        routines = dict(self.unit.routines)
-        routines.update(unit.routines)
-        merged = isa.Unit(routines, unit.main_name)
-        return check_unit(merged, locations=self.locations, reals=self.reals,
-                          robot=self.robot)
+    def check(self, source: Any) -> isa.Unit:
+        """Parse, compile and check ``source`` against this session (raises ValError);
+        returns the compiled programs, merged with those already loaded."""
+        return self._compile(read_source(source))[0]
 
     def load(self, source: Any) -> list[str]:
         """Check and add the programs of ``source``; returns their names (the first is the
         one :meth:`execute` runs by default)."""
         text = read_source(source)
-        unit = self.check(text)
+        unit, names = self._compile(text)
         self.unit = unit
-        from armkit.val.parser import parse
-
-        for p in parse(text).programs:
-            self.sources[p.name] = _program_text(text, p.name, len(parse(text).programs))
-        return [n for n in unit.routines if n in {p.name for p in parse(text).programs}]
+        for name in names:
+            self.sources[name] = _program_text(text, name)
+        return names
 
     # ------------------------------------------------------------------------- running
     def _machine(self, unit: isa.Unit) -> Machine:
@@ -209,7 +207,7 @@ class Session:
             instructions=out.instructions, config=tuple(snap["config"]))
 
 
-def _program_text(text: str, name: str, count: int) -> str:
+def _program_text(text: str, name: str) -> str:
     """The source of program ``name`` (its .PROGRAM block; the whole text without one)."""
     if not _has_directive(text):
         return text
