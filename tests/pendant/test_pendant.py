@@ -309,3 +309,17 @@ def test_command_errors_name_the_line(cell, pendant):
 def test_fault_is_reported_not_raised(pendant):
     out = execute(pendant, "jog 3 + 100")
     assert out.startswith("FAULT JOINT_LIMIT") and "did not move" in out
+
+
+def test_the_example_of_docs_teach_md_runs(cell):
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).parents[2] / "docs" / "teach.md").read_text()
+    block = re.search(r"### Example\n\n```\n(.*?)```", text, re.S).group(1)
+    p = Pendant("puma560", cell)
+    out = run_script(p, block)
+    assert not [line for line in out if line.startswith(("FAULT", "error"))], out
+    assert cell.path("TAUGHT").locations == ("PICK", "#SAFE")
+    assert cell.program("PNP").source.count("MOVE") == 2
+    assert cell.recording("SWEEP").rate == 50
