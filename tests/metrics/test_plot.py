@@ -56,9 +56,9 @@ def test_addressable_grid_figure(tmp_path):
     assert any("nearest A" in t.get_text() for t in ax.get_legend().get_texts())
 
 
-def test_importing_metrics_cli_and_plot_modules_loads_no_matplotlib():
+def test_importing_metrics_cli_and_plot_modules_loads_no_heavy_module():
     code = ("import sys, armkit.metrics, armkit.cli.metrics, armkit.plot.metrics; "
-            "print(any(m.startswith(('matplotlib', 'sympy')) for m in sys.modules))")
+            "print(any(m.startswith(('matplotlib', 'sympy', 'numba')) for m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout
     assert out.strip() == "False"

@@ -33,7 +33,6 @@ from typing import TYPE_CHECKING, Callable, Iterator
 import numpy as np
 
 from armkit.errors import ParameterError
-from armkit.metrics._kernels import accumulate, new_stats
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
@@ -283,6 +282,8 @@ def workspace(robot: "Robot", *, samples: int, seed: int = 0, voxel: float | Non
     keep = int(keep)
     if keep < 0:
         raise ParameterError(f"keep: expected a number >= 0, got {keep}")
+    from armkit.metrics._kernels import accumulate, new_stats  # loads numba on first use
+
     sub, k = point_robot(robot, point)
     B = max(reach_bound(sub), 1e-9)
     if voxel is not None and not (isinstance(voxel, (int, float, np.floating))
