@@ -80,3 +80,15 @@ def test_a_second_program_in_the_file_can_be_chosen() -> None:
     src = ".PROGRAM A\nX = 1\n.END\n.PROGRAM B\nX = 2\n.END"
     assert armkit.val.run(src).variables["X"] == 1
     assert armkit.val.run(src, program="b").variables["X"] == 2
+
+
+def test_cell_from_a_work_cell_store(tmp_path: Path) -> None:
+    from armkit import store
+
+    path = tmp_path / "cell.db"
+    with store.open(path) as st:
+        st.save_location("P1", trans=[0.5, 0.1, 0.4, 0.0, np.pi, 0.0])
+        r = armkit.val.run("MOVE P1", cell=st).raise_if_failed()
+    assert np.allclose(r.pose[:3, 3], [0.5, 0.1, 0.4], atol=1e-9)
+    r = armkit.val.run("APPRO P1, 100", cell=str(path)).raise_if_failed()
+    assert np.allclose(r.pose[:3, 3], [0.5, 0.1, 0.5], atol=1e-9)

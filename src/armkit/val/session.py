@@ -47,12 +47,20 @@ def resolve_robot(robot: Any, cell: Any = None) -> Any:
 
 
 def resolve_cell(cell: Any) -> Any:
-    """A loaded Cell from None, a YAML path or text, a mapping, a Cell, or a work-cell store
-    (an object with a ``to_cell()`` method)."""
+    """A loaded Cell from None, a YAML path or text, a mapping, a Cell, a work-cell store
+    (an object with a ``to_cell()`` method, such as ``armkit.store.open(path)``) or the path
+    of a store's file."""
     from armkit.controller import load_cell
 
     if cell is None:
         return None
+    if isinstance(cell, (str, os.PathLike)) and not str(cell).lower().endswith(
+            (".yaml", ".yml")) and "\n" not in str(cell) and Path(cell).is_file():
+        from armkit import store
+
+        if store.is_cell_file(cell):           # a work-cell store (SQLite)
+            with store.open(cell, create=False) as st:
+                return load_cell(st.to_cell())
     to_cell = getattr(cell, "to_cell", None)
     if callable(to_cell):
         cell = to_cell()
