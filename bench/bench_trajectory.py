@@ -12,8 +12,9 @@ Rows (ratio = peer time / armkit time, > 1 means armkit is faster):
 * S-curve, 6 DOF: building the jerk-limited trajectory ``scurve(q0, qf, vmax=, amax=, jmax=)``
   vs ``ruckig.Ruckig(6).calculate(input, trajectory)`` (rest to rest, same limits), and the
   durations side by side.
-* Cartesian line, 100 samples with IK on the PUMA 560: ``cartesian_line`` vs
-  ``rtb.ctraj`` + ``robot.ik_LM`` (C++) at every pose (only when armkit's PUMA IK exists).
+* Cartesian line, 100 samples with IK on the PUMA 560: ``cartesian_line`` (IK, limit,
+  joint-step and self-collision checks, spline, deviation) vs ``rtb.ctraj`` + the C++
+  ``ik_LM`` of the PUMA's ETS at every pose, each started from the previous solution.
 """
 from __future__ import annotations
 
@@ -150,11 +151,9 @@ def _cartesian_rows(rtb, repeat: int) -> list[tuple]:
         import armkit
         from armkit.trajectory import cartesian_line
         robot = armkit.models.get("puma560")
-        q_start = np.asarray(robot.poses["ready"], dtype=float) + np.array(
-            [0.1, -0.6, 0.4, 0.2, 0.5, -0.3])
+        q_start = np.array([0.8, 0.6, 0.2, 0.3, 0.7, -0.2])
         T0 = robot.fk(q_start)
-        T1 = T0.copy()
-        T1[:3, 3] += [0.15, -0.1, 0.12]
+        T1 = robot.fk(q_start + [0.3, 0.1, -0.2, 0.2, 0.1, 0.3])
         plan = cartesian_line(robot, T0, T1, duration=2.0, dt=2.0 / 99, q0=q_start)
         if not plan.ok:
             return [("cartesian_line 100 samples + IK", None, f"(plan failed: {plan.failure})",
@@ -162,23 +161,25 @@ def _cartesian_rows(rtb, repeat: int) -> list[tuple]:
     except Exception as exc:  # noqa: BLE001 (the IK layer may not exist yet)
         return [("cartesian_line 100 samples + IK", None, f"(unavailable: {exc})"[:60], None,
                  None, ">= 10")]
-    t_a = timeit_us(lambda: cartesian_line(robot, T0, T1, duration=2.0, dt=2.0 / 99,
-                                           q0=q_start), repeat=repeat, min_time=0.05)
+    def arm():
+        return cartesian_line(robot, T0, T1, duration=2.0, dt=2.0 / 99, q0=q_start)
+
     t_p = None
-    if rtb is not None:
+    if rtb is None:
+        t_a = timeit_us(arm, repeat=repeat, min_time=0.05)
+    else:
         from spatialmath import SE3
-        puma = rtb.models.DH.Puma560()
+        ets = rtb.models.DH.Puma560().ets()      # ik_LM on the ETS is rtb's C++ solver
         S0, S1 = SE3(T0, check=False), SE3(T1, check=False)
 
         def peer():
-            poses = rtb.ctraj(S0, S1, 100)
             q = q_start
-            for T in poses:
-                sol = puma.ik_LM(T, q0=q)
-                q = sol[0]
+            for T in rtb.ctraj(S0, S1, 100):
+                q = ets.ik_LM(T.A, q0=q)[0]
             return q
 
-        t_p = timeit_us(peer, repeat=max(3, repeat // 2), min_time=0.05)
+        assert np.allclose(ets.fkine(q_start).A, T0, atol=1e-9), "PUMA models differ"
+        t_a, t_p = pair_us(arm, peer, repeat=max(3, repeat // 2), min_time=0.05)
     return [("cartesian_line 100 samples + IK", t_a, "rtb.ctraj + ik_LM (C++)", t_p,
              ratio(t_p, t_a), ">= 10")]
 

@@ -117,11 +117,11 @@ def test_floor_collision():
     T0 = robot.fk(q0)
     T1 = T0.copy()
     T1[2, 3] = -0.3                               # below the floor
-    plan = cartesian_line(robot, T0, T1, duration=5.0, dt=0.01, q0=q0)
+    plan = cartesian_line(robot, T0, T1, duration=5.0, dt=0.01, q0=q0, floor=0.0)
     assert plan.status is PlanStatus.FLOOR and "below the floor" in plan.failure.reason
     tip = robot.fk(plan.samples.q[-1])[2, 3]
     assert 0.0 < tip < 0.1                        # stopped just above the floor
-    free = cartesian_line(robot, T0, T1, duration=5.0, dt=0.01, q0=q0, floor=None)
+    free = cartesian_line(robot, T0, T1, duration=5.0, dt=0.01, q0=q0)     # no floor
     assert free.status is not PlanStatus.FLOOR and free.failure.sample > plan.failure.sample
 
 
@@ -134,8 +134,7 @@ def test_self_collision_and_planar_line():
     # Fig. 5.6: the two-link arm's tool on a straight line
     arm = armkit.models.get("planar2")
     qa, qb = np.radians([20.0, 30.0]), np.radians([40.0, 80.0])
-    plan = cartesian_line(arm, arm.fk(qa), arm.fk(qb), duration=5.0, dt=0.1, q0=qa,
-                          floor=None)
+    plan = cartesian_line(arm, arm.fk(qa), arm.fk(qb), duration=5.0, dt=0.1, q0=qa)
     assert plan.ok and plan.max_deviation < 1e-3
     np.testing.assert_allclose(plan.samples.q[-1], qb, atol=1e-9)
 

@@ -80,3 +80,31 @@ def test_arm_paths_figure():
     robot = armkit.models.get("planar2")
     np.testing.assert_allclose(tip[0], robot.fk(np.radians([20, 30]))[:2, 3], atol=1e-12)
     np.testing.assert_allclose(tip[-1], robot.fk(np.radians([40, 80]))[:2, 3], atol=1e-12)
+
+
+def test_cli_line_ok_and_no_solution(capsys):
+    assert main(["traj", "line", "puma560", "--q0", "46", "34", "11", "17", "40", "-11",
+                 "--deg", "--to", "0.25", "-0.06", "1.25", "--duration", "1", "--dt", "0.1",
+                 "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["ok"] and len(d["t"]) == 11 and d["max_deviation"] < 1e-4
+    np.testing.assert_allclose(d["q"][0], [46, 34, 11, 17, 40, -11], atol=1e-9)
+    assert main(["traj", "line", "puma560", "--q0", "46", "34", "11", "17", "40", "-11",
+                 "--deg", "--to", "3", "0", "1", "--duration", "1", "--dt", "0.1"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("armkit: no solution: straight line fails")
+    assert main(["traj", "line", "puma560", "--to", "1", "2", "--duration", "1"]) == 2
+
+
+def test_arm_paths_has_the_cartesian_panel():
+    import armkit
+    from armkit.plot.trajectory import arm_paths
+
+    robot = armkit.models.get("planar2")
+    fig = arm_paths(robot, [20, 30], [40, 80], vmax=10, deg=True)
+    assert [ax.get_title() for ax in fig.axes][2] == "Cartesian straight line"
+    tip = np.column_stack(fig.axes[2].lines[0].get_data())
+    a, b = tip[0], tip[-1]
+    u, v = tip - a, b - a
+    off = np.abs(u[:, 0] * v[1] - u[:, 1] * v[0]) / np.linalg.norm(v)
+    assert off.max() < 1e-2                       # a straight line (to the sampling step)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from typing import Any
 
 import numpy as np
@@ -146,8 +147,9 @@ def _line(args: argparse.Namespace) -> int:
     T1[:3, 3] = to[:3] * L
     if to.size == 6:
         T1[:3, :3] = rpy2r(to[3:] * A)
+    floor = None if args.floor is None else float(args.floor) * L
     plan = cartesian_line(robot, T0, T1, duration=args.duration, dt=args.dt, q0=q0,
-                          profile=args.speed)
+                          profile=args.speed, floor=floor)
     out: dict[str, Any] = {"ok": plan.ok, "status": plan.status.name,
                            "max_deviation": plan.max_deviation * (1e3 if args.mm else 1.0)}
     if plan.failure is not None:
@@ -175,7 +177,7 @@ def _line(args: argparse.Namespace) -> int:
     else:
         f = plan.failure
         print(f"armkit: no solution: straight line fails at sample {f.sample} (t = "
-              f"{f.time:.4g} s): {f.reason}")
+              f"{f.time:.4g} s): {f.reason}", file=sys.stderr)
     return 0 if plan.ok else 1
 
 
@@ -243,6 +245,8 @@ def register(subparsers: Any) -> None:
     ln.add_argument("--dt", type=float, default=0.01, help="sample step (s, default 0.01)")
     ln.add_argument("--speed", choices=("lspb", "quintic"), default="lspb",
                     help="speed profile along the path (default lspb)")
+    ln.add_argument("--floor", type=float, default=None, metavar="Z",
+                    help="check the links against a floor at this height (default: none)")
     ln.add_argument("--plot", metavar="PNG", default=None, help="draw the joint profiles")
     add_unit_flags(ln)
     ln.set_defaults(func=_line)

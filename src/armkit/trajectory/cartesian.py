@@ -10,8 +10,8 @@ unwrapped to stay continuous, and the plan fails at the first sample that is
 * out of reach, or outside the joint limits (``IK`` says so),
 * a joint step too large for the joint's ``qd_max`` (the Fig. 5.3(b) problem, a branch jump
   or a singularity: the reason names the joint and the smallest singular value of J),
-* a collision with the floor or of the arm with itself (links as capsules, see
-  :mod:`armkit.trajectory.collision`; Fig. 5.3(a)).
+* a collision with the floor (when ``floor`` is given) or of the arm with itself (links as
+  capsules, see :mod:`armkit.trajectory.collision`; Fig. 5.3(a)).
 
 Between samples the joints are interpolated, so the tool leaves the exact path a little:
 the plan reports that deviation (``max_deviation``, metres).
@@ -82,7 +82,8 @@ class CartesianPlan:
     poses : ndarray, shape (K, 4, 4)
         The Cartesian targets of all samples.
     deviation : ndarray, shape (K - 1,)
-        Largest distance (m) of the tool from the exact path between consecutive samples.
+        Distance (m) of the tool from the exact path in the middle of each sample interval
+        (the joints are interpolated between the exact IK samples).
     max_deviation : float
         ``deviation.max()`` (0 for a single sample).
     """
@@ -201,7 +202,7 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
           q0: Any, config: Any, profile: str, floor: float | None, self_collision: bool,
           max_step: float, max_deviation: float | None, T_first: np.ndarray,
           start_tol: float = 1e-6) -> CartesianPlan:
-    from armkit.spatial import q2r, r2q, slerp
+    from armkit.spatial import angvec2r, r2angvec
 
     T = _checks.duration(duration, "duration")
     if profile not in PROFILES:
@@ -212,7 +213,8 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
     poses = np.empty((K, 4, 4))
     poses[:, 3] = (0.0, 0.0, 0.0, 1.0)
     poses[:, :3, 3] = path.points(s)
-    poses[:, :3, :3] = q2r(slerp(r2q(R0), r2q(R1), s))
+    angle, axis = r2angvec(R0.T @ R1)       # slerp: R0 exp(s angle [axis]x)
+    poses[:, :3, :3] = R0 @ angvec2r(s * float(angle), axis)
     n = robot.n
     if q0 is None:
         start = robot.ik(T_first, config=config)
@@ -304,13 +306,13 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
 
 
 def _deviation(robot: Any, path: Any, traj: Trajectory, t: np.ndarray) -> np.ndarray:
-    """Largest tool distance from the path at 4 points inside each sample interval."""
+    """Tool distance from the path in the middle of each sample interval (where the chord
+    error of the interpolated joints peaks)."""
     if t.size < 2:
         return np.zeros(0)
-    frac = np.array([0.2, 0.4, 0.6, 0.8])
-    tm = (t[:-1, None] + np.diff(t)[:, None] * frac).reshape(-1)
+    tm = 0.5 * (t[:-1] + t[1:])
     p = robot.fk(traj(tm)[0])[:, :3, 3]
-    return path.distance(p).reshape(-1, frac.size).max(axis=1)
+    return path.distance(p)
 
 
 def _status_of(r: Any) -> PlanStatus:
@@ -337,7 +339,7 @@ def _pose(T: Any, name: str) -> np.ndarray:
 
 def cartesian_line(robot: Any, T0: Any, T1: Any, *, duration: float, dt: float,
                    q0: Any = None, config: Any = None, profile: str = "lspb",
-                   floor: float | None = 0.0, self_collision: bool = True,
+                   floor: float | None = None, self_collision: bool = True,
                    max_step: float = 0.5, max_deviation: float | None = None
                    ) -> CartesianPlan:
     """Straight-line motion of the tool from pose ``T0`` to pose ``T1``.
@@ -358,7 +360,8 @@ def cartesian_line(robot: Any, T0: Any, T1: Any, *, duration: float, dt: float,
     profile : {"lspb", "quintic", "linear"}
         Speed profile along the path (path length fraction against time).
     floor : float or None
-        Floor height (m, world z) for the collision check; None: no floor.
+        Floor height (m, world z) to check the links against, e.g. 0.0 for a robot standing
+        on the floor; None (default): no floor check.
     self_collision : bool
         Check the links (capsules) against each other.
     max_step : float
@@ -395,7 +398,7 @@ def cartesian_line(robot: Any, T0: Any, T1: Any, *, duration: float, dt: float,
 
 def cartesian_arc(robot: Any, T0: Any, p_via: Any, T1: Any, *, duration: float, dt: float,
                   q0: Any = None, config: Any = None, profile: str = "lspb",
-                  floor: float | None = 0.0, self_collision: bool = True,
+                  floor: float | None = None, self_collision: bool = True,
                   max_step: float = 0.5, max_deviation: float | None = None
                   ) -> CartesianPlan:
     """Circular-arc motion of the tool through three points: T0's position, ``p_via``

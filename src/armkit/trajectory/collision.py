@@ -29,29 +29,34 @@ def segment_distance(p1: np.ndarray, q1: np.ndarray, p2: np.ndarray, q2: np.ndar
     ...                  np.array([0.5, 1, 0]), np.array([0.5, 2, 0])).item()
     1.0
     """
-    d1 = q1 - p1
-    d2 = q2 - p2
-    r = p1 - p2
-    a = np.einsum("...i,...i->...", d1, d1)
-    e = np.einsum("...i,...i->...", d2, d2)
-    f = np.einsum("...i,...i->...", d2, r)
-    c = np.einsum("...i,...i->...", d1, r)
-    b = np.einsum("...i,...i->...", d1, d2)
+    def cols(x: np.ndarray) -> np.ndarray:     # (3, ...) contiguous: fast component maths
+        return np.ascontiguousarray(np.moveaxis(np.asarray(x, dtype=np.float64), -1, 0))
+
+    P1, P2 = cols(p1), cols(p2)
+    d1 = cols(q1) - P1
+    d2 = cols(q2) - P2
+    r = P1 - P2
+
+    def dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+
+    a, e, f, c, b = dot(d1, d1), dot(d2, d2), dot(d2, r), dot(d1, r), dot(d1, d2)
     tiny = 1e-18
     pa, pe = a <= tiny, e <= tiny
+    safe_a = np.where(pa, 1.0, a)
+    safe_e = np.where(pe, 1.0, e)
     denom = a * e - b * b
     s = np.where(denom > tiny * np.maximum(a * e, tiny),
                  np.clip((b * f - c * e) / np.where(denom > 0, denom, 1.0), 0.0, 1.0), 0.0)
-    t = (b * s + f) / np.where(pe, 1.0, e)
-    safe_a = np.where(pa, 1.0, a)
+    t = (b * s + f) / safe_e
     s = np.where(t < 0.0, np.clip(-c / safe_a, 0.0, 1.0),
                  np.where(t > 1.0, np.clip((b - c) / safe_a, 0.0, 1.0), s))
     t = np.clip(t, 0.0, 1.0)
     # degenerate segments (points)
     s = np.where(pa, 0.0, np.where(pe, np.clip(-c / safe_a, 0.0, 1.0), s))
-    t = np.where(pe, 0.0, np.where(pa, np.clip(f / np.where(pe, 1.0, e), 0.0, 1.0), t))
-    gap = (p1 + s[..., None] * d1) - (p2 + t[..., None] * d2)
-    return np.sqrt(np.einsum("...i,...i->...", gap, gap))
+    t = np.where(pe, 0.0, np.where(pa, np.clip(f / safe_e, 0.0, 1.0), t))
+    gap = r + s * d1 - t * d2
+    return np.sqrt(dot(gap, gap))
 
 
 @dataclass(frozen=True)
@@ -77,7 +82,7 @@ def _segments(robot: Any, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.nda
     """Capsule end points (K, m, 3) x 2 and radii (m,), m = n + 1 (links and the tool)."""
     frames = robot.link_poses(q)                         # (K, n + 1, 4, 4)
     origins = frames[..., :3, 3]
-    tip = robot.fk(q)[..., :3, 3]                        # (K, 3)
+    tip = frames[:, -1, :3, :] @ np.asarray(robot.tool, dtype=np.float64)[:, 3]   # (K, 3)
     starts = origins
     ends = np.concatenate([origins[:, 1:], tip[:, None]], axis=1)
     radii = np.array([lk.radius for lk in robot.links] + [robot.links[-1].radius])

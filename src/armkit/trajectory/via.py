@@ -24,6 +24,36 @@ def _hermite(p: np.ndarray, v: np.ndarray, h: np.ndarray) -> np.ndarray:
     return c
 
 
+def spline_velocities(points: np.ndarray, times: np.ndarray, v0: float = 0.0,
+                      vf: float = 0.0) -> np.ndarray:
+    """Knot velocities of the C2 cubic spline through ``points`` (M, J) at ``times`` (M,)
+    with end velocities ``v0`` and ``vf`` (a tridiagonal solve).
+
+    Examples
+    --------
+    >>> spline_velocities(np.array([[0.0], [1.0], [0.0]]), np.array([0.0, 1.0, 2.0])).ravel()
+    array([0., 0., 0.])
+    """
+    from scipy.linalg import solve_banded
+
+    M = points.shape[0]
+    v = np.empty_like(points)
+    v[0], v[-1] = v0, vf
+    if M == 2:
+        return v
+    h = np.diff(times)
+    delta = np.diff(points, axis=0) / h[:, None]
+    rhs = 3.0 * (h[1:, None] * delta[:-1] + h[:-1, None] * delta[1:])
+    rhs[0] -= h[1] * v[0]
+    rhs[-1] -= h[-2] * v[-1]
+    ab = np.zeros((3, M - 2))
+    ab[0, 1:] = h[:-2]                 # super-diagonal: coefficient of m_{i+1} is h_{i-1}
+    ab[1] = 2.0 * (h[:-1] + h[1:])
+    ab[2, :-1] = h[2:]                 # sub-diagonal: coefficient of m_{i-1} is h_i
+    v[1:-1] = solve_banded((1, 1), ab, rhs, check_finite=False)
+    return v
+
+
 def heuristic_velocities(points: np.ndarray, times: np.ndarray) -> np.ndarray:
     """Via velocities by the usual rule: zero where the slope changes sign (or is zero),
     the average of the two neighbouring slopes otherwise; zero at both ends.
@@ -110,9 +140,7 @@ def via(points: Any, times: Any, *, velocities: Any = None, mode: str | None = N
     shape = p.shape[1:]
     P = p.reshape(p.shape[0], -1)
     if mode == "spline":
-        from scipy.interpolate import CubicSpline
-        cs = CubicSpline(t, P, axis=0, bc_type="clamped")
-        c = np.ascontiguousarray(np.moveaxis(cs.c[::-1], 0, 1))   # (S, 4, J)
+        c = _hermite(P, spline_velocities(P, t), h)
     else:
         if mode == "given":
             v = np.asarray(velocities, dtype=np.float64)
@@ -134,4 +162,4 @@ def via(points: Any, times: Any, *, velocities: Any = None, mode: str | None = N
     return _make(breaks.copy(), c, shape, "via")
 
 
-__all__ = ["via", "heuristic_velocities"]
+__all__ = ["via", "heuristic_velocities", "spline_velocities"]
