@@ -119,3 +119,27 @@ def test_wrist_centre_of_the_puma():
 def test_bad_input(kw):
     with pytest.raises(ParameterError):
         workspace(get("planar2"), **kw)
+
+
+def test_figures_are_measured_in_the_base_frame():
+    from armkit.spatial import rotz, transl
+
+    r = get("cylindrical3")
+    moved = r.replace(base=transl([1.0, -2.0, 0.5]) @ rotz(0.7, homogeneous=True))
+    a = workspace(r, samples=20_000, voxel=0.05, seed=3)
+    b = workspace(moved, samples=20_000, voxel=0.05, seed=3)
+    for key in ("reach_horizontal", "reach_vertical", "stroke_horizontal", "stroke_vertical"):
+        assert getattr(b, key) == pytest.approx(getattr(a, key), abs=1e-12)
+    assert b.volume == pytest.approx(a.volume, rel=1e-3)  # the voxel grid moves with the base
+    assert b.points == pytest.approx(a.points @ moved.base[:3, :3].T + moved.base[:3, 3])
+
+
+@pytest.mark.parametrize("name", ["puma560", "stanford", "panda", "scara", "elbow3_offset"])
+def test_every_point_within_the_reach_bound(name):
+    from armkit.metrics.envelope import reach_bound
+
+    r = get(name)
+    ws = workspace(r, samples=20_000)
+    d = np.linalg.norm(ws.points - r.base[:3, 3], axis=1)
+    assert d.max() <= reach_bound(r) + 1e-12
+    assert ws.volume_inner <= ws.volume_estimate <= ws.volume

@@ -99,12 +99,12 @@ class ResolutionTable:
 
         >>> from armkit.models import get
         >>> print(resolution_table(get("cartesian3"), 8).format(mm=True))
-        joint  type  encoder                  travel       counts  step
-            1  P     8 bits/range               1000 mm          256  3.90625 mm
-            2  P     8 bits/range               1000 mm          256  3.90625 mm
-            3  P     8 bits/range               1000 mm          256  3.90625 mm
+        joint  type  encoder                    travel       counts  step
+            1  P     8 bits/range                 1000 mm          256  3.90625 mm
+            2  P     8 bits/range                 1000 mm          256  3.90625 mm
+            3  P     8 bits/range                 1000 mm          256  3.90625 mm
         """
-        lines = ["joint  type  encoder                  travel       counts  step"]
+        lines = ["joint  type  encoder                    travel       counts  step"]
         for r in self.rows:
             if r.kind == "R":
                 f, u = (180.0 / math.pi, "deg") if deg else (1.0, "rad")
@@ -114,7 +114,7 @@ class ResolutionTable:
             enc = f"{e.bits} bits/{e.over}"
             if e.over == "turn":
                 enc += f" n={e.slots} z={e.gear_ratio:g}"
-            lines.append(f"{r.joint:5d}  {r.kind:<4}  {enc:<23}  {r.travel * f:6.4g} {u:<3}  "
+            lines.append(f"{r.joint:5d}  {r.kind:<4}  {enc:<25}  {r.travel * f:6.4g} {u:<3}  "
                          f"{r.counts:10.6g}  {r.step * f:.6g} {u}")
         return "\n".join(lines)
 
