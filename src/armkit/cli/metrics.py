@@ -108,10 +108,14 @@ def _workspace(args: argparse.Namespace) -> int:
 
         plot_envelope(ws, analytic=comparison, path=args.plot, mm=args.mm)
     out: dict[str, Any] = ws.summary(mm=args.mm)
+    f = 1e3 if args.mm else 1.0
+    out["bounds"] = (ws.bounds * f).tolist()
+    out["extent"] = (ws.extent * f).tolist()
+    out["q_reach_horizontal"] = joints_out(robot, ws.q_reach_horizontal, args)
+    out["q_reach_vertical"] = joints_out(robot, ws.q_reach_vertical, args)
     out["seconds"] = elapsed
     out["units"] = {"length": "mm" if args.mm else "m", "volume": "m^3"}
     if comparison is not None:
-        f = 1e3 if args.mm else 1.0
         out["analytic"] = {"kind": comparison.kind, "volume": comparison.volume,
                            **{k: getattr(comparison, k) * f for k in
                               ("reach_horizontal", "reach_vertical", "stroke_horizontal",

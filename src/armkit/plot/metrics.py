@@ -65,14 +65,13 @@ def plot_envelope(ws: "WorkspaceResult", *, analytic: "AnalyticEnvelope | None" 
     _arrow(side, (0.0, zh + 2 * pad), (rh, zh + 2 * pad), f"horizontal reach {rh:.4g}",
            "tab:red")
     _arrow(side, (rl, zl - pad), (rh, zl - pad), f"horizontal stroke {rh - rl:.4g}", "tab:green")
-    _arrow(side, (rh + pad, 0.0), (rh + pad, zh), f"vertical\nreach\n{zh:.4g}", "tab:red")
-    _arrow(side, (rh + 3 * pad, zl), (rh + 3 * pad, zh), f"vertical\nstroke\n{zh - zl:.4g}",
-           "tab:green")
-    if analytic is not None and analytic.kind == "cylinder shell":
-        P = analytic.params
-        side.add_patch(_rect(P["r_lo"] * f, P["z_lo"] * f, (P["r_hi"] - P["r_lo"]) * f,
-                             (P["z_hi"] - P["z_lo"]) * f))
-    side.set_xlim(min(0.0, rl) - pad, rh + 5 * pad)
+    _arrow(side, (rh + 2 * pad, 0.0), (rh + 2 * pad, zh), f"vertical\nreach\n{zh:.4g}",
+           "tab:red")
+    _arrow(side, (rh + 4.5 * pad, zl), (rh + 4.5 * pad, zh),
+           f"vertical\nstroke\n{zh - zl:.4g}", "tab:green")
+    if analytic is not None:
+        _outline(side, analytic, f)
+    side.set_xlim(min(0.0, rl) - pad, rh + 6 * pad)
     side.set_ylim(min(zl, 0.0) - 2 * pad, zh + 3 * pad)
     side.set_aspect("equal")
     side.set_xlabel(f"r, distance from the base z axis ({unit})")
@@ -84,11 +83,23 @@ def plot_envelope(ws: "WorkspaceResult", *, analytic: "AnalyticEnvelope | None" 
     return fig
 
 
-def _rect(x: float, y: float, w: float, h: float) -> Any:
-    from matplotlib.patches import Rectangle
-
-    return Rectangle((x, y), w, h, fill=False, ls="--", color="k", lw=1.0,
-                     label="analytic envelope")
+def _outline(ax: Any, env: "AnalyticEnvelope", f: float) -> None:
+    """The closed-form envelope's section in the (r, z) side view (dashed)."""
+    P = env.params
+    style = {"ls": "--", "color": "k", "lw": 1.0}
+    if env.kind == "cylinder shell":
+        r = np.array([P["r_lo"], P["r_hi"], P["r_hi"], P["r_lo"], P["r_lo"]]) * f
+        z = np.array([P["z_lo"], P["z_lo"], P["z_hi"], P["z_hi"], P["z_lo"]]) * f
+        ax.plot(r, z, **style)
+    elif env.kind == "sphere shell":
+        zc = P["centre_z"]
+        for a, b in P["polar"]:
+            t = np.linspace(a, b, 181)
+            for rho in (P["rho_lo"], P["rho_hi"]):
+                ax.plot(rho * np.sin(t) * f, (zc + rho * np.cos(t)) * f, **style)
+            for th in (a, b):
+                rr = np.array([P["rho_lo"], P["rho_hi"]])
+                ax.plot(rr * math.sin(th) * f, (zc + rr * math.cos(th)) * f, **style)
 
 
 def _plane(points: np.ndarray, first: np.ndarray) -> np.ndarray:
