@@ -24,15 +24,16 @@ import os
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from peers import bench_args, print_table  # noqa: E402
+from peers import bench_args, print_table
 
-import armkit.store as store  # noqa: E402
+from armkit import store
 
 
 def best(fn: Callable[[], Any], rounds: int) -> float:

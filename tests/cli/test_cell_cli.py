@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import yaml
 
-import armkit.store as store
+from armkit import store
 from armkit.cli import main
 
 YAML = """\

@@ -3,13 +3,10 @@ import os
 import subprocess
 import sys
 
-import numpy as np
-import pytest
+from armkit import store
 
-import armkit.store as store
-
-ARMKIT = [sys.executable, "-c", "import sys; from armkit.cli import main; "
-          "sys.exit(main(sys.argv[1:]))"]
+ARMKIT = [sys.executable, "-c",
+          "import sys; from armkit.cli import main; sys.exit(main(sys.argv[1:]))"]
 
 SCRIPT = """\
 mode joint
@@ -30,7 +27,7 @@ program DEMO
 def teach(db, text, *extra, user="ann"):
     env = {**os.environ, "ARMKIT_USER": user}
     return subprocess.run([*ARMKIT, "teach", "puma560", "--cell",
-                           db, *extra], input=text, capture_output=True, text=True, env=env,
+                           db, *extra], input=text, capture_output=True, text=True, env=env, check=False,
                           timeout=120)
 
 
@@ -68,7 +65,7 @@ def test_refuses_yaml_and_unknown_robot(tmp_path):
     assert r.returncode == 2 and "armkit cell import" in r.stderr
     assert y.read_text() == "armkit_cell: 1\nlocations: {}\n"
     r = subprocess.run([*ARMKIT, "teach", "r2d2", "--cell",
-                        os.fspath(tmp_path / "x.db")], input="", capture_output=True,
+                        os.fspath(tmp_path / "x.db")], input="", capture_output=True, check=False,
                        text=True, timeout=60)
     assert r.returncode == 2 and "unknown robot" in r.stderr
 

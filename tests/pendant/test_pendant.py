@@ -1,11 +1,10 @@
 """Teaching operations: jog in each mode, HERE, edit, record, play back, VAL programs."""
 import math
-import os
 
 import numpy as np
 import pytest
 
-import armkit.store as store
+from armkit import store
 from armkit.errors import ParameterError, PlanningError, UnknownNameError
 from armkit.pendant import Pendant, PendantStatus, execute, run_script, simplify
 from armkit.spatial import rotz
@@ -233,7 +232,7 @@ def test_retime_recording(cell, pendant):
 
 
 def test_points_become_a_val_program_that_runs(cell, pendant):
-    import armkit.val as val
+    from armkit import val
 
     pendant.set_step(angular=math.radians(10))
     pendant.here("A")
@@ -251,7 +250,7 @@ def test_points_become_a_val_program_that_runs(cell, pendant):
 
 
 def test_recording_becomes_a_val_program_that_follows_it(cell, pendant):
-    import armkit.val as val
+    from armkit import val
 
     pendant.set_step(angular=math.radians(10))
     pendant.record_start("R1", rate=50)
@@ -316,7 +315,7 @@ def test_the_example_of_docs_teach_md_runs(cell):
     from pathlib import Path
 
     text = (Path(__file__).parents[2] / "docs" / "teach.md").read_text()
-    block = re.search(r"### Example\n\n```\n(.*?)```", text, re.S).group(1)
+    block = re.search(r"### Example\n\n```\n(.*?)```", text, re.DOTALL).group(1)
     p = Pendant("puma560", cell)
     out = run_script(p, block)
     assert not [line for line in out if line.startswith(("FAULT", "error"))], out

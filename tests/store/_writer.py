@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-import armkit.store as store
+from armkit import store
 
 
 def main() -> None:

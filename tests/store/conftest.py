@@ -2,7 +2,7 @@ import os
 
 import pytest
 
-import armkit.store as store
+from armkit import store
 
 
 @pytest.fixture

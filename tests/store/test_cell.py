@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-import armkit.store as store
+from armkit import store
 from armkit.errors import CellError, NonFiniteError, ParameterError, ShapeError, UnknownNameError
 from armkit.models import get
 from armkit.spatial import zyz2tr
@@ -59,8 +59,8 @@ def test_precision_point(cell):
 
 def test_prismatic_joints_in_mm():
     robot = get("cartesian3")
-    import tempfile
     import os
+    import tempfile
 
     with store.open(os.path.join(tempfile.mkdtemp(), "c.db")) as c:
         c.set_robot("cartesian3")
@@ -270,11 +270,10 @@ def test_runs(cell):
 
 def test_transaction_all_or_nothing(cell):
     cell.save_location("KEEP", trans=[0.1, 0, 0.5, 0, 0, 0])
-    with pytest.raises(ParameterError):
-        with cell.transaction():
-            cell.save_location("NEW1", trans=[0.1, 0, 0.5, 0, 0, 0])
-            cell.save_program("P", "MOVE NEW1\n")
-            cell.save_location("KEEP", trans=[0.1, 0, 0.5, 0, 0, 0])  # duplicate
+    with pytest.raises(ParameterError), cell.transaction():
+        cell.save_location("NEW1", trans=[0.1, 0, 0.5, 0, 0, 0])
+        cell.save_program("P", "MOVE NEW1\n")
+        cell.save_location("KEEP", trans=[0.1, 0, 0.5, 0, 0, 0])  # duplicate
     assert [x.name for x in cell.locations()] == ["KEEP"]
     assert cell.programs() == []
 

@@ -7,7 +7,7 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import armkit.store as store
+from armkit import store
 from armkit.errors import CellError, ParameterError, UnknownNameError
 from armkit.models import get
 from armkit.spatial import zyz2tr

@@ -11,7 +11,7 @@ import time
 import numpy as np
 import pytest
 
-import armkit.store as store
+from armkit import store
 from armkit.errors import CellError
 from armkit.store import _db
 
@@ -145,10 +145,10 @@ def test_damaged_file_refused_and_untouched(cell_path, damage):
             f.seek(4096 * 3)
             f.write(b"\x00" * 4096)
     before = _digest(cell_path)
-    with pytest.raises(CellError, match="damaged|not an armkit cell"):
-        with store.open(cell_path) as c:
-            c.locations()
-            c.recording("R")
+    with pytest.raises(CellError, match="damaged|not an armkit cell"), \
+            store.open(cell_path) as c:
+        c.locations()
+        c.recording("R")
     assert _digest(cell_path) == before
     with pytest.raises(CellError):
         store.load_any(cell_path)

@@ -19,7 +19,7 @@ import sys
 from typing import Any
 
 from armkit.cli._common import add_unit_flags, print_json
-from armkit.errors import CellError
+from armkit.errors import CellError, UnknownNameError
 
 EXIT_OK, EXIT_BAD = 0, 2
 
@@ -29,7 +29,7 @@ def _open(args: argparse.Namespace) -> Any:
     temporary cell (so every read-only action accepts either form of --cell)."""
     import tempfile
 
-    import armkit.store as store
+    from armkit import store
 
     if store.is_cell_file(args.cell) or not os.path.exists(args.cell):
         return store.open(args.cell, create=False)
@@ -40,7 +40,7 @@ def _open(args: argparse.Namespace) -> Any:
 
 
 def cmd_init(args: argparse.Namespace) -> int:
-    import armkit.store as store
+    from armkit import store
     from armkit.store._db import identify
 
     kind = identify(args.cell)
@@ -114,9 +114,10 @@ def cmd_points(args: argparse.Namespace) -> int:
             if loc.joints is not None:
                 try:
                     rev = [lk.revolute for lk in cell.robot(loc.robot).links]
-                except Exception:
+                except UnknownNameError:
                     rev = [True] * loc.joints.size
-            js = None if loc.joints is None else _fmt(loc.joints, [A if r else L for r in rev])
+            js = None if loc.joints is None or rev is None else _fmt(
+                loc.joints, [A if r else L for r in rev])
             rows.append({"name": loc.name, "kind": loc.kind,
                          "trans": None if loc.trans is None else _fmt(loc.trans,
                                                                        [L] * 3 + [A] * 3),
@@ -229,7 +230,7 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 
 def cmd_import(args: argparse.Namespace) -> int:
-    import armkit.store as store
+    from armkit import store
     from armkit.controller import load_cell
 
     # the description must also load in the controller (its inputs, gripper, parts ...)

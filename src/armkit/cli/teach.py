@@ -19,7 +19,8 @@ import argparse
 import math
 import os
 import sys
-from typing import Any, Callable, TextIO
+from collections.abc import Callable
+from typing import Any, TextIO
 
 from armkit.errors import ArmkitInputError, CellError
 
@@ -182,7 +183,7 @@ def _keys(p: Any) -> int:  # pragma: no cover - needs a terminal
 
 
 def cmd_teach(args: argparse.Namespace) -> int:
-    import armkit.store as store
+    from armkit import store
     from armkit.cli._common import get_robot
     from armkit.pendant import Pendant
 

@@ -19,6 +19,17 @@ from armkit.pendant.engine import AXES, JOG_SPEED, MODES, Pendant
 from armkit.pendant.program import path_program, recording_program, segment_speed, simplify
 from armkit.pendant.result import PendantResult, PendantStatus
 
-__all__ = ["Pendant", "PendantResult", "PendantStatus", "MODES", "AXES", "JOG_SPEED",
-           "execute", "run_script", "path_program", "recording_program",
-           "simplify", "segment_speed"]
+__all__ = [
+           "AXES",
+           "JOG_SPEED",
+           "MODES",
+           "Pendant",
+           "PendantResult",
+           "PendantStatus",
+           "execute",
+           "path_program",
+           "recording_program",
+           "run_script",
+           "segment_speed",
+           "simplify",
+]

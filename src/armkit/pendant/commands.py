@@ -17,7 +17,8 @@ from __future__ import annotations
 
 import math
 import shlex
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -206,12 +207,35 @@ def _points(p: Pendant) -> str:
     return "\n".join(out)
 
 
+def _mode(p: Pendant, a: list[str]) -> str:
+    p.set_mode(a[0])
+    return f"mode {p.mode}"
+
+
+def _speed(p: Pendant, a: list[str]) -> str:
+    p.set_speed(_num(a[0], "speed"))
+    return f"jog speed {p.speed:g}%"
+
+
+def _rename(p: Pendant, a: list[str]) -> str:
+    p.rename(a[0], a[1])
+    return f"renamed {a[0]} to {a[1]}"
+
+
+def _delete(p: Pendant, a: list[str]) -> str:
+    p.delete(a[0])
+    return f"deleted {a[0]}"
+
+
+def _path(p: Pendant, a: list[str]) -> str:
+    p.use_path(a[0])
+    return f"path {p.path_name}"
+
+
 COMMANDS: dict[str, Callable[[Pendant, list[str]], str]] = {
-    "mode": _simple(lambda p, a: (p.set_mode(a[0]), f"mode {p.mode}")[1], 1,
-                    "mode joint|world|tool"),
+    "mode": _simple(_mode, 1, "mode joint|world|tool"),
     "step": _step,
-    "speed": _simple(lambda p, a: (p.set_speed(_num(a[0], "speed")), f"jog speed "
-                                   f"{p.speed:g}%")[1], 1, "speed P"),
+    "speed": _simple(_speed, 1, "speed P"),
     "jog": _jog,
     "goto": _simple(lambda p, a: _moved(p.move_to(a[0])), 1, "goto NAME"),
     "joints": _joints,
@@ -219,12 +243,10 @@ COMMANDS: dict[str, Callable[[Pendant, list[str]], str]] = {
     "touchup": _simple(lambda p, a: f"{p.touchup(a[0]).name} moved here", 1, "touchup NAME"),
     "insert": _simple(lambda p, a: f"{p.insert(int(_num(a[0], 'insert')), a[1]).name} "
                                    f"inserted", 2, "insert N NAME"),
-    "rename": _simple(lambda p, a: (p.rename(a[0], a[1]), f"renamed {a[0]} to {a[1]}")[1],
-                      2, "rename OLD NEW"),
-    "delete": _simple(lambda p, a: (p.delete(a[0]), f"deleted {a[0]}")[1], 1, "delete NAME"),
+    "rename": _simple(_rename, 2, "rename OLD NEW"),
+    "delete": _simple(_delete, 1, "delete NAME"),
     "timing": _timing,
-    "path": _simple(lambda p, a: (p.use_path(a[0]), f"path {p.path_name}")[1], 1,
-                    "path NAME"),
+    "path": _simple(_path, 1, "path NAME"),
     "record": _record,
     "stop": _simple(_stop, 0, "stop"),
     "wait": _simple(lambda p, a: _moved(p.wait(_num(a[0], "wait"))), 1, "wait S"),
@@ -283,4 +305,4 @@ def run_script(p: Pendant, text: str, *, echo: Callable[[str], None] | None = No
     return out
 
 
-__all__ = ["execute", "run_script", "COMMANDS", "HELP"]
+__all__ = ["COMMANDS", "HELP", "execute", "run_script"]

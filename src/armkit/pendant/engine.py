@@ -24,12 +24,14 @@ True
 """
 from __future__ import annotations
 
+import itertools
 import math
-from typing import Any, Callable, Sequence
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
-from armkit.errors import ControllerFault, ParameterError, UnknownNameError
+from armkit.errors import ArmkitError, ControllerFault, ParameterError, UnknownNameError
 from armkit.pendant.result import PendantResult, PendantStatus
 from armkit.store import CellStore, Location, PathPoint, RecordingInfo
 
@@ -135,7 +137,7 @@ class Pendant:
         """Current configuration labels."""
         try:
             return frozenset(self.ctl.config)
-        except Exception:  # a robot without configuration labels
+        except ArmkitError:  # a robot without configuration labels
             return frozenset()
 
     @property
@@ -420,7 +422,7 @@ class Pendant:
         if t[-1] <= 0:
             raise ParameterError(f"recording {name}: the arm did not move while recording; "
                                  f"nothing saved")
-        n = int(math.floor(t[-1] * rate + 1e-9))
+        n = math.floor(t[-1] * rate + 1e-9)
         tt = np.arange(n + 1) / rate
         if tt[-1] < t[-1] - 1e-12:
             tt = np.append(tt, t[-1])
@@ -480,7 +482,7 @@ class Pendant:
         knots = simplify(rec.t, rec.q, tol=math.radians(0.5))
 
         def run() -> None:
-            for a, b in zip(knots[:-1], knots[1:]):
+            for a, b in itertools.pairwise(knots):
                 self.ctl.set_speed(self._segment_speed(rec.q[a], rec.q[b],
                                                        (rec.t[b] - rec.t[a]) * 100.0 / sp))
                 self.ctl.move(("joints", rec.q[b]))
@@ -533,11 +535,11 @@ class Pendant:
         pos = T[:3, 3] * L
         rec = f"  RECORDING {self.recording}" if self.recording else ""
         lines = [
-            f"{self.robot.name}  mode {self.mode}  step {self.linear_step * L:g} {lu} / "
-            f"{self.angular_step * A:g} {au}  speed {self.speed:g}%  t={self.time:.2f} s{rec}",
+            (f"{self.robot.name}  mode {self.mode}  step {self.linear_step * L:g} {lu} / "
+             f"{self.angular_step * A:g} {au}  speed {self.speed:g}%  t={self.time:.2f} s{rec}"),
             f"joints ({au}/{lu}): {joints}",
-            f"tool: x={pos[0]:.2f} y={pos[1]:.2f} z={pos[2]:.2f} {lu}  o={oat[0]:.2f} "
-            f"a={oat[1]:.2f} t={oat[2]:.2f} {au}  {' '.join(sorted(self.config))}",
+            (f"tool: x={pos[0]:.2f} y={pos[1]:.2f} z={pos[2]:.2f} {lu}  o={oat[0]:.2f} "
+             f"a={oat[1]:.2f} t={oat[2]:.2f} {au}  {' '.join(sorted(self.config))}"),
         ]
         pts = self._points()
         lines.append(f"path {self.path_name}: " + (", ".join(
@@ -546,4 +548,4 @@ class Pendant:
         return lines
 
 
-__all__ = ["Pendant", "MODES", "AXES", "JOG_SPEED"]
+__all__ = ["AXES", "JOG_SPEED", "MODES", "Pendant"]

@@ -10,8 +10,10 @@ reproduces its taught duration.
 """
 from __future__ import annotations
 
+import itertools
 import math
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -154,11 +156,11 @@ def recording_program(name: str, rec: Recording, robot: Any, *, tol: float) -> s
     program, degrees and mm)."""
     keep = simplify(rec.t, rec.q, tol=tol)
     lines = [f".PROGRAM {name}",
-             f"; recording {rec.name}: {rec.n_samples} samples over {rec.duration:.2f} s, "
-             f"{len(keep)} points within {math.degrees(tol):g} deg (armkit teach)",
+             (f"; recording {rec.name}: {rec.n_samples} samples over {rec.duration:.2f} s, "
+              f"{len(keep)} points within {math.degrees(tol):g} deg (armkit teach)"),
              "SPEED 20", f"MOVE {_ppoint(robot, rec.q[keep[0]])}"]
     speed = 20.0
-    for a, b in zip(keep[:-1], keep[1:]):
+    for a, b in itertools.pairwise(keep):
         sp = segment_speed(robot, rec.q[a], rec.q[b], float(rec.t[b] - rec.t[a]))
         if sp != speed:
             lines.append(f"SPEED {_num(sp)}")
@@ -168,4 +170,4 @@ def recording_program(name: str, rec: Recording, robot: Any, *, tol: float) -> s
     return "\n".join(lines) + "\n"
 
 
-__all__ = ["simplify", "segment_speed", "path_program", "recording_program"]
+__all__ = ["path_program", "recording_program", "segment_speed", "simplify"]

@@ -29,7 +29,7 @@ class PendantStatus(enum.Enum):
     FAULT = "fault"
 
     @classmethod
-    def of_fault(cls, kind: str) -> "PendantStatus":
+    def of_fault(cls, kind: str) -> PendantStatus:
         """The status for a ``ControllerFault.kind``."""
         try:
             return cls(kind)
@@ -59,11 +59,11 @@ class PendantResult:
     q: np.ndarray = field(default_factory=lambda: np.zeros(0))
     time: float = 0.0
 
-    def raise_if_failed(self) -> "PendantResult":
+    def raise_if_failed(self) -> PendantResult:
         """Return self when ok, else raise :class:`armkit.errors.PlanningError`."""
         if not self.ok:
             raise PlanningError(f"{self.status.name.lower()}: {self.message}", self)
         return self
 
 
-__all__ = ["PendantStatus", "PendantResult"]
+__all__ = ["PendantResult", "PendantStatus"]

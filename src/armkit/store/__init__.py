@@ -31,7 +31,15 @@ from armkit.store.cell import CellStore
 from armkit.store.files import cell_robot, export_cell, load_any, read_description
 from armkit.store.files import import_cell as _import_into
 from armkit.store.records import (
-    Frame, Location, Path, PathPoint, Program, Recording, RecordingInfo, Run, RunInfo,
+    Frame,
+    Location,
+    Path,
+    PathPoint,
+    Program,
+    Recording,
+    RecordingInfo,
+    Run,
+    RunInfo,
 )
 
 DEFAULT_PATH = "armkit.db"
@@ -110,6 +118,24 @@ def _import(self: CellStore, source: str | os.PathLike[str], *, replace: bool = 
 CellStore.export = _export  # type: ignore[attr-defined]
 CellStore.import_from = _import  # type: ignore[attr-defined]
 
-__all__ = ["open", "is_cell_file", "load_any", "cell_robot", "import_cell", "export_cell", "read_description",
-           "CellStore", "Location", "Path", "PathPoint", "Frame", "Program", "Recording",
-           "RecordingInfo", "Run", "RunInfo", "SCHEMA_VERSION", "DEFAULT_PATH"]
+__all__ = [
+    "DEFAULT_PATH",
+    "SCHEMA_VERSION",
+    "CellStore",
+    "Frame",
+    "Location",
+    "Path",
+    "PathPoint",
+    "Program",
+    "Recording",
+    "RecordingInfo",
+    "Run",
+    "RunInfo",
+    "cell_robot",
+    "export_cell",
+    "import_cell",
+    "is_cell_file",
+    "load_any",
+    "open",
+    "read_description",
+]

@@ -81,7 +81,7 @@ def who(by: str | None) -> str:
         return env
     try:
         return getpass.getuser()
-    except Exception:  # pragma: no cover - no login name (containers)
+    except (OSError, KeyError, ImportError):  # pragma: no cover - no login name
         return "unknown"
 
 

@@ -24,7 +24,8 @@ import contextlib
 import os
 import sqlite3
 import struct
-from typing import Any, Callable, Iterator
+from collections.abc import Callable, Iterator
+from typing import Any
 
 from armkit.errors import CellError
 
@@ -268,5 +269,11 @@ class Database:
             raise CellError(f"cell {self.path} is damaged or unreadable ({e})") from None
 
 
-__all__ = ["Database", "identify", "APPLICATION_ID", "SCHEMA_VERSION", "MIGRATIONS",
-           "BUSY_TIMEOUT"]
+__all__ = [
+    "APPLICATION_ID",
+    "BUSY_TIMEOUT",
+    "MIGRATIONS",
+    "SCHEMA_VERSION",
+    "Database",
+    "identify",
+]

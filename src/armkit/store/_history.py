@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import struct
-from typing import TYPE_CHECKING, Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -51,13 +52,14 @@ def _ends(first: bytes | None, last: bytes | None) -> float:
 class HistoryMixin:
     """Programs, recordings and runs."""
 
-    _db: "Database"
+    _db: Database
     filename: str
 
     if TYPE_CHECKING:  # pragma: no cover
+        @property
+        def robot_name(self) -> str | None: ...
         def _robot_or_none(self, name: str | None) -> Any: ...
         def _unknown(self, what: str, name: str, table: str) -> str: ...
-        robot_name: str | None
 
     # ------------------------------------------------------------------ programs
     def save_program(self, name: str, source: str, *, by: str | None = None,

@@ -4,14 +4,22 @@ Numbers are kept in the cell's units; the records handed out are SI.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from armkit.errors import ParameterError, UnknownNameError
 from armkit.store import _units
 from armkit.store._common import (
-    check_limits, check_name, dumps, loads, now, pose_matrix, vector, who,
+    check_limits,
+    check_name,
+    dumps,
+    loads,
+    now,
+    pose_matrix,
+    vector,
+    who,
 )
 from armkit.store.records import Frame, Location, Path, PathPoint
 
@@ -83,14 +91,16 @@ def _number_lists(texts: Sequence[str | None]) -> list[Any]:
 class LocationsMixin:
     """Locations, paths, frames."""
 
-    _db: "Database"
+    _db: Database
     filename: str
-    units: dict[str, str]
 
     if TYPE_CHECKING:  # pragma: no cover
+        @property
+        def units(self) -> dict[str, str]: ...
+        @property
+        def robot_name(self) -> str | None: ...
         def robot(self, name: str | None = None) -> Any: ...
         def _robot_or_none(self, name: str | None) -> Any: ...
-        robot_name: str | None
 
     # ------------------------------------------------------------------ helpers
     def _revolute(self, robot_name: str | None, n: int) -> list[bool]:
@@ -281,9 +291,9 @@ class LocationsMixin:
                     self._write_path(p.name, pts, p.saved_by, p.saved_at, replace=True)
             for f in self.frames():
                 if any(x.lower() == old.lower() for x in f.points):
-                    pts = [new if x.lower() == old.lower() else x for x in f.points]
+                    fpts = [new if x.lower() == old.lower() else x for x in f.points]
                     self._db.execute("UPDATE frames SET points = ? WHERE name = ?",
-                                     (dumps(pts), f.name))
+                                     (dumps(fpts), f.name))
 
     def delete_location(self, name: str) -> None:
         """Delete a location; refused while a path uses it."""

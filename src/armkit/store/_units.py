@@ -13,7 +13,8 @@ API is SI.
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -35,7 +36,7 @@ def check_units(units: Any, source: str = "cell") -> dict[str, str]:
     return {"length": str(units["length"]), "angle": str(units["angle"])}
 
 
-def _scale(values: Sequence[float], scales: Sequence[float], inverse: bool) -> list[float]:
+def _scale(values: Any, scales: Sequence[float], inverse: bool) -> list[float]:
     if inverse:
         return [float(v) / s if s != 1.0 else float(v) for v, s in zip(values, scales)]
     return [float(v) * s if s != 1.0 else float(v) for v, s in zip(values, scales)]
@@ -51,33 +52,42 @@ def _joint_scales(revolute: Sequence[bool], units: Mapping[str, str]) -> list[fl
     return [A if r else L for r in revolute]
 
 
-def pad6(values: Sequence[float]) -> list[float]:
+def pad6(values: Any) -> list[float]:
     """``[x, y, z]`` (the description's short form: no rotation) -> ``[x, y, z, 0, 0, 0]``."""
     v = list(values)
     return v + [0.0, 0.0, 0.0] if len(v) == 3 else v
 
 
-def trans_to_si(values: Sequence[float], units: Mapping[str, str]) -> np.ndarray:
+def trans_to_si(values: Any, units: Mapping[str, str]) -> np.ndarray:
     """``[x, y, z, o, a, t]`` (or ``[x, y, z]``) in the cell's units -> (6,) in m and rad."""
     return np.array(_scale(pad6(values), _trans_scales(units), False))
 
 
-def trans_from_si(values: Sequence[float], units: Mapping[str, str]) -> list[float]:
+def trans_from_si(values: Any, units: Mapping[str, str]) -> list[float]:
     """(6,) in m and rad -> ``[x, y, z, o, a, t]`` in the cell's units."""
     return _scale(values, _trans_scales(units), True)
 
 
-def joints_to_si(values: Sequence[float], revolute: Sequence[bool],
+def joints_to_si(values: Any, revolute: Sequence[bool],
                  units: Mapping[str, str]) -> np.ndarray:
     """Joint values in the cell's units (angle for revolute, length for prismatic) -> SI."""
     return np.array(_scale(values, _joint_scales(revolute, units), False))
 
 
-def joints_from_si(values: Sequence[float], revolute: Sequence[bool],
+def joints_from_si(values: Any, revolute: Sequence[bool],
                    units: Mapping[str, str]) -> list[float]:
     """SI joint values -> the cell's units."""
     return _scale(values, _joint_scales(revolute, units), True)
 
 
-__all__ = ["LENGTH", "ANGLE", "DEFAULT_UNITS", "check_units", "pad6", "trans_to_si", "trans_from_si",
-           "joints_to_si", "joints_from_si"]
+__all__ = [
+    "ANGLE",
+    "DEFAULT_UNITS",
+    "LENGTH",
+    "check_units",
+    "joints_from_si",
+    "joints_to_si",
+    "pad6",
+    "trans_from_si",
+    "trans_to_si",
+]

@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import contextlib
 import os
-from typing import Any, Iterator, Mapping
+from collections.abc import Iterator, Mapping
+from typing import Any
 
 from armkit.errors import CellError, ParameterError, UnknownNameError
 from armkit.store import _units
@@ -47,7 +48,7 @@ class CellStore(LocationsMixin, HistoryMixin):
         """Close the file."""
         self._db.close()
 
-    def __enter__(self) -> "CellStore":
+    def __enter__(self) -> CellStore:
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -57,7 +58,7 @@ class CellStore(LocationsMixin, HistoryMixin):
         return f"CellStore({self.filename!r})"
 
     @contextlib.contextmanager
-    def transaction(self) -> Iterator["CellStore"]:
+    def transaction(self) -> Iterator[CellStore]:
         """Group several changes into one transaction: all are kept, or none.
 
         >>> import tempfile, os
@@ -162,7 +163,7 @@ class CellStore(LocationsMixin, HistoryMixin):
 
         if not isinstance(robot, Robot):
             raise ParameterError(f"save_robot: expected a Robot, got {type(robot).__name__}")
-        name = check_name(robot.name or "", "robot")
+        name = check_name(getattr(robot, "name", "") or "", "robot")
         import yaml
 
         text = yaml.safe_dump(robot_to_dict(robot), sort_keys=False)

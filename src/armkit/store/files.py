@@ -31,7 +31,8 @@ from __future__ import annotations
 
 import json
 import os
-from typing import TYPE_CHECKING, Any, Mapping
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -87,7 +88,7 @@ def _csv_read(path: str, n_joints: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 # ---------------------------------------------------------------------------- export
-def export_cell(cell: "CellStore", directory: str | os.PathLike[str]) -> None:
+def export_cell(cell: CellStore, directory: str | os.PathLike[str]) -> None:
     """Write the cell to ``directory`` (created if needed) as plain files (layout above).
 
     Everything is read in one snapshot, so a cell being changed by another process is
@@ -211,9 +212,7 @@ def load_any(path: str | os.PathLike[str]) -> dict[str, Any]:
         from armkit.store.cell import CellStore
 
         with CellStore(p, create=False) as cell:
-            desc = cell.description()
-            robots = cell.robot_files()
-        return desc
+            return cell.description()
     if os.path.isdir(p):
         p = os.path.join(p, "cell.yaml")
         if not os.path.exists(p):
@@ -285,7 +284,7 @@ def _location_form(name: str, value: Any, src: str) -> tuple[str, list[Any]]:
     return "trans", list(value)
 
 
-def _check_location(cell: "CellStore", name: str, kind: str, value: Any, joints: Any,
+def _check_location(cell: CellStore, name: str, kind: str, value: Any, joints: Any,
                     robot: Any, units: Mapping[str, str], src: str) -> None:
     check_name(name, f"{src}: location", allow_hash=True)
     if kind == "precision":
@@ -304,7 +303,7 @@ def _check_location(cell: "CellStore", name: str, kind: str, value: Any, joints:
             check_limits(robot, q, f"{src}: {name} taught joints")
 
 
-def import_cell(source: str | os.PathLike[str], cell: "CellStore", *,
+def import_cell(source: str | os.PathLike[str], cell: CellStore, *,
                 replace: bool = False) -> None:
     """Read an exported directory (or a lone YAML cell description) into ``cell``, in one
     transaction: everything is imported or nothing.
@@ -413,7 +412,7 @@ def import_cell(source: str | os.PathLike[str], cell: "CellStore", *,
         _import_meta(cell, meta, base, units, replace)
 
 
-def _import_meta(cell: "CellStore", meta: Mapping[str, Any], base: str,
+def _import_meta(cell: CellStore, meta: Mapping[str, Any], base: str,
                  units: Mapping[str, str], replace: bool) -> None:
     from armkit.store.records import PathPoint
 
@@ -491,4 +490,4 @@ def _import_meta(cell: "CellStore", meta: Mapping[str, Any], base: str,
                     rec.get("source"), rec.get("by"), rec.get("at")))
 
 
-__all__ = ["export_cell", "import_cell", "load_any", "read_description", "cell_robot"]
+__all__ = ["cell_robot", "export_cell", "import_cell", "load_any", "read_description"]

@@ -146,5 +146,14 @@ class Run(RunInfo):
     source: str | None = None
 
 
-__all__ = ["Location", "PathPoint", "Path", "Frame", "Program", "RecordingInfo", "Recording",
-           "RunInfo", "Run"]
+__all__ = [
+    "Frame",
+    "Location",
+    "Path",
+    "PathPoint",
+    "Program",
+    "Recording",
+    "RecordingInfo",
+    "Run",
+    "RunInfo",
+]
