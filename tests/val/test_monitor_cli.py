@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from armkit.cli import main
 from armkit.val.monitor import Monitor
@@ -128,3 +130,30 @@ def test_cli_val_monitor(monkeypatch: pytest.MonkeyPatch,
     assert main(["val", "--no-history", "--cell", PNP_CELL, PNP]) == 0
     out = capsys.readouterr().out
     assert "loaded PICK-AND-PLACE" in out and "J1 5.00" in out
+
+
+def test_monitor_file_errors_are_messages(tmp_path: Path) -> None:
+    m = Monitor()
+    assert m.command(f"STORE {tmp_path / 'no' / 'such' / 'dir' / 'x.val'}").startswith("error:")
+    assert m.command(f"LOAD {tmp_path / 'missing.val'}").startswith("error: cannot read")
+    assert m.command(f"LOAD {tmp_path}").startswith("error:")
+    assert m.command("STORE").startswith("error: STORE needs a file name")
+    assert m.command("EXECUTE MAIN, x").startswith("error: EXECUTE prog, cycles")
+    assert m.command("SPEED fast").startswith("error: SPEED needs a percentage")
+    assert m.command("SPEED 0").startswith("error: monitor speed")
+    assert m.command("TEACH #P").startswith("error: TEACH needs a path name")
+
+
+
+WORDS = ["EXECUTE", "PROCEED", "DO", "HERE", "WHERE", "POINT", "TEACH", "LISTL", "LISTP",
+         "SPEED", "HELP", "MOVE", "#A", "A", "=", ",", "TRANS(1,2,3)", "10", "-5", "DMOVE",
+         "(J1,", "5)", "X", "PAUSE", "SIGNAL"]
+
+
+@settings(derandomize=True, max_examples=150, deadline=None)
+@given(st.lists(st.lists(st.sampled_from(WORDS), min_size=1, max_size=5).map(" ".join),
+                min_size=1, max_size=6))
+def test_monitor_never_raises(lines: list[str]) -> None:
+    m = Monitor()
+    for line in lines:
+        assert isinstance(m.command(line), str)

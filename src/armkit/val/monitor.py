@@ -115,6 +115,8 @@ class Monitor:
             return f"error: {e}"
         except ArmkitError as e:
             return f"error: {e}"
+        except OSError as e:               # STORE / LOAD: a file that cannot be written/read
+            return f"error: {e.strerror or e}: {e.filename or rest}"
 
     # ------------------------------------------------------------------------ commands
     def _report(self, r: RunResult) -> str:
