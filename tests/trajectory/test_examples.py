@@ -103,3 +103,13 @@ def test_fig_5_5_normalized_with_acceleration_and_scurve():
         np.testing.assert_allclose(qd[:, 0] * 50.0, qd[:, 1] * 20.0, atol=1e-9)
         assert abs(qd[:, 1]).max() == pytest.approx(10.0)
         np.testing.assert_allclose(q[-1], [40.0, 80.0])
+
+
+def test_time_synchronized_trapezoid():
+    traj = trapezoid([20.0, 30.0], [40.0, 80.0], vmax=10.0, amax=20.0, sync="time")
+    assert traj.duration == pytest.approx(5.5)              # 50/10 + 10/20 for beta
+    q, qd, qdd = traj(np.linspace(0, 5.5, 1101))
+    np.testing.assert_allclose(q[-1], [40.0, 80.0])
+    assert np.abs(qdd).max() <= 20.0 + 1e-9 and np.abs(qd[:, 1]).max() == pytest.approx(10.0)
+    # alpha keeps its acceleration limit and cruises slower, finishing with beta
+    assert np.abs(qd[-2, 0]) > 0 and np.abs(qdd[:, 0]).max() == pytest.approx(20.0)

@@ -25,7 +25,7 @@ def _within(value, limit):
 
 @settings(derandomize=True, max_examples=80, deadline=None)
 @given(q0=joints, dq=st.lists(pos, min_size=6, max_size=6), v=lim, a=lim, j=lim,
-       sync=st.sampled_from(["normalized", "none"]))
+       sync=st.sampled_from(["normalized", "time", "none"]))
 def test_scurve_never_exceeds_its_limits(q0, dq, v, a, j, sync):
     q0 = np.array(q0)
     qf = q0 + np.array(dq[:q0.size])
@@ -38,14 +38,18 @@ def test_scurve_never_exceeds_its_limits(q0, dq, v, a, j, sync):
     np.testing.assert_allclose(q[-1], qf, atol=1e-9 * (1 + np.abs(qf)).max())
     np.testing.assert_allclose(qd[[0, -1]], 0.0, atol=1e-9 * max(1.0, v))
     np.testing.assert_allclose(qdd[[0, -1]], 0.0, atol=1e-9 * max(1.0, a))
-    if sync == "none":
+    if sync != "normalized":
         assert np.isclose(traj.duration, np.max(scurve_time(q0, qf, vmax=v, amax=a, jmax=j)),
                           rtol=1e-12, atol=0.0)
+    if sync == "time":                  # every moving joint still moves until the end
+        moving = np.abs(qf - q0) > 1e-9
+        late = traj(traj.duration * (1 - 1e-3))[1]
+        assert np.all(np.abs(late[moving]) > 0)
 
 
 @settings(derandomize=True, max_examples=60, deadline=None)
 @given(q0=joints, dq=st.lists(pos, min_size=6, max_size=6), v=lim, a=lim,
-       sync=st.sampled_from(["normalized", "none"]))
+       sync=st.sampled_from(["normalized", "time", "none"]))
 def test_trapezoid_never_exceeds_its_limits(q0, dq, v, a, sync):
     q0 = np.array(q0)
     qf = q0 + np.array(dq[:q0.size])
@@ -53,8 +57,9 @@ def test_trapezoid_never_exceeds_its_limits(q0, dq, v, a, sync):
     _, (q, qd, qdd), _ = _dense(traj)
     assert _within(qd, v) and _within(qdd, a)
     np.testing.assert_allclose(q[-1], qf, atol=1e-9 * (1 + np.abs(qf)).max())
-    assert abs(traj.duration - np.max(trapezoid_time(q0, qf, vmax=v, amax=a))) <= (
-        1e-9 * traj.duration if sync == "none" else np.inf)
+    if sync != "normalized":
+        assert abs(traj.duration - np.max(trapezoid_time(q0, qf, vmax=v, amax=a))) <= (
+            1e-9 * traj.duration)
 
 
 @settings(derandomize=True, max_examples=60, deadline=None)

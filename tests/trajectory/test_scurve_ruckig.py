@@ -46,5 +46,14 @@ def test_multi_dof_duration(ref):
         np.testing.assert_allclose(times, case["independent_min_durations"], atol=1e-6)
         free = scurve(np.zeros_like(d), d, sync="none", **lims)
         assert abs(free.duration - case["duration"]) < 1e-6
+        # ruckig's time synchronisation: all joints together, each its own profile
+        timed = scurve(np.zeros_like(d), d, sync="time", **lims)
+        assert abs(timed.duration - case["duration"]) < 1e-6
+        q, qd, qdd = timed(np.linspace(0.0, timed.duration, 2001))
+        np.testing.assert_allclose(q[-1], d, atol=1e-9)
+        assert np.all(np.abs(qd) <= np.asarray(case["vmax"]) * (1 + 1e-9))
+        assert np.all(np.abs(qdd) <= np.asarray(case["amax"]) * (1 + 1e-9))
+        assert np.all(np.abs(timed.jerk(np.linspace(0, timed.duration, 2001)))
+                      <= np.asarray(case["jmax"]) * (1 + 1e-9))
         # all joints together on a straight line can only take as long or longer
         assert scurve(np.zeros_like(d), d, **lims).duration >= case["duration"] - 1e-9

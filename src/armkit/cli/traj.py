@@ -212,17 +212,18 @@ def register(subparsers: Any) -> None:
     _ends(tz, tf=False)
     tz.add_argument("--vmax", nargs="+", required=True, help="velocity limit(s)")
     tz.add_argument("--amax", nargs="+", help="acceleration limit(s) (default: unlimited)")
-    tz.add_argument("--sync", choices=("normalized", "none"), default="normalized",
-                    help="normalized: all joints start and stop together (default); "
-                         "none: each joint at its own maximum rate")
+    tz.add_argument("--sync", choices=("normalized", "time", "none"), default="normalized",
+                    help="normalized: all joints start and stop together on a straight "
+                         "line (default); time: together, each with its own profile; none: "
+                         "each joint at its own maximum rate")
     _common(tz)
 
     sc = kinds.add_parser("scurve", help="jerk-limited minimum-time S-curve")
     _ends(sc, tf=False)
     for name, what in (("vmax", "velocity"), ("amax", "acceleration"), ("jmax", "jerk")):
         sc.add_argument(f"--{name}", nargs="+", required=True, help=f"{what} limit(s)")
-    sc.add_argument("--sync", choices=("normalized", "none"), default="normalized",
-                    help="normalized (default) or none, as for trapezoid")
+    sc.add_argument("--sync", choices=("normalized", "time", "none"), default="normalized",
+                    help="normalized (default), time or none, as for trapezoid")
     _common(sc)
 
     v = kinds.add_parser("via", help="cubic pieces through via points")

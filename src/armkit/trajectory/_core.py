@@ -380,8 +380,9 @@ def _from_joint_pieces(breaks: np.ndarray, coefficients: np.ndarray, shape: tupl
     P = coefficients.shape[2]
     U = starts.size
     idx = np.empty((J, U), dtype=np.intp)
+    mids = 0.5 * (u[:-1] + u[1:])         # robust to knots that differ by round-off
     for j in range(J):
-        idx[j] = np.searchsorted(breaks[j, 1:-1], starts, side="right")
+        idx[j] = np.searchsorted(breaks[j, 1:-1], mids, side="right")
     rows = np.arange(J)[:, None]
     delta = starts[None, :] - breaks[rows, idx]                      # (J, U)
     shifted = _shift(coefficients[rows, idx].reshape(J * U, P), delta.reshape(-1))

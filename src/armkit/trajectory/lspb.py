@@ -9,7 +9,7 @@ from armkit.errors import ParameterError, TrajectoryError
 from armkit.trajectory import _checks
 from armkit.trajectory._core import Trajectory, _from_joint_pieces, _joint_label, _scaled
 
-SYNC_MODES = ("normalized", "none")
+SYNC_MODES = ("normalized", "time", "none")
 
 
 def _speed(value: Any, shape: tuple[int, ...], sign: np.ndarray, name: str) -> np.ndarray:
@@ -232,11 +232,13 @@ def trapezoid(q0: Any, qf: Any, *, vmax: Any, amax: Any = None,
     amax : float or array_like, optional
         Acceleration limit (> 0). Without it the acceleration is unlimited: every joint runs
         at constant speed and its velocity jumps at the ends (Figs. 5.4 and 5.5 of the notes).
-    sync : {"normalized", "none"}
+    sync : {"normalized", "time", "none"}
         ``"normalized"`` (default): all joints start and stop together; each runs a scaled
         copy of one profile (a straight line in joint space) and the slowest joint sets the
-        pace. ``"none"``: every joint moves at its own maximum rate and finishes at its own
-        time, then holds its end position (Fig. 5.4).
+        pace. ``"time"``: all joints start and stop together, each keeping its acceleration
+        limit and cruising slower (the path in joint space is not straight). ``"none"``:
+        every joint moves at its own maximum rate and finishes at its own time, then holds
+        its end position (Fig. 5.4).
 
     Returns
     -------
@@ -287,6 +289,14 @@ def trapezoid(q0: Any, qf: Any, *, vmax: Any, amax: Any = None,
     tb, w, T = _trapezoid_shape(D, V, A)
     T = np.where(moving, T, 0.0)
     total = float(T.max())
+    if sync == "time":        # stretch the faster joints: lower cruise speed, same limits
+        if A is None:
+            w = np.where(moving, D / total, 0.0)
+        else:
+            root = np.sqrt(np.maximum(A * A * total * total - 4.0 * A * D, 0.0))
+            w = np.where(moving, 0.5 * (A * total - root), 0.0)
+            tb = np.where(moving, w / A, 0.0)
+        T = np.where(moving, total, 0.0)
     tb = np.where(moving, tb, 0.0)
     knots, c = _pieces(a, b, tb, np.where(moving, w, 0.0), T, total)
     return _from_joint_pieces(knots, c, shape, "trapezoid", {"blend_time": tb})

@@ -41,12 +41,38 @@ def _phase_times(D: float, V: float, A: float, J: float) -> tuple[float, float, 
     return tj, max(v / A - tj, 0.0), 0.0
 
 
-def _pieces(D: float, V: float, A: float, J: float) -> tuple[list[float], list[list[float]]]:
-    """Knots and cubic coefficients (at most 7 x 4) of the profile from 0 to D.
+def _stretched_times(D: float, A: float, J: float, T: float) -> tuple[float, float, float]:
+    """(t_j, t_a, t_v) of the profile covering D > 0 in exactly T (at least the minimum
+    time), with the acceleration and jerk limits kept and a lower cruise speed v."""
+    x = A / J
+    disc = (T - x) ** 2 - 4.0 * D / A
+    if disc >= 0.0:
+        v = 0.5 * A * ((T - x) - math.sqrt(disc))        # amax still reached
+        if v >= A * x * (1 - 1e-12):
+            tv = max(D / v - (v / A + x), 0.0)
+            return x, max(v / A - x, 0.0), tv
+    # amax not reached: T = D/v + 2 sqrt(v/J); with u = sqrt(v): 2u^3/sqrt(J) - T u^2 + D = 0
+    sj = math.sqrt(J)
+    roots = np.roots([2.0 / sj, -T, 0.0, D])
+    u_max = (D * sj / 2.0) ** (1.0 / 3.0)               # cruise >= 0 needs u <= u_max
+    good = [r.real for r in roots if abs(r.imag) < 1e-9 * max(1.0, abs(r.real))
+            and 0.0 < r.real <= u_max * (1 + 1e-9)]
+    u = min(max(good), u_max) if good else u_max
+    v = u * u
+    tj = math.sqrt(v / J)
+    return tj, 0.0, max(D / v - 2.0 * tj, 0.0)
+
+
+def _pieces(D: float, V: float, A: float, J: float, T: float | None = None
+            ) -> tuple[list[float], list[list[float]]]:
+    """Knots and cubic coefficients (at most 7 x 4) of the profile from 0 to D: the
+    minimum-time one, or (``T`` given, longer than the minimum) the one lasting T.
 
     Empty phases are left out (the first piece is always kept).
     """
     tj, ta, tv = _phase_times(D, V, A, J)
+    if T is not None and D > 0.0 and T > 4.0 * tj + 2.0 * ta + tv:
+        tj, ta, tv = _stretched_times(D, A, J, T)
     durations = (tj, ta, tj, tv, tj, ta, tj)
     jerks = (J, 0.0, -J, 0.0, -J, 0.0, J)
     p = v = a = 0.0
@@ -112,9 +138,12 @@ def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
         Start and end positions.
     vmax, amax, jmax : float or array_like
         Velocity, acceleration and jerk limits (> 0), scalar or one per joint.
-    sync : {"normalized", "none"}
+    sync : {"normalized", "time", "none"}
         ``"normalized"`` (default): all joints start and stop together on a straight line in
         joint space, each running a scaled copy of the profile of the most constrained joint.
+        ``"time"``: all joints start and stop together, each with its own profile (the
+        others cruise slower so as to last as long as the slowest; ruckig's time
+        synchronisation; the duration is the largest single-joint minimum time).
         ``"none"``: every joint runs its own minimum-time profile, then holds.
 
     Returns
@@ -146,6 +175,8 @@ def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
     n = a.size
     per = [_pieces(d, v, ac, j) for d, v, ac, j in zip(D, V, A, J)]
     total = max(k[-1] for k, _ in per)
+    if sync == "time":                      # every joint lasts the slowest joint's time
+        per = [_pieces(d, v, ac, j, total) for d, v, ac, j in zip(D, V, A, J)]
     S = max(len(cf) for _, cf in per) + 1
     knots = np.zeros((n, S + 1))
     c = np.zeros((n, S, 4))
