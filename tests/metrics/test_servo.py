@@ -115,6 +115,7 @@ def test_addressable_grid_and_the_half_grid_accuracy():
     (lambda r: repeatability(r, [0.5] * 3, bits=8, sigma=[0, 0], trials=3), ShapeError),
     (lambda r: repeatability(r, [0.5] * 3, bits=8, sigma=0, trials=0), ParameterError),
     (lambda r: repeatability(r, np.zeros((2, 3)), bits=8, sigma=0, trials=3), ParameterError),
+    (lambda r: repeatability(r, [0.5, 0.5, 1.5], bits=8, sigma=0, trials=3), ParameterError),
     (lambda r: repeatability(r, [0.5] * 3, bits=8, sigma=0, trials=3, link_sigma=-1),
      ParameterError),
     (lambda r: spatial_resolution_check(r, [0.5] * 3, joint=4, bits=8, sigma=0),

@@ -46,6 +46,12 @@ if TYPE_CHECKING:  # pragma: no cover
 TAIL_3SIGMA = 0.5 * math.erfc(3.0 / math.sqrt(2.0))
 
 
+def _within(robot: "Robot", q: np.ndarray) -> None:
+    if q.ndim != 1 or not robot.within_limits(q):
+        raise ParameterError(f"q: expected one joint vector within the limits of {robot.name} "
+                             f"(qlim {robot.qlim.tolist()}), got {q.tolist()}")
+
+
 def built_robot(robot: "Robot", link_sigma: float, rng: np.random.Generator) -> "Robot":
     """A copy of ``robot`` with Gaussian errors (std ``link_sigma``, m) on every a and d.
 
@@ -162,9 +168,7 @@ def repeatability(robot: "Robot", q: object, *, bits: object, sigma: object, tri
     (0.0, True)
     """
     qd = robot._check_q(q)
-    if qd.ndim != 1:
-        raise ParameterError(f"q: expected one joint vector of shape ({robot.n},), got shape "
-                             f"{qd.shape}")
+    _within(robot, qd)
     trials = check_samples(trials, "trials")
     s = as_joint_vector(robot, sigma, "sigma")
     rng_joints, rng_links = np.random.default_rng(seed).spawn(2)
@@ -232,6 +236,7 @@ def spatial_resolution_check(robot: "Robot", q: object, *, joint: int, bits: obj
     qd = robot._check_q(q)
     if not (isinstance(joint, (int, np.integer)) and 1 <= joint <= robot.n):
         raise ParameterError(f"joint: expected an index from 1 to {robot.n}, got {joint!r}")
+    _within(robot, qd)
     trials = check_samples(trials, "trials")
     s = as_joint_vector(robot, sigma, "sigma")
     j = int(joint) - 1
