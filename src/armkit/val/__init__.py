@@ -65,6 +65,15 @@ def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.
     ------
     ValError
         For an error found before any motion (syntax, undefined names, wrong arguments).
+
+    Examples
+    --------
+    >>> r = run("DMOVE (J1, 30)\\nWAIT 12", cell={"inputs": {12: [{"at": 2.0, "on": True}]}})
+    >>> r.ok, r.time, round(float(r.q[0]) * 180 / 3.141592653589793, 6)
+    (True, 2.0, 30.0)
+    >>> r = run("SET FAR = TRANS(3000, 0, 0)\\nMOVE FAR")
+    >>> r.ok, r.error.line, r.error.kind
+    (False, 2, 'unreachable')
     """
     from armkit.val.session import Session
 
@@ -88,7 +97,11 @@ def check(source: Any, *, robot: Any = None, cell: Any = None) -> Any:
 
 
 def parse(source: str) -> Any:
-    """The syntax tree of VAL source (:func:`armkit.val.parser.parse`)."""
+    """The syntax tree of VAL source (:func:`armkit.val.parser.parse`).
+
+    >>> [type(s).__name__ for s in parse("10 MOVE P\\nGOTO 10").programs[0].body]
+    ['Label', 'Motion', 'Goto']
+    """
     from armkit.val.parser import parse as _parse
 
     return _parse(source)

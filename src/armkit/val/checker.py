@@ -41,7 +41,12 @@ def _exprs_of(ins: isa.Instr) -> Iterator[isa.Expr]:
 
 
 def expressions(e: isa.Expr) -> Iterator[isa.Expr]:
-    """``e`` and every sub-expression, depth first."""
+    """``e`` and every sub-expression, depth first.
+
+    >>> e = isa.Op(1, 1, "+", (isa.Const(1, 1, 1.0), isa.Real(1, 5, "N")))
+    >>> [type(x).__name__ for x in expressions(e)]
+    ['Op', 'Const', 'Real']
+    """
     yield e
     if isinstance(e, (isa.Fn, isa.Op)):
         for a in e.args:
@@ -75,6 +80,12 @@ def check_unit(unit: isa.Unit, *, locations: Iterable[str] = (), reals: Iterable
         For joint numbers and the size of precision points.
     max_gap : float, optional
         The gripper's largest finger gap (m), for ``CLOSE n MM``.
+
+    >>> from armkit.val.compiler import compile_module
+    >>> check_unit(compile_module(parse("SPEED 0")))
+    Traceback (most recent call last):
+    ...
+    armkit.errors.ValError: line 1, col 7: SPEED needs a value > 0, got 0
     """
     locs = {str(n).upper() for n in locations}
     nums = {str(n).upper() for n in reals}

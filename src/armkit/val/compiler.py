@@ -37,7 +37,12 @@ def _is_loc_syntax(e: ast.Expr, loc_names: set[str]) -> bool:
 
 def location_names(module: ast.Module) -> set[str]:
     """Names assigned a location anywhere in the module (SET, POINT, DEFINE, HERE, and
-    ``name = <location expression>``)."""
+    ``name = <location expression>``).
+
+    >>> from armkit.val.parser import parse
+    >>> sorted(location_names(parse("SET A = NULL\\nB = A\\nHERE #C\\nN = 3")))
+    ['#C', 'A', 'B']
+    """
     out: set[str] = set()
 
     def walk(body: tuple[ast.Stmt, ...]) -> None:
@@ -392,7 +397,12 @@ def compile_module(module: ast.Module, loc_names: set[str] | None = None) -> isa
 
 def compile_statements(stmts: list[ast.Stmt], loc_names: set[str] | None = None
                        ) -> isa.Routine:
-    """Compile statements typed at the monitor into a routine named ``DO``."""
+    """Compile statements typed at the monitor into a routine named ``DO``.
+
+    >>> from armkit.val.parser import parse_statement
+    >>> type(compile_statements(parse_statement("DEPART 50")).code[0]).__name__
+    'Depart'
+    """
     c = _Compiler(set(loc_names or ()))
     c.body(tuple(stmts))
     return c.finish("DO", stmts[0].line if stmts else 1)

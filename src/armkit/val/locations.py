@@ -89,7 +89,11 @@ Value = np.ndarray | PrecisionPoint | Path
 
 
 def is_transform_value(v: object) -> bool:
-    """True for a (4, 4) transformation value."""
+    """True for a (4, 4) transformation value.
+
+    >>> is_transform_value(null()), is_transform_value(PrecisionPoint(np.zeros(2)))
+    (True, False)
+    """
     return isinstance(v, np.ndarray) and v.shape == (4, 4)
 
 
@@ -179,7 +183,11 @@ def compose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def null() -> np.ndarray:
-    """``NULL``: the identity transformation."""
+    """``NULL``: the identity transformation.
+
+    >>> null().tolist() == np.eye(4).tolist()
+    True
+    """
     return np.eye(4)
 
 
@@ -195,7 +203,11 @@ def approach(T: np.ndarray, d_mm: float) -> np.ndarray:
 
 
 def depart(T: np.ndarray, d_mm: float) -> np.ndarray:
-    """``DEPART d`` from pose T: the same as :func:`approach` of T."""
+    """``DEPART d`` from pose T: the same as :func:`approach` of T.
+
+    >>> depart(trans(0, 0, 300, 0, 180, 0), 20)[:3, 3].round(9).tolist()
+    [0.0, 0.0, 0.32]
+    """
     return approach(T, d_mm)
 
 

@@ -49,7 +49,11 @@ def resolve_robot(robot: Any, cell: Any = None) -> Any:
 def resolve_cell(cell: Any) -> Any:
     """A loaded Cell from None, a YAML path or text, a mapping, a Cell, a work-cell store
     (an object with a ``to_cell()`` method, such as ``armkit.store.open(path)``) or the path
-    of a store's file."""
+    of a store's file.
+
+    >>> resolve_cell({"locations": {"P": [500, 0, 300, 0, 180, 0]}}).location("p").kind
+    'pose'
+    """
     from armkit.controller import load_cell
 
     if cell is None:
@@ -68,7 +72,11 @@ def resolve_cell(cell: Any) -> Any:
 
 
 def read_source(source: Any) -> str:
-    """Program text from a string or a ``.val`` path."""
+    """Program text from a string or a ``.val`` path.
+
+    >>> read_source("MOVE P")
+    'MOVE P'
+    """
     if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
                                           and source.lower().endswith(".val")):
         try:
@@ -142,7 +150,11 @@ class Session:
 
     def load(self, source: Any) -> list[str]:
         """Check and add the programs of ``source``; returns their names (the first is the
-        one :meth:`execute` runs by default)."""
+        one :meth:`execute` runs by default).
+
+        >>> Session().load(".PROGRAM A\\n.END\\n.PROGRAM B\\n.END")
+        ['A', 'B']
+        """
         text = read_source(source)
         unit, names = self._compile(text)
         self.unit = unit
@@ -158,7 +170,14 @@ class Session:
         return m
 
     def execute(self, name: str | None = None, cycles: int = 1) -> RunResult:
-        """Run program ``name`` (default: the last loaded main program) ``cycles`` times."""
+        """Run program ``name`` (default: the last loaded main program) ``cycles`` times.
+
+        >>> s = Session()
+        >>> s.reals["N"] = 0.0
+        >>> _ = s.load("N = N + 1")
+        >>> s.execute(cycles=3).variables["N"]
+        3.0
+        """
         if not self.unit.routines:
             raise ValError("no program loaded")
         m = self._machine(self.unit)
@@ -166,14 +185,24 @@ class Session:
         return self.result()
 
     def proceed(self) -> RunResult:
-        """Continue a program stopped at PAUSE."""
+        """Continue a program stopped at PAUSE.
+
+        >>> s = Session()
+        >>> _ = s.load("X = 1\\nPAUSE\\nX = 2")
+        >>> s.execute().status.value, s.proceed().variables["X"]
+        ('paused', 2.0)
+        """
         if self.machine is None or self.last is None or self.last.status != Status.PAUSED:
             raise ValError("PROCEED: no program is paused")
         self.last = self.machine.resume()
         return self.result()
 
     def do(self, line: str) -> RunResult:
-        """Run one instruction now (the monitor's ``DO``)."""
+        """Run one instruction now (the monitor's ``DO``).
+
+        >>> round(Session().do("DELAY 0.25").time, 2)
+        0.25
+        """
         stmts = parse_statement(line)
         if not stmts:
             raise ValError("DO needs an instruction")
@@ -186,12 +215,20 @@ class Session:
         return self.result()
 
     def set_speed(self, percent: float) -> None:
-        """The monitor speed (percent)."""
+        """The monitor speed (percent).
+
+        >>> s = Session(); s.set_speed(50); s.ctl.monitor_speed
+        50.0
+        """
         self.ctl.set_monitor_speed(percent)
 
     # -------------------------------------------------------------------------- result
     def result(self) -> RunResult:
-        """The session's state as a :class:`RunResult` (of the last run)."""
+        """The session's state as a :class:`RunResult` (of the last run).
+
+        >>> Session().result().ok
+        True
+        """
         ctl = self.ctl
         out = self.last or Outcome(Status.COMPLETED)
         typed = list(self.machine.typed) if self.machine is not None else []
