@@ -9,6 +9,11 @@ Expressions (:class:`Const`, :class:`Real`, :class:`Loc`, :class:`Fn`, :class:`O
 small trees; instructions are frozen records. A :class:`Routine` is a flat instruction list
 with its labels and named blocks; a :class:`Unit` is a set of routines.
 
+For a new language: compile its syntax to a :class:`Unit` of these instructions, check it
+with :func:`armkit.val.checker.check_unit`, run it with
+:class:`armkit.val.interpreter.Machine`. A new kind of instruction is a frozen dataclass
+here plus an ``x_<ClassName>`` method on ``Machine`` (the dispatch finds it by name).
+
 >>> r = Routine("MAIN", (Delay(1, 1, "DELAY 2", Const(1, 7, 2.0)),), {}, {})
 >>> Unit({"MAIN": r}, "MAIN").main.code[0].seconds.value
 2.0
