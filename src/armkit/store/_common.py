@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import datetime
+import functools
 import getpass
 import json
 import math
@@ -72,6 +73,14 @@ def check_limits(robot: Any, q: np.ndarray, what: str) -> None:
                                  f"{robot.name}'s limits [{lo * s:.6g}, {hi * s:.6g}] {u}")
 
 
+@functools.lru_cache(maxsize=1)
+def _login() -> str:
+    try:
+        return getpass.getuser()
+    except (OSError, KeyError, ImportError):  # pragma: no cover - no login name
+        return "unknown"
+
+
 def who(by: str | None) -> str:
     """The user to record: ``by``, else $ARMKIT_USER, else the login name."""
     if by:
@@ -79,10 +88,7 @@ def who(by: str | None) -> str:
     env = os.environ.get("ARMKIT_USER")
     if env:
         return env
-    try:
-        return getpass.getuser()
-    except (OSError, KeyError, ImportError):  # pragma: no cover - no login name
-        return "unknown"
+    return _login()
 
 
 def now() -> str:

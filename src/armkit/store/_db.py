@@ -145,6 +145,7 @@ class Database:
         if kind not in ("missing", "empty", "armkit"):
             raise _refuse(self.path, kind)
         self._depth = 0
+        self.tx = 0  # counts outermost transactions (a cache key for values read inside one)
         try:
             self.con = sqlite3.connect(self.path, timeout=timeout, isolation_level=None,
                                        check_same_thread=False)
@@ -220,6 +221,7 @@ class Database:
             raise CellError(f"cell {self.path}: could not start a change ({e}); another "
                             f"process holds it longer than the busy timeout") from None
         self._depth = 1
+        self.tx += 1
         try:
             yield self.con
         except BaseException:
@@ -243,6 +245,7 @@ class Database:
             return
         self.con.execute("BEGIN")
         self._depth = 1
+        self.tx += 1
         try:
             yield self.con
         finally:

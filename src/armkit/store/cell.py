@@ -42,6 +42,7 @@ class CellStore(LocationsMixin, HistoryMixin):
         self._db = Database(path, create=create, check=check, **kw)
         self.filename = self._db.path
         self._robots: dict[str, Any] = {}
+        self._meta_cache: tuple[int, dict[str, Any]] = (-1, {})
 
     # ------------------------------------------------------------------ lifetime
     def close(self) -> None:
@@ -83,13 +84,24 @@ class CellStore(LocationsMixin, HistoryMixin):
 
     # ------------------------------------------------------------------ meta
     def _meta(self, key: str, default: Any = None) -> Any:
-        rows = self._db.query("SELECT value FROM meta WHERE key = ?", (key,))
-        return loads(rows[0][0]) if rows else default
+        # inside a transaction nobody else can change the meta table: read each key once
+        inside = self._db._depth > 0
+        if inside and self._meta_cache[0] == self._db.tx and key in self._meta_cache[1]:
+            value = self._meta_cache[1][key]
+        else:
+            rows = self._db.query("SELECT value FROM meta WHERE key = ?", (key,))
+            value = loads(rows[0][0]) if rows else None
+            if inside:
+                if self._meta_cache[0] != self._db.tx:
+                    self._meta_cache = (self._db.tx, {})
+                self._meta_cache[1][key] = value
+        return default if value is None else value
 
     def _set_meta(self, key: str, value: Any) -> None:
         with self._db.write():
             self._db.execute("INSERT INTO meta (key, value) VALUES (?, ?) ON CONFLICT(key) "
                              "DO UPDATE SET value = excluded.value", (key, dumps(value)))
+            self._meta_cache = (-1, {})
 
     @property
     def units(self) -> dict[str, str]:
