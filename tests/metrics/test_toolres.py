@@ -51,6 +51,10 @@ def test_puma_resolution_varies_over_the_envelope():
     r = get("puma560")
     res = tool_resolution(r, 12, samples=2000)
     assert 0 < res.best < res.median < res.worst
+    plain = tool_resolution(r, 12, samples=2000, refine=0)
+    assert res.worst >= plain.worst and res.best <= plain.best  # the local search helps
+    assert plain.median == res.median
+    assert r.within_limits(res.q_worst) and r.within_limits(res.q_best)
     assert resolution_at(r, res.q_worst, 12) == pytest.approx(res.worst, rel=1e-12)
     assert res.p_worst == pytest.approx(r.fk(res.q_worst)[:3, 3])
     # batched evaluation agrees with one-at-a-time

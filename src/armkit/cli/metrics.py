@@ -176,8 +176,8 @@ def _resolution(args: argparse.Namespace) -> int:
         return 0
     print(f"control resolution of {robot.name}:")
     print(table.format(deg=args.deg, mm=args.mm))
-    print(f"tool-point resolution over the envelope ({tr.samples} samples + joint-limit "
-          f"corners; one count on every joint):")
+    print(f"tool-point resolution over the envelope ({tr.samples} samples, joint-limit "
+          f"corners, local search; one count on every joint):")
     fmt = ", ".join
     print(f"  worst  {tool['worst']:.6g} {L} at q = [{fmt(f'{v:.4g}' for v in tool['q_worst'])}]"
           f", tool point [{fmt(f'{v:.4g}' for v in tool['p_worst'])}] {L}")

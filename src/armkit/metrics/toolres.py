@@ -95,8 +95,9 @@ class ToolResolution:
     Attributes
     ----------
     worst, best, median : float
-        The largest, smallest and median d(q) over the sampled configurations and the
-        corners of the joint-limit box.
+        The largest and smallest d(q) found (sampled configurations, the corners of the
+        joint-limit box, then a local search from the extreme ones) and the median of the
+        sample.
     q_worst, q_best : ndarray, shape (n,)
         Where they occur (joint space) ...
     p_worst, p_best : ndarray, shape (3,)
@@ -114,12 +115,33 @@ class ToolResolution:
     samples: int
 
 
+def _refine(robot: "Robot", bits: object, q: np.ndarray, d: np.ndarray, sign: float,
+            rng: np.random.Generator, rounds: int) -> tuple[np.ndarray, np.ndarray]:
+    """Random local search (within the limits) that raises sign * d from each start q."""
+    lo, span = joint_box(robot)
+    q, d = q.copy(), d.copy()
+    K = 32
+    for r in range(rounds):
+        scale = 0.1 * 0.8 ** r
+        trial = q[:, None, :] + rng.normal(0.0, scale, (q.shape[0], K, robot.n)) * span
+        trial = np.clip(trial, lo, lo + span).reshape(-1, robot.n)
+        dt = np.asarray(resolution_at(robot, trial, bits)).reshape(q.shape[0], K)
+        k = np.argmax(sign * dt, axis=1)
+        pick = dt[np.arange(q.shape[0]), k]
+        better = sign * pick > sign * d
+        q[better] = trial.reshape(q.shape[0], K, robot.n)[better, k[better]]
+        d[better] = pick[better]
+    return q, d
+
+
 def tool_resolution(robot: "Robot", bits: object, *, samples: int = 20_000,
-                    seed: int = 0) -> ToolResolution:
+                    seed: int = 0, refine: int = 20) -> ToolResolution:
     """Worst, best and median tool-point resolution over the envelope, and where.
 
     The joint space is sampled uniformly (``samples`` configurations) and the 2**n corners
-    of the joint-limit box are added, where the extremes of simple arms lie.
+    of the joint-limit box are added, where the extremes of simple arms lie; then
+    ``refine`` rounds of a random local search (within the limits) start from the eight
+    worst and the eight best of them (``refine=0``: none).
 
     >>> from armkit.models import get
     >>> res = tool_resolution(get("cylindrical3"), 10, samples=2000)
@@ -139,9 +161,17 @@ def tool_resolution(robot: "Robot", bits: object, *, samples: int = 20_000,
         qs.append(q)
     d = np.concatenate(vals)
     Q = np.concatenate(qs)
+    median = float(np.median(d))
+    if refine > 0:
+        rng = np.random.default_rng([int(seed), 1])
+        order = np.argsort(d)
+        for idx, sign in ((order[-8:], 1.0), (order[:8], -1.0)):
+            q2, d2 = _refine(robot, bits, Q[idx], d[idx], sign, rng, int(refine))
+            Q = np.concatenate([Q, q2])
+            d = np.concatenate([d, d2])
     iw, ib = int(np.argmax(d)), int(np.argmin(d))
     P = robot.fk(Q[[iw, ib]])[:, :3, 3]
-    return ToolResolution(float(d[iw]), float(d[ib]), float(np.median(d)), Q[iw], Q[ib],
+    return ToolResolution(float(d[iw]), float(d[ib]), median, Q[iw].copy(), Q[ib].copy(),
                           P[0], P[1], samples)
 
 
