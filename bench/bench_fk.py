@@ -190,7 +190,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         ta = t1["armkit fk"]
         for label in labels:
             single_rows.append((name, label, t1[label], 1e6 / t1[label], t1[label] / ta))
-        fastest_peer = 0.0
+        fastest_peer = fastest_bare = 0.0  # configs/s of the fastest peer at N = 1e5
         for N in sizes:
             Q = lo + (hi - lo) * rng.random((N, robot.n))
             runs = [(lb, b) for lb, (_, b) in impl.items() if b is not None]
@@ -203,8 +203,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             for lb, t in tbs.items():
                 rate = N / t * 1e6
                 batch_rows.append((name, N, lb, t / N, rate, t / tbs["armkit fk"]))
-                if lb != "armkit fk" and N <= 100_000:
-                    fastest_peer = max(fastest_peer, rate)
+                if lb != "armkit fk" and N == 100_000:
+                    if "bare" in lb:
+                        fastest_bare = max(fastest_bare, rate)
+                    else:
+                        fastest_peer = max(fastest_peer, rate)
             if N == 100_000:
                 armkit_rate = N / tbs["armkit fk"] * 1e6
         pose = t1.get("pin fk + frame pose")
@@ -213,8 +216,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             (name, "single: armkit / pin pose call (target <= 1.5)",
              ta / pose if pose else None),
             (name, "single: rtb ETS.eval / armkit (target >= 5)", ev / ta if ev else None),
-            (name, "batch 1e5: armkit / fastest peer configs/s (target >= 10)",
+            (name, "batch 1e5: armkit / fastest peer returning poses, configs/s (target >= 10)",
              armkit_rate / fastest_peer if fastest_peer else None),
+            (name, "batch 1e5: armkit / pin's bare fk loop (no poses), configs/s",
+             armkit_rate / fastest_bare if fastest_bare else None),
         ]
     print_table(single_rows, ["robot", "single call", "us/call", "calls/s", "x armkit"],
                 title="fk, one configuration (x armkit = peer time / armkit time)")
