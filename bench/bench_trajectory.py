@@ -10,7 +10,8 @@ Rows (ratio = peer time / armkit time, > 1 means armkit is faster):
 * LSPB, 6 joints x 1000 samples: ``lspb(q0, qf, tf)(t)`` vs ``jtraj`` (the target) and vs
   ``rtb.mtraj(rtb.trapezoidal, q0, qf, 1000)`` (the same profile).
 * S-curve, 6 DOF: building the jerk-limited trajectory ``scurve(q0, qf, vmax=, amax=, jmax=)``
-  vs ``ruckig.Ruckig(6).calculate(input, trajectory)`` (rest to rest, same limits), and the
+  (default ``sync="normalized"``, and ``sync="time"``, ruckig's own synchronisation) vs
+  ``ruckig.Ruckig(6).calculate(input, trajectory)`` (rest to rest, same limits), and the
   durations side by side.
 * Cartesian line, 100 samples with IK on the PUMA 560: ``cartesian_line`` (IK, limit,
   joint-step and self-collision checks, spline, deviation) vs ``rtb.ctraj`` + the C++
@@ -105,7 +106,7 @@ def _scurve_rows(ruckig, repeat: int) -> tuple[list[tuple], list[tuple]]:
 
     t_a = timeit_us(lambda: scurve(Q0, QF, vmax=VMAX, amax=AMAX, jmax=JMAX), repeat=repeat)
     t_s = timeit_us(lambda: scurve(Q0, QF, vmax=2.0, amax=4.0, jmax=20.0), repeat=repeat)
-    t_r = t_rs = None
+    t_r = t_rs = t_r2 = t_time = None
     durations = []
     if ruckig is not None:
         otg = ruckig.Ruckig(6)
@@ -129,19 +130,27 @@ def _scurve_rows(ruckig, repeat: int) -> tuple[list[tuple], list[tuple]]:
                             lambda: otg.calculate(inp, out), repeat=repeat)
         otg.calculate(inp, out)
         d_rs = out.duration
+        limits(VMAX, AMAX, JMAX)
+        t_time, t_r2 = pair_us(lambda: scurve(Q0, QF, vmax=VMAX, amax=AMAX, jmax=JMAX,
+                                              sync="time"),
+                               lambda: otg.calculate(inp, out), repeat=repeat)
         free = scurve(Q0, QF, vmax=VMAX, amax=AMAX, jmax=JMAX, sync="none").duration
+        timed = scurve(Q0, QF, vmax=VMAX, amax=AMAX, jmax=JMAX, sync="time").duration
+        free_s = scurve(Q0, QF, vmax=2.0, amax=4.0, jmax=20.0, sync="time").duration
         durations = [
-            ("per-joint limits", d_r, free, abs(free - d_r),
+            ("per-joint limits", d_r, timed, abs(timed - d_r),
              scurve(Q0, QF, vmax=VMAX, amax=AMAX, jmax=JMAX).duration),
-            ("equal limits", d_rs, scurve(Q0, QF, vmax=2.0, amax=4.0, jmax=20.0, sync="none")
-             .duration, None, scurve(Q0, QF, vmax=2.0, amax=4.0, jmax=20.0).duration),
+            ("equal limits", d_rs, free_s, abs(free_s - d_rs),
+             scurve(Q0, QF, vmax=2.0, amax=4.0, jmax=20.0).duration),
         ]
-        durations[1] = durations[1][:3] + (abs(durations[1][2] - d_rs),) + durations[1][4:]
+        assert abs(free - d_r) < 1e-6
     rows = [
         ("scurve 6 DOF, equal limits", t_s, "ruckig.calculate", t_rs, ratio(t_rs, t_s),
          ">= 0.1"),
         ("scurve 6 DOF, per-joint limits", t_a, "ruckig.calculate", t_r, ratio(t_r, t_a),
          ">= 0.1"),
+        ("scurve 6 DOF, per-joint, sync=time", t_time, "ruckig.calculate", t_r2,
+         ratio(t_r2, t_time), ">= 0.1"),
     ]
     return rows, durations
 
@@ -196,7 +205,7 @@ def main(argv: list[str] | None = None) -> None:
     print_table(rows, ["case", "armkit us", "peer", "peer us", "ratio", "target"],
                 title="trajectory (ratio = peer time / armkit time)")
     if durations:
-        print_table(durations, ["S-curve 6 DOF", "ruckig s", "armkit sync=none s", "|diff| s",
+        print_table(durations, ["S-curve 6 DOF", "ruckig s", "armkit sync=time s", "|diff| s",
                                 "armkit normalized s"],
                     title="S-curve durations (rest to rest)")
 

@@ -51,13 +51,22 @@ def _stretched_times(D: float, A: float, J: float, T: float) -> tuple[float, flo
         if v >= A * x * (1 - 1e-12):
             tv = max(D / v - (v / A + x), 0.0)
             return x, max(v / A - x, 0.0), tv
-    # amax not reached: T = D/v + 2 sqrt(v/J); with u = sqrt(v): 2u^3/sqrt(J) - T u^2 + D = 0
+    # amax not reached: T = D/v + 2 sqrt(v/J); with u = sqrt(v): f(u) = 2u^3/sqrt(J) - T u^2
+    # + D = 0, f decreasing on (0, u_max] (u_max: no cruise left), f(0) = D > 0 >= f(u_max)
     sj = math.sqrt(J)
-    roots = np.roots([2.0 / sj, -T, 0.0, D])
-    u_max = (D * sj / 2.0) ** (1.0 / 3.0)               # cruise >= 0 needs u <= u_max
-    good = [r.real for r in roots if abs(r.imag) < 1e-9 * max(1.0, abs(r.real))
-            and 0.0 < r.real <= u_max * (1 + 1e-9)]
-    u = min(max(good), u_max) if good else u_max
+    lo, hi = 0.0, (D * sj / 2.0) ** (1.0 / 3.0)
+    u = hi
+    for _ in range(200):
+        f = 2.0 * u ** 3 / sj - T * u * u + D
+        if abs(f) <= 1e-14 * D or hi - lo <= 1e-15 * hi:
+            break
+        if f > 0.0:
+            lo = u
+        else:
+            hi = u
+        df = 6.0 * u * u / sj - 2.0 * T * u
+        step = u - f / df if df < 0.0 else -1.0
+        u = step if lo < step < hi else 0.5 * (lo + hi)   # Newton inside the bracket
     v = u * u
     tj = math.sqrt(v / J)
     return tj, 0.0, max(D / v - 2.0 * tj, 0.0)
