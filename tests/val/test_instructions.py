@@ -497,8 +497,10 @@ def test_undefined_at_run_time_is_a_fault_not_a_crash() -> None:
 def test_absurd_targets_and_overflow_are_faults_with_positions() -> None:
     r = run("DRAW 1e300")
     assert not r.ok and r.error.kind == "unreachable" and "cannot be reached" in r.error.reason
-    r = run("X = 1e300\nSET P = TRANS(X, X, X)\nY = DISTANCE(P, NULL)")
-    assert not r.ok and "arithmetic overflow" in r.error.reason
+    r = ok("X = 1e300\nSET P = TRANS(X, X, X)\nY = DISTANCE(P, NULL)")
+    assert r.variables["Y"] == pytest.approx(math.sqrt(3) * 1e300)
+    r = run("X = 1e300\nSET P = TRANS(X, X, X)\nY = DISTANCE(P, NULL) * 1e10")
+    assert not r.ok and "not a finite number" in r.error.reason
     assert (r.error.line, r.error.column) == (3, 5)
     r = run("X = 1e200 * 1e200")
     assert not r.ok and "not a finite number" in r.error.reason

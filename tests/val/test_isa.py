@@ -11,7 +11,7 @@ from armkit.val.interpreter import Machine, Status
 
 
 def test_hand_built_unit_runs_on_the_machine() -> None:
-    c = lambda v: isa.Const(0, 0, v)  # noqa: E731 - a tiny literal helper
+    c = lambda v: isa.Const(0, 0, v)
     code = (
         isa.SetLoc(1, 1, "p = trans(...)", "P", isa.Fn(1, 5, "TRANS", (
             c(500.0), c(100.0), c(400.0), c(0.0), c(180.0), c(0.0)))),

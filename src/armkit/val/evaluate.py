@@ -48,12 +48,9 @@ class Evaluator:
 
     # ---------------------------------------------------------------------------- numbers
     def num(self, e: isa.Expr) -> float:
-        """Value of a numeric expression."""
-        try:
-            with np.errstate(all="raise"):
-                return self._num(e)
-        except FloatingPointError as err:
-            raise ValError(f"arithmetic overflow ({err})", e.line, e.col) from None
+        """Value of a numeric expression (plain float arithmetic: an overflow is caught by
+        the finiteness checks; numpy work happens only inside location functions)."""
+        return self._num(e)
 
     def _num(self, e: isa.Expr) -> float:
         t = type(e)
@@ -128,7 +125,7 @@ class Evaluator:
             return float(T["XYZ".index(n[1]), 3] / L.MM)
         if n == "DISTANCE":
             p, q = self._transform(a[0], n), self._transform(a[1], n)
-            return _finite(float(np.linalg.norm(p[:3, 3] - q[:3, 3]) / L.MM), e)
+            return _finite(math.dist(p[:3, 3].tolist(), q[:3, 3].tolist()) / L.MM, e)
         if n == "PI":
             return math.pi
         if n == "TIMER":
