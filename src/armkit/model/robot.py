@@ -67,6 +67,20 @@ class Robot:
 
     __slots__ = ("links", "convention", "name", "description", "base", "tool", "gravity",
                  "poses", "family", "n", "qlim", "qd_max", "qdd_max", "_p", "__weakref__")
+    links: tuple[Link, ...]
+    convention: str
+    name: str
+    description: str
+    base: np.ndarray
+    tool: np.ndarray
+    gravity: np.ndarray
+    poses: Mapping[str, np.ndarray]
+    family: str | None
+    n: int
+    qlim: np.ndarray
+    qd_max: np.ndarray
+    qdd_max: np.ndarray
+    _p: Any
 
     def __init__(self, links: Iterable[Link], *, convention: str = "standard", name: str = "",
                  description: str = "", base: object = None, tool: object = None,
