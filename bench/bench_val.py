@@ -7,7 +7,8 @@ examples/cells/palletise.yaml), with its trajectory sampled at 100 Hz, to simula
 200x faster than real time. Rows:
 
 * ``armkit.val.run`` of the palletising program: parse, check, interpret, plan and check
-  every motion, sample at 100 Hz; ``x real time`` = simulated s / wall s (best of rounds);
+  every motion, sample at 100 Hz; ``x real time`` = simulated s / wall s (best of rounds), ``cpu x`` the same over
+  process CPU time;
 * the same motions through the controller API directly (no language layer), and the
   parse + check step alone: what the language layer costs on top of the controller;
 * interpreter throughput on a motion-free loop (FOR, arithmetic, IF), in instructions per
@@ -18,11 +19,12 @@ from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from peers import bench_args, print_table, ratio  # noqa: E402
+from peers import bench_args, print_table, ratio
 
 ROOT = Path(__file__).resolve().parent.parent
 TARGET_X = 200.0
@@ -49,15 +51,18 @@ def loop_py(n: int) -> float:
     return s
 
 
-def best(fn: Callable[[], Any], rounds: int) -> tuple[float, Any]:
-    """(best wall seconds, last result) of ``fn()`` over ``rounds`` runs after a warm-up."""
+def best(fn: Callable[[], Any], rounds: int) -> tuple[float, float, Any]:
+    """(best wall s, best process CPU s, last result) of ``fn()`` over ``rounds`` runs after
+    a warm-up. CPU time is what the machine can do when other jobs share its cores."""
     fn()
-    wall, out = float("inf"), None
+    wall = cpu = float("inf")
+    out = None
     for _ in range(rounds):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = fn()
         wall = min(wall, time.perf_counter() - t0)
-    return wall, out
+        cpu = min(cpu, time.process_time() - c0)
+    return wall, cpu, out
 
 
 def main(argv: Sequence[str] | None = None) -> None:
@@ -72,34 +77,34 @@ def main(argv: Sequence[str] | None = None) -> None:
     cell = load_cell(ROOT / "examples" / "cells" / "palletise.yaml")
     puma = get("puma560")
 
-    wall, res = best(lambda: val.run(src, cell=cell, sample_dt=0.01), rounds)
+    wall, cpu, res = best(lambda: val.run(src, cell=cell, sample_dt=0.01), rounds)
     res.raise_if_failed()
     x = res.time / wall
     rows: list[tuple[Any, ...]] = [(
         "palletise.val, armkit.val.run", res.time, len(res.trajectory.t), res.instructions,
-        wall * 1e3, x, "yes" if x >= TARGET_X else "NO")]
+        wall * 1e3, x, res.time / cpu, "yes" if x >= TARGET_X else "NO")]
     try:
         from bench_controller import palletise_by_api
     except ImportError:  # pragma: no cover - the controller bench is a sibling script
         palletise_by_api = None
     if palletise_by_api is not None:
-        w_api, ctl = best(lambda: palletise_by_api(puma, cell), rounds)
+        w_api, c_api, ctl = best(lambda: palletise_by_api(puma, cell), rounds)
         rows.append(("same motions, controller API only", ctl.time, len(ctl.samples), "-",
-                     w_api * 1e3, ctl.time / w_api, ""))
-    w_chk, _ = best(lambda: check_source(src, locations=cell.locations, robot=puma), rounds)
-    rows.append(("parse + compile + check only", "-", "-", "-", w_chk * 1e3, "-", ""))
+                     w_api * 1e3, ctl.time / w_api, ctl.time / c_api, ""))
+    w_chk, _, _ = best(lambda: check_source(src, locations=cell.locations, robot=puma),
+                       rounds)
+    rows.append(("parse + compile + check only", "-", "-", "-", w_chk * 1e3, "-", "-", ""))
     print_table(rows, ["run (100 Hz samples)", "simulated s", "samples", "instructions",
-                       "wall ms", "x real time", f">= {TARGET_X:g}x"],
+                       "wall ms", "x real time", "cpu x", f">= {TARGET_X:g}x (wall)"],
                 title="VAL: palletising a 3 x 4 pallet (PUMA 560)")
 
     n = 5_000 if args.quick else 20_000
     loop_src = LOOP_VAL.format(n=n)
-    w_val, r = best(lambda: val.run(loop_src, max_instructions=10**8), rounds)
+    w_val, _, r = best(lambda: val.run(loop_src, max_instructions=10**8), rounds)
     r.raise_if_failed()
-    w_py, s_py = best(lambda: loop_py(n), rounds)
+    w_py, _, s_py = best(lambda: loop_py(n), rounds)
     assert abs(r.variables["S"] - s_py) < 1e-6, (r.variables["S"], s_py)
     ips = r.instructions / w_val
-    ips_py = r.instructions / w_py
     print_table([("FOR loop with arithmetic and IF", r.instructions, w_val * 1e3, w_py * 1e3,
                   f"{ips / 1e6:.2f} M", ratio(w_py, w_val))],
                 ["motion-free program", "instructions", "armkit.val ms", "CPython ms",
