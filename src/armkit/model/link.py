@@ -7,7 +7,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Mapping
 
 import numpy as np
@@ -77,7 +77,6 @@ class Link:
     Tc: tuple[float, float] = (0.0, 0.0)
     radius: float = 0.0
     name: str = ""
-    extras: tuple[tuple[str, Any], ...] = field(default=(), compare=False)
 
     @property
     def revolute(self) -> bool:
@@ -137,7 +136,9 @@ class Link:
                    inertia=tuple(map(tuple, inertia.tolist())) if inertia is not None
                    else ((0.0,) * 3,) * 3,
                    Tc=(float(tc[0]), float(tc[1])) if tc is not None else (0.0, 0.0),
-                   name=str(row.get("name", "")), **vals)
+                   name=str(row.get("name", "")), offset=vals["offset"],
+                   qd_max=vals["qd_max"], qdd_max=vals["qdd_max"], mass=vals["mass"],
+                   Jm=vals["Jm"], G=vals["G"], B=vals["B"], radius=vals["radius"])
 
     def to_mapping(self) -> dict[str, Any]:
         """The row as a plain mapping (SI units, radians), the inverse of :meth:`from_mapping`.

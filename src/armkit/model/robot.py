@@ -311,7 +311,7 @@ class Robot:
 
         return ik_all(self, T, **kw)
 
-    def config_of(self, q: object) -> frozenset[str]:
+    def config_of(self, q: object) -> Any:
         """The configuration labels (LEFTY/RIGHTY, ABOVE/BELOW, FLIP/NOFLIP, ...) of q."""
         from armkit.kinematics.ik import config_of
 
