@@ -35,6 +35,8 @@ from armkit.spatial import check_transform, pose_error
 
 NOMINAL_TOOL_SPEED = 0.5     # m/s: straight-line speed at SPEED 100 before SPEED v MMPS
 NOMINAL_TURN_SPEED = 1.0     # rad/s: reorientation rate at SPEED 100 (then joint-limited)
+MIN_PERCENT = 1e-3           # smallest speed / acceleration percentage accepted
+MIN_TOOL_SPEED = 1e-5        # m/s: smallest straight-line speed accepted
 CONFIG_PAIRS = (("LEFTY", "RIGHTY"), ("ABOVE", "BELOW"), ("FLIP", "NOFLIP"))
 
 
@@ -140,8 +142,9 @@ def _percent(value: object, name: str, *, upper: float | None = None) -> float:
         v = float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError):
         raise ParameterError(f"{name}: expected a number (percent), got {value!r}") from None
-    if not math.isfinite(v) or v <= 0 or (upper is not None and v > upper):
-        rng = f"in (0, {upper:g}]" if upper is not None else "> 0"
+    if not math.isfinite(v) or v < MIN_PERCENT or (upper is not None and v > upper):
+        rng = (f"in [{MIN_PERCENT:g}, {upper:g}]" if upper is not None
+               else f">= {MIN_PERCENT:g}")
         raise ParameterError(f"{name}: expected a percentage {rng}, got {value!r}")
     return v
 
@@ -350,8 +353,9 @@ class Controller:
         """Linear tool speed (m/s) of straight-line motions (VAL ``SPEED v MMPS``), scaled by
         the monitor speed; reorientation stays within the joints' limits."""
         v = float(mps)
-        if not (math.isfinite(v) and v > 0):
-            raise ParameterError(f"tool speed: expected a speed > 0 (m/s), got {mps!r}")
+        if not (math.isfinite(v) and v >= MIN_TOOL_SPEED):
+            raise ParameterError(f"tool speed: expected a speed >= {MIN_TOOL_SPEED:g} m/s, "
+                                 f"got {mps!r}")
         self._tool_speed = v
         self._log(f"tool speed {v * 1e3:g} mm/s")
 
@@ -409,10 +413,10 @@ class Controller:
         q1, used_request = self._target(target, "MOVE")
         vmax, amax = self._limits()
         if via is None:
-            m = joint_motion(self._q, q1, vmax, amax, self._dt)
+            m = joint_motion(self._q, q1, vmax, amax, self._dt, max_duration=self._left())
         else:
             qv, _ = self._target(via, "MOVE VIA", consume=False)
-            m = via_motion(self._q, qv, q1, vmax, amax, self._dt)
+            m = via_motion(self._q, qv, q1, vmax, amax, self._dt, max_duration=self._left())
             check_limits(self.robot.qlim, m.q, "the move through the via point")
         self._run(m, "move", consume_request=used_request)
 
@@ -450,6 +454,9 @@ class Controller:
             self._run(joint_motion(self._q, self._q, *self._limits(), self._dt), "line")
             return
         duration = max(duration, self._dt)
+        if duration > self._left():
+            raise self._fault(f"the straight line would take {duration:.4g} s, more than the "
+                              f"{self._left():.4g} s left of the time budget", "time_budget")
         # IK knots every plan_dt (the joint spline between them stays within
         # line_tolerance of the line, else the knots are made denser), samples every tick
         plan_dt = min(max(self._dt, self.plan_dt), duration)
@@ -482,7 +489,8 @@ class Controller:
             raise self._fault(f"straight line to {self._where(T1)}: {reason}", kind)
         vmax, amax = self._limits()
         assert plan.trajectory is not None
-        m = timed_motion(plan.trajectory, vmax, amax, self._dt, "straight", self._q)
+        m = timed_motion(plan.trajectory, vmax, amax, self._dt, "straight", self._q,
+                         max_duration=self._left())
         check_limits(self.robot.qlim, m.q, "the straight line")
         self._run(m, "line")
 
@@ -497,7 +505,8 @@ class Controller:
                 raise NonFiniteError(f"DMOVE: joint {j} increment must be finite, got {d!r}")
             q1[jj] += dv
         check_limits(self.robot.qlim, q1[None], "DMOVE")
-        self._run(joint_motion(self._q, q1, *self._limits(), self._dt), "joint move")
+        self._run(joint_motion(self._q, q1, *self._limits(), self._dt,
+                               max_duration=self._left()), "joint move")
 
     @_logs_faults
     def drive(self, joint: int, change: float, speed_percent: float) -> None:
@@ -514,7 +523,8 @@ class Controller:
         check_limits(self.robot.qlim, q1[None], "DRIVE")
         vmax = self.robot.qd_max * frac
         amax = self.robot.qdd_max * frac * min(self._accel) / 100.0
-        self._run(joint_motion(self._q, q1, vmax, amax, self._dt, "drive"), "drive")
+        self._run(joint_motion(self._q, q1, vmax, amax, self._dt, "drive",
+                               max_duration=self._left()), "drive")
 
     @_logs_faults
     def ready(self) -> None:
@@ -798,6 +808,10 @@ class Controller:
             raise self._fault(f"{what}: {self._where(T)} cannot be reached{cfg}: "
                               f"{res.message or status}", kind_)
         return np.asarray(res.q, dtype=np.float64), bool(request)
+
+    def _left(self) -> float:
+        """Seconds left of the time budget."""
+        return (self._max_ticks - self._tick) * self._dt + 1e-9
 
     def _budget(self, ticks: int, what: str) -> None:
         if self._tick + ticks > self._max_ticks:

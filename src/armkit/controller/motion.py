@@ -17,6 +17,7 @@ from armkit.errors import ControllerFault
 from armkit.trajectory import Trajectory, trapezoid, trapezoid_time, via
 
 LIMIT_TOL = 1e-9      # rad or m: slack on joint-limit checks (rounding of targets)
+NULL_MOVE = 1e-12     # rad or m: a joint move this small is no move (takes no time)
 
 
 @dataclass(frozen=True)
@@ -49,7 +50,14 @@ class Motion:
         return Motion(self.kind, q, qd, k, end)
 
 
-def sample(traj: Trajectory, duration: float, dt: float, kind: str, q0: np.ndarray) -> Motion:
+def _too_long(duration: float, max_duration: float) -> None:
+    if duration > max_duration:
+        raise ControllerFault(f"the motion would take {duration:.4g} s, more than the "
+                              f"{max_duration:.4g} s left of the time budget", "time_budget")
+
+
+def sample(traj: Trajectory, duration: float, dt: float, kind: str, q0: np.ndarray,
+           max_duration: float = math.inf) -> Motion:
     """Sample ``traj`` stretched to last ``duration`` (>= its own), rounded up to ticks.
 
     >>> from armkit.trajectory import trapezoid
@@ -60,6 +68,7 @@ def sample(traj: Trajectory, duration: float, dt: float, kind: str, q0: np.ndarr
     """
     if duration <= 0.0 or traj.duration <= 0.0:
         return Motion(kind, np.zeros((0, q0.size)), np.zeros((0, q0.size)), 0, q0.copy())
+    _too_long(duration, max_duration)
     K = max(1, int(math.ceil(duration / dt - 1e-9)))
     s = traj.duration / (K * dt)            # trajectory seconds per clock second
     tau = np.arange(1, K + 1, dtype=np.float64) * (dt * s)
@@ -70,17 +79,19 @@ def sample(traj: Trajectory, duration: float, dt: float, kind: str, q0: np.ndarr
 
 
 def joint_motion(q0: np.ndarray, q1: np.ndarray, vmax: np.ndarray, amax: np.ndarray,
-                 dt: float, kind: str = "joint") -> Motion:
+                 dt: float, kind: str = "joint", max_duration: float = math.inf) -> Motion:
     """Synchronised minimum-time move (all joints start and stop together).
 
     >>> m = joint_motion(np.zeros(2), np.array([1.0, 0.5]), np.ones(2), np.ones(2), 0.01)
     >>> m.ticks, m.q_end.tolist()
     (200, [1.0, 0.5])
     """
-    if np.array_equal(q0, q1):
-        return sample(trapezoid(q0, q1, vmax=vmax), 0.0, dt, kind, q0)
+    still = np.abs(q1 - q0) <= NULL_MOVE
+    if still.all():
+        return sample(trapezoid(q0, q0, vmax=vmax), 0.0, dt, kind, q0)
+    q1 = np.where(still, q0, q1)          # a joint that (all but) does not move, stays
     traj = trapezoid(q0, q1, vmax=vmax, amax=amax, sync="normalized")
-    return sample(traj, traj.duration, dt, kind, q0)
+    return sample(traj, traj.duration, dt, kind, q0, max_duration)
 
 
 def stretch_factor(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: float) -> float:
@@ -98,7 +109,7 @@ def stretch_factor(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: flo
 
 
 def via_motion(q0: np.ndarray, qv: np.ndarray, q1: np.ndarray, vmax: np.ndarray,
-               amax: np.ndarray, dt: float) -> Motion:
+               amax: np.ndarray, dt: float, max_duration: float = math.inf) -> Motion:
     """A move through ``qv`` without stopping there (cubic pieces, heuristic via velocity),
     slowed until every joint's speed and acceleration are within the limits.
 
@@ -111,15 +122,16 @@ def via_motion(q0: np.ndarray, qv: np.ndarray, q1: np.ndarray, vmax: np.ndarray,
            for a, b in ((q0, qv), (qv, q1))]
     seg = [max(h, dt) for h in seg]
     times = np.array([0.0, seg[0], seg[0] + seg[1]])
+    _too_long(float(times[-1]), max_duration)
     traj = via(pts, times)
     f = stretch_factor(traj, vmax, amax, dt)
     if f > 1.0:
         traj = via(pts, times * f * (1 + 1e-6))
-    return sample(traj, traj.duration, dt, "via", q0)
+    return sample(traj, traj.duration, dt, "via", q0, max_duration)
 
 
 def timed_motion(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: float, kind: str,
-                 q0: np.ndarray) -> Motion:
+                 q0: np.ndarray, max_duration: float = math.inf) -> Motion:
     """Sample a planned trajectory, slowed uniformly where it would exceed the limits.
 
     The samples on the tick grid serve as the check: when their speeds and accelerations
@@ -134,6 +146,7 @@ def timed_motion(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: float
     """
     if traj.duration <= 0.0:
         return sample(traj, 0.0, dt, kind, q0)
+    _too_long(traj.duration, max_duration)
     K = max(1, int(math.ceil(traj.duration / dt - 1e-9)))
     s = traj.duration / (K * dt)
     tau = np.arange(1, K + 1, dtype=np.float64) * (dt * s)
@@ -147,7 +160,7 @@ def timed_motion(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: float
     if f <= 1.0:
         q = np.ascontiguousarray(q.reshape(K + 1, -1)[1:])
         return Motion(kind, q, qd[1:], K, q[-1].copy())
-    return sample(traj, K * dt * f, dt, kind, q0)
+    return sample(traj, K * dt * f, dt, kind, q0, max_duration)
 
 
 # ------------------------------------------------------------------------------ checks
