@@ -249,3 +249,18 @@ def test_auto_assignment_types() -> None:
     assert [type(i).__name__ for i in code] == ["SetLoc", "SetLoc", "SetReal", "SetLoc",
                                                 "SetLoc"]
     assert isinstance(code[3].expr, isa.Op) and code[3].expr.op == "COMPOSE"  # type: ignore
+
+
+def test_docs_table_lists_every_instruction() -> None:
+    import re
+    from pathlib import Path
+
+    from armkit.val.parser import _Parser
+
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "val.md").read_text()
+    rows = "\n".join(ln for ln in doc.splitlines() if ln.startswith("| `"))
+    verbs = sorted(k[2:] for k in dir(_Parser) if k.startswith("s_") and k[2:].isupper())
+    missing = [v for v in verbs if v not in ("END", "ELSE", "UNTIL")
+               and not re.search(rf"`{v}\b", rows)]
+    assert not missing, missing
+    assert len(verbs) > 50
