@@ -168,7 +168,14 @@ class Machine:
     def run(self, name: str | None = None, cycles: int = 1) -> Outcome:
         """Run to the end, a PAUSE or a fault.
 
-        >>> # see armkit.val.run for a full example
+        >>> from armkit.controller import Controller
+        >>> from armkit.models import get
+        >>> from armkit.val.checker import check_source
+        >>> ctl = Controller(get("puma560"))
+        >>> m = Machine(ctl, check_source("N = 2\\nDMOVE (J1, N * 10)"))
+        >>> out = m.run()
+        >>> out.status.value, out.instructions, round(float(ctl.q[0]) * 180 / 3.14159265359, 6)
+        ('completed', 2, 20.0)
         """
         self.start(name, cycles)
         return self.resume()

@@ -270,7 +270,13 @@ class Monitor:
                     line = read(".")
                 except EOFError:
                     break
-                out = self.command(line)
+                except KeyboardInterrupt:
+                    write("(interrupted; QUIT leaves)")
+                    continue
+                try:
+                    out = self.command(line)
+                except KeyboardInterrupt:
+                    out = "interrupted"
                 if out:
                     write(out)
         finally:
