@@ -142,9 +142,11 @@ def _percent(value: object, name: str, *, upper: float | None = None) -> float:
         v = float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError):
         raise ParameterError(f"{name}: expected a number (percent), got {value!r}") from None
-    if not math.isfinite(v) or v < MIN_PERCENT or (upper is not None and v > upper):
-        rng = (f"in [{MIN_PERCENT:g}, {upper:g}]" if upper is not None
-               else f">= {MIN_PERCENT:g}")
+    if 0 < v < MIN_PERCENT:
+        raise ParameterError(f"{name}: expected a percentage of at least {MIN_PERCENT:g}, "
+                             f"got {value!r}")
+    if not math.isfinite(v) or v <= 0 or (upper is not None and v > upper):
+        rng = f"in (0, {upper:g}]" if upper is not None else "> 0"
         raise ParameterError(f"{name}: expected a percentage {rng}, got {value!r}")
     return v
 
