@@ -271,7 +271,7 @@ class Machine:
         v = self.ev.loc(e)
         return v.points if isinstance(v, L.Path) else (v,)
 
-    def _mm(self, e: isa.Expr, what: str, *, positive: bool = False) -> float:
+    def _value(self, e: isa.Expr, what: str, *, positive: bool = False) -> float:
         v = self.ev.num(e)
         if positive and v <= 0:
             raise ValError(f"{what} must be greater than 0, got {v:g}", e.line, e.col)
@@ -329,7 +329,7 @@ class Machine:
     def x_Drive(self, i: isa.Drive) -> None:
         j = self._joint(self.ev.num(i.joint), i.joint)
         change = self.ev.num(i.change) * L.joint_scale(self.joint_types)[j - 1]
-        self.ctl.drive(j, change, self._mm(i.speed, "DRIVE's speed", positive=True))
+        self.ctl.drive(j, change, self._value(i.speed, "DRIVE's speed", positive=True))
 
     def x_Ready(self, i: isa.Ready) -> None:
         self.ctl.ready()
@@ -346,15 +346,15 @@ class Machine:
 
     # ------------------------------------------------------------ speed, configuration
     def x_SetSpeed(self, i: isa.SetSpeed) -> None:
-        v = self._mm(i.value, "SPEED", positive=True)
+        v = self._value(i.value, "SPEED", positive=True)
         if i.unit == "%":
             self.ctl.set_speed(v, always=i.always)
         else:
             self.ctl.set_tool_speed(v * (IPS if i.unit == "IPS" else L.MM))
 
     def x_SetAccel(self, i: isa.SetAccel) -> None:
-        a = self._mm(i.accel, "ACCEL", positive=True)
-        d = None if i.decel is None else self._mm(i.decel, "ACCEL's deceleration",
+        a = self._value(i.accel, "ACCEL", positive=True)
+        d = None if i.decel is None else self._value(i.decel, "ACCEL's deceleration",
                                                   positive=True)
         self.ctl.set_accel(a, d)
 
@@ -399,7 +399,7 @@ class Machine:
             ctl.relax()
 
     def x_Grasp(self, i: isa.Grasp) -> None:
-        ok = self.ctl.grasp(self._mm(i.width, "GRASP's width") * L.MM)
+        ok = self.ctl.grasp(self._value(i.width, "GRASP's width") * L.MM)
         if not ok and i.target is not None:
             self.pc = i.target
 
