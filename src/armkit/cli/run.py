@@ -34,7 +34,7 @@ def _error_json(e: ValError | None) -> Any:
     if e is None:
         return None
     return {"line": e.line, "column": e.column, "reason": e.reason,
-            "kind": getattr(e, "kind", "check"), "message": str(e)}
+            "kind": getattr(e, "kind", "check"), "program": e.program, "message": str(e)}
 
 
 def result_json(result: Any, robot: Any) -> dict[str, Any]:
