@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from armkit.controller import Controller
-from armkit.errors import ParameterError
+from armkit.errors import ControllerFault, ParameterError
 
 Q_PICK = np.array([0.3, 0.8, -2.6, 0.2, -0.6, 0.1])
 Q_PLACE = np.array([-0.4, 0.7, -2.5, 0.0, -0.7, 0.0])
@@ -182,3 +182,22 @@ def test_snapshot(puma):
     assert np.allclose(snap["q"], puma.poses["ready"]) and snap["time"] == 0
     assert snap["parts"]["w"].location == "HERE-IT-IS"
     assert snap["gripper"].open
+
+
+def test_a_carried_part_must_stay_above_the_floor(puma):
+    cell = _cell(puma, size=[40, 40, 300])          # a tall part hanging 150 mm below
+    T = puma.fk(Q_PICK)
+    cell["floor_z"] = T[2, 3] * 1e3 - 200           # 200 mm under the grasp point
+    ctl = Controller(puma, cell)
+    ctl.move(("joints", Q_PICK))
+    ctl.close_gripper(True)
+    assert ctl.gripper.holding == "w"
+    q_low = Q_PICK.copy()
+    q_low[1] -= 0.12                                 # lower the shoulder: about 60 mm down
+    z_low = puma.fk(q_low)[2, 3]
+    assert T[2, 3] - z_low > 0.055
+    with pytest.raises(ControllerFault) as err:
+        ctl.move(("joints", q_low))
+    assert err.value.kind == "floor" and "carried part w" in err.value.reason
+    ctl.open_gripper(True)
+    ctl.move(("joints", q_low))                      # without the part it fits

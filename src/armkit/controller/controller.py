@@ -822,7 +822,12 @@ class Controller:
 
     def _run(self, m: Motion, what: str, *, consume_request: bool = False) -> None:
         """Check a planned motion, then perform it (gripper action, samples, reactions)."""
-        check_floor(self._arm, m.q, self.cell.floor_z, f"the {what}")
+        held = self._gripper.holding
+        pending = self._gripper.pending
+        if pending is not None and not pending.close:
+            held = None                    # an OPEN at the start of this motion lets go
+        check_floor(self._arm, m.q, self.cell.floor_z, f"the {what}",
+                    None if held is None else self._parts.load(held))
         self._budget(m.ticks, f"the {what}")
         if consume_request:
             self._config_request = frozenset()

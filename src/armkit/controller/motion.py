@@ -209,20 +209,35 @@ def link_heights(arm: Any, q: np.ndarray) -> np.ndarray:
                      for i, r in enumerate(subs)], axis=1)
 
 
-def check_floor(arm: Any, q: np.ndarray, floor_z: float, what: str) -> None:
+def check_floor(arm: Any, q: np.ndarray, floor_z: float, what: str,
+                load: tuple[str, np.ndarray, np.ndarray] | None = None) -> None:
     """Raise ``ControllerFault(kind="floor")`` if the tool point or a link origin (links
-    1..n; the base frame is mounted, not moving) is at or below ``floor_z`` at any sample.
+    1..n; the base frame is mounted, not moving) is at or below ``floor_z`` at any sample,
+    or a carried part goes below it.
 
     Parameters
     ----------
     arm : Robot
         The robot with the controller's BASE and TOOL folded in (world frame).
     q : ndarray, shape (K, n)
+    floor_z : float
+    what : str
+        Names the motion in the message.
+    load : (name, T_tool_part (4, 4), half_size (3,)), optional
+        A part carried by the tool: a box of those half extents centred on its grasp frame;
+        its lowest corner may touch the floor but not go below it.
+
+    >>> from armkit.models import get
+    >>> check_floor(get("puma560"), np.zeros((1, 6)), 0.7, "the move")
+    Traceback (most recent call last):
+    ...
+    armkit.errors.ControllerFault: the move: the origin of link 1 would go down to z = 671.8 mm, at or below the floor (z = 700.0 mm)
     """
     if q.shape[0] == 0:
         return
     z_links = link_heights(arm, q)
-    z_tool = arm.fk(np.ascontiguousarray(q))[:, 2, 3]
+    T = arm.fk(np.ascontiguousarray(q))
+    z_tool = T[:, 2, 3]
     low_links = z_links <= floor_z
     low_tool = z_tool <= floor_z
     if low_links.any() or low_tool.any():
@@ -235,6 +250,15 @@ def check_floor(arm: Any, q: np.ndarray, floor_z: float, what: str) -> None:
         raise ControllerFault(
             f"{what}: {name} would go down to z = {z * 1e3:.1f} mm, at or below the floor "
             f"(z = {floor_z * 1e3:.1f} mm)", "floor")
+    if load is not None:
+        part, grip, half = load
+        P = T @ grip
+        lowest = P[:, 2, 3] - np.abs(P[:, 2, :3]) @ half
+        k = int(np.argmin(lowest))
+        if lowest[k] < floor_z - 1e-9:
+            raise ControllerFault(
+                f"{what}: the carried part {part} would go down to z = {lowest[k] * 1e3:.1f} "
+                f"mm, below the floor (z = {floor_z * 1e3:.1f} mm)", "floor")
 
 
 __all__ = [

@@ -145,6 +145,12 @@ class Parts:
             p.rest = None
         return best
 
+    def load(self, name: str) -> tuple[str, np.ndarray, np.ndarray]:
+        """(name, T_tool_part, half size) of a held part, for the floor check."""
+        p = self._parts[name]
+        assert p.grip is not None
+        return name, p.grip, p.spec.size / 2.0
+
     def width(self, name: str) -> float:
         """The gripped width of part ``name`` (m)."""
         s = self._parts[name].spec
