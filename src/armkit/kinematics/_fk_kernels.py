@@ -8,8 +8,9 @@ a status (valid, not finite, wrong length). A link's A matrix:
 
 All of a robot's parameters travel in one packed float64 vector (see :func:`pack`), so a
 call passes three arrays: numba's dispatch cost grows with the argument count. The
-kernels are compiled eagerly for C-contiguous float64 arrays only (writable or read-only
-q); any other layout raises ``TypeError`` at dispatch, and the caller copies. The batch
+kernels are compiled eagerly for C-contiguous float64 arrays only (q typed read-only, which
+writable arrays convert to); any other layout raises ``TypeError`` at dispatch, and the
+caller copies. The batch
 kernel that uses threads is compiled (or loaded from the on-disk cache) only when the
 first large batch arrives, so small calls never pay for the threading layer.
 
@@ -299,14 +300,15 @@ def _rows(q, n, P, o, k0, k1):  # type: ignore[no-untyped-def]
 
 
 def _signatures(ndim: int) -> list[Any]:
-    """Eager signatures: (q C-contiguous writable or read-only, P, out) -> status."""
+    """The one eager signature (q C-contiguous read-only, P, out) -> status: writable q
+    converts to it at dispatch, so one compiled version serves both."""
     if not ENABLED:
         return []
     from numba import types as nt
 
     f8 = nt.float64
-    qs = [nt.Array(f8, ndim, "C"), nt.Array(f8, ndim, "C", readonly=True)]
-    return [nt.int64(q, nt.Array(f8, 1, "C"), nt.Array(f8, ndim + 1, "C")) for q in qs]
+    q = nt.Array(f8, ndim, "C", readonly=True)
+    return [nt.int64(q, nt.Array(f8, 1, "C"), nt.Array(f8, ndim + 1, "C"))]
 
 
 def _eager(*sigs: Any, **kw: Any) -> Callable[[Callable[..., Any]], Any]:
