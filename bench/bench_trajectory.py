@@ -30,7 +30,7 @@ BENCH = Path(__file__).resolve().parent
 if str(BENCH) not in sys.path:
     sys.path.insert(0, str(BENCH))
 
-from peers import bench_args, load_peers, print_table, ratio, timeit_us  # noqa: E402
+from peers import bench_args, load_peers, print_table, ratio, timeit_us
 
 
 def _batch_us(fn, number: int) -> float:

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 import armkit
 from armkit.errors import ParameterError, PlanningError, ShapeError
-from armkit.spatial import pose_error, r2q, rotx, slerp, q2r, transl
+from armkit.spatial import pose_error, q2r, r2q, rotx, slerp, transl
 from armkit.trajectory import PlanStatus, cartesian_arc, cartesian_line
 from armkit.trajectory.collision import first_collision, segment_distance
 
@@ -126,7 +126,7 @@ def test_floor_collision():
 
 
 def test_self_collision_and_planar_line():
-    rows = [dict(joint="R", a=1.0, alpha=0.0, d=0.0, theta=0.0, radius=0.1)] * 3
+    rows = [{"joint": "R", "a": 1.0, "alpha": 0.0, "d": 0.0, "theta": 0.0, "radius": 0.1}] * 3
     robot = armkit.Robot.from_dh(rows, name="planar3")
     hit = first_collision(robot, np.array([[0.0, 0.0, 0.0], [0.0, 2.6, 2.6]]), floor=None)
     assert hit.sample == 1 and hit.kind == "self" and "link 1 and link 3" in hit.reason

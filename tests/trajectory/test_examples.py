@@ -88,7 +88,7 @@ def test_fig_5_4_non_normalized():
 def test_fig_5_5_normalized():
     traj = trapezoid([20.0, 30.0], [40.0, 80.0], vmax=10.0)
     assert traj.duration == 5.0
-    q, qd, _ = traj(np.array([0.5, 2.5, 4.5]))
+    _q, qd, _ = traj(np.array([0.5, 2.5, 4.5]))
     np.testing.assert_allclose(qd, [[4.0, 10.0]] * 3)
     np.testing.assert_allclose(traj(5.0)[0], [40.0, 80.0])
 

@@ -5,9 +5,20 @@ import numpy as np
 import pytest
 
 from armkit.errors import NonFiniteError, ParameterError, ShapeError, TrajectoryError
-from armkit.trajectory import (Trajectory, concatenate, cubic, cubic_time, heuristic_velocities,
-                               lspb, quintic, scurve, scurve_time, trapezoid, trapezoid_time,
-                               via)
+from armkit.trajectory import (
+    Trajectory,
+    concatenate,
+    cubic,
+    cubic_time,
+    heuristic_velocities,
+    lspb,
+    quintic,
+    scurve,
+    scurve_time,
+    trapezoid,
+    trapezoid_time,
+    via,
+)
 
 Q0 = np.array([0.0, 1.0, -2.0])
 QF = np.array([1.5, -1.0, -2.0])
@@ -53,7 +64,7 @@ def test_output_shapes():
 
 def test_clamping_outside_the_duration():
     traj = cubic(30.0, 75.0, 5.0, vf=2.0)
-    q, qd, qdd = traj(np.array([-1.0, 0.0, 5.0, 9.0]))
+    q, qd, _qdd = traj(np.array([-1.0, 0.0, 5.0, 9.0]))
     assert q.tolist()[0] == q.tolist()[1] == 30.0
     assert q[2] == q[3] and qd[2] == qd[3] == pytest.approx(2.0)
 
@@ -113,7 +124,7 @@ def test_via_hold_before_first_time():
 def test_zero_length_moves_are_constant():
     for traj in (lspb(5.0, 5.0, 2.0), lspb(5.0, 5.0, 2.0, velocity=1.0),
                  lspb([5.0, 0.0], [5.0, 1.0], 2.0, velocity=0.75)):
-        q, qd, qdd = traj(np.linspace(0, 2, 9))
+        q, qd, _qdd = traj(np.linspace(0, 2, 9))
         np.testing.assert_allclose(q[..., 0] if q.ndim > 1 else q, 5.0)
         np.testing.assert_allclose(qd[..., 0] if q.ndim > 1 else qd, 0.0)
     assert lspb([5.0, 0.0], [5.0, 1.0], 2.0, velocity=0.75).blend_time.tolist() == [0.0, 2 / 3]
@@ -204,7 +215,7 @@ def test_non_normalized_joints_finish_at_their_own_time():
     traj = scurve([0.0, 0.0], [1.0, 4.0], vmax=1.0, amax=1.0, jmax=1.0, sync="none")
     t1, t2 = scurve_time([0.0, 0.0], [1.0, 4.0], vmax=1.0, amax=1.0, jmax=1.0)
     assert traj.duration == pytest.approx(t2)
-    q, qd, qdd = traj(np.array([t1, (t1 + t2) / 2]))
+    q, qd, _qdd = traj(np.array([t1, (t1 + t2) / 2]))
     np.testing.assert_allclose(q[:, 0], 1.0)
     np.testing.assert_allclose(qd[:, 0], 0.0, atol=1e-12)
 
@@ -218,7 +229,7 @@ def test_peaks_exact_for_cubic():
 
 def test_blend_time_only_on_lspb():
     with pytest.raises(AttributeError, match="only for lspb"):
-        cubic(0.0, 1.0, 1.0).blend_time
+        _ = cubic(0.0, 1.0, 1.0).blend_time
 
 
 def test_unsorted_times_give_the_same_values():

@@ -5,8 +5,16 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from armkit.trajectory import (cubic, cubic_time, lspb, quintic, scurve, scurve_time, trapezoid,
-                               trapezoid_time)
+from armkit.trajectory import (
+    cubic,
+    cubic_time,
+    lspb,
+    quintic,
+    scurve,
+    scurve_time,
+    trapezoid,
+    trapezoid_time,
+)
 
 pos = st.floats(-100.0, 100.0, allow_nan=False)
 lim = st.floats(0.05, 50.0)
@@ -84,7 +92,7 @@ def test_lspb_velocity_anywhere_in_its_range(q0, qf, tf, frac):
     w = D / tf * (1.0 + frac)            # inside (D/tf, 2D/tf]
     traj = lspb(q0, qf, tf, velocity=w)
     assert 0.0 < traj.blend_time <= tf / 2 + 1e-12
-    q, qd, qdd = traj(np.array([0.0, traj.blend_time, tf / 2, tf]))
+    q, qd, _qdd = traj(np.array([0.0, traj.blend_time, tf / 2, tf]))
     assert np.isclose(q[0], q0) and np.isclose(q[-1], qf)
     assert np.isclose(abs(qd[1]), w) and np.isclose(abs(qd[2]), w)
     assert np.allclose(qd[[0, -1]], 0.0, atol=1e-9 * w)

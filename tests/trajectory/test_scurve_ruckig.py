@@ -41,7 +41,7 @@ def test_single_dof_durations_and_samples(ref):
 def test_multi_dof_duration(ref):
     for case in ref["multi"]:
         d = np.asarray(case["distance"])
-        lims = dict(vmax=case["vmax"], amax=case["amax"], jmax=case["jmax"])
+        lims = {"vmax": case["vmax"], "amax": case["amax"], "jmax": case["jmax"]}
         times = scurve_time(np.zeros_like(d), d, **lims)
         np.testing.assert_allclose(times, case["independent_min_durations"], atol=1e-6)
         free = scurve(np.zeros_like(d), d, sync="none", **lims)

@@ -174,7 +174,7 @@ def _line(args: argparse.Namespace) -> int:
         print("  ".join(c.rjust(10) for c in cols))
         for t, row in zip(out["t"], out["q"]):
             print("  ".join(f"{x:10.6g}" for x in (t, *row)))
-    else:
+    elif plan.failure is not None:
         f = plan.failure
         print(f"armkit: no solution: straight line fails at sample {f.sample} (t = "
               f"{f.time:.4g} s): {f.reason}", file=sys.stderr)

@@ -5,7 +5,8 @@ matplotlib is imported inside the functions (headless-safe through ``armkit.plot
 """
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -65,7 +66,7 @@ def joint_profiles(traj: Any, *, samples: int = 400, joints: Sequence[int] | Non
     if labels is not None and len(labels) != len(pick):
         raise ParameterError(f"{len(labels)} labels for {len(pick)} joints")
     names = list(labels) if labels is not None else [f"joint {j + 1}" for j in pick]
-    fig = figure(figsize=(7.0, 2.2 * len(series)))
+    fig: Any = figure(figsize=(7.0, 2.2 * len(series)))
     axes = fig.subplots(len(series), 1, sharex=True)
     for ax, (name, y) in zip(axes, series):
         y2 = y.reshape(t.size, -1)
@@ -147,7 +148,7 @@ def arm_paths(robot: Any, q0: Any, qf: Any, *, vmax: float, steps: int = 5,
         line = None
     if line is not None:
         panels.append(("Cartesian straight line", line))
-    fig = figure(figsize=(4.0 * len(panels), 4.0))
+    fig: Any = figure(figsize=(4.0 * len(panels), 4.0))
     axes = fig.subplots(1, len(panels))
     for ax, (name, traj) in zip(np.atleast_1d(axes), panels):
         dense = traj(np.linspace(0.0, traj.duration, 300))[0]

@@ -11,18 +11,36 @@ out), time is in seconds from 0, and times outside ``[0, duration]`` clamp to th
 from __future__ import annotations
 
 from armkit.trajectory._core import Peaks, Samples, Trajectory, concatenate
-from armkit.trajectory.cartesian import (CartesianPlan, PlanFailure, PlanStatus, cartesian_arc,
-                                         cartesian_line)
+from armkit.trajectory.cartesian import (
+                                         CartesianPlan,
+                                         PlanFailure,
+                                         PlanStatus,
+                                         cartesian_arc,
+                                         cartesian_line,
+)
 from armkit.trajectory.lspb import lspb, trapezoid, trapezoid_time
 from armkit.trajectory.polynomial import cubic, cubic_time, quintic
 from armkit.trajectory.scurve import scurve, scurve_time
 from armkit.trajectory.via import heuristic_velocities, via
 
 __all__ = [
-    "Trajectory", "Samples", "Peaks", "concatenate",
-    "cubic", "quintic", "cubic_time",
-    "lspb", "trapezoid", "trapezoid_time",
-    "scurve", "scurve_time",
-    "via", "heuristic_velocities",
-    "cartesian_line", "cartesian_arc", "CartesianPlan", "PlanFailure", "PlanStatus",
+                                         "CartesianPlan",
+                                         "Peaks",
+                                         "PlanFailure",
+                                         "PlanStatus",
+                                         "Samples",
+                                         "Trajectory",
+                                         "cartesian_arc",
+                                         "cartesian_line",
+                                         "concatenate",
+                                         "cubic",
+                                         "cubic_time",
+                                         "heuristic_velocities",
+                                         "lspb",
+                                         "quintic",
+                                         "scurve",
+                                         "scurve_time",
+                                         "trapezoid",
+                                         "trapezoid_time",
+                                         "via",
 ]

@@ -8,8 +8,9 @@ re-expanded on the union of their knots, so every trajectory has one set of knot
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any, Iterable
+from typing import Any
 
 import numpy as np
 
@@ -106,7 +107,7 @@ class Trajectory:
     75.0
     """
 
-    __slots__ = ("_breaks", "_c", "_shape", "kind", "_extra", "_d", "duration")
+    __slots__ = ("_breaks", "_c", "_d", "_extra", "_shape", "duration", "kind")
 
     def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, shape: tuple[int, ...],
                  kind: str, extra: dict[str, Any] | None = None) -> None:
@@ -284,7 +285,7 @@ class Trajectory:
             raise ParameterError(f"dt must be a positive number of seconds; got {dt!r}") from None
         if not (math.isfinite(step) and step > 0):
             raise ParameterError(f"dt must be a finite number > 0; got {dt!r}")
-        n = int(math.floor(self.duration / step * (1 + 1e-12) + 1e-9))
+        n = math.floor(self.duration / step * (1 + 1e-12) + 1e-9)
         t = np.arange(n + 1) * step
         t[-1] = min(t[-1], self.duration)
         if self.duration - t[-1] > 1e-9 * max(1.0, self.duration):
@@ -327,7 +328,7 @@ class Trajectory:
         return Peaks(*res)
 
     # ------------------------------------------------------------------ combination
-    def then(self, other: "Trajectory", *, atol: float = 1e-9) -> "Trajectory":
+    def then(self, other: Trajectory, *, atol: float = 1e-9) -> Trajectory:
         """This trajectory followed by ``other`` (same as ``concatenate([self, other])``)."""
         return concatenate([self, other], atol=atol)
 

@@ -155,7 +155,7 @@ class _Arc:
 # ----------------------------------------------------------------------------- planning
 def _times(duration: float, dt: Any) -> np.ndarray:
     step = _checks.duration(dt, "dt")
-    n = int(math.floor(duration / step * (1 + 1e-12) + 1e-9))
+    n = math.floor(duration / step * (1 + 1e-12) + 1e-9)
     t = np.arange(n + 1) * step
     t[-1] = min(t[-1], duration)
     if duration - t[-1] > 1e-9 * max(1.0, duration):
@@ -255,8 +255,8 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
     if out.size:
         k = int(out[0])
         j = int(np.flatnonzero((q[k] < lo - 1e-9) | (q[k] > hi + 1e-9))[0])
-        failure = (k, PlanStatus.JOINT_LIMITS, f"joint {j + 1} = {q[k, j]:.4g} is outside its "
-                   f"limits [{lo[j]:.4g}, {hi[j]:.4g}] (continuing the start branch)")
+        failure = (k, PlanStatus.JOINT_LIMITS, (f"joint {j + 1} = {q[k, j]:.4g} is outside its "
+                   f"limits [{lo[j]:.4g}, {hi[j]:.4g}] (continuing the start branch)"))
         good = k
     # joint steps against the speed limits (and the start joints)
     if good > 0:
@@ -293,8 +293,8 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
     dev = _deviation(robot, path, traj, t[:good])
     if failure is None and max_deviation is not None and dev.size and dev.max() > max_deviation:
         k = int(np.argmax(dev > max_deviation)) + 1
-        failure = (k, PlanStatus.DEVIATION, f"the tool leaves the path by {dev.max():.3g} m "
-                   f"between samples (allowed {max_deviation:g} m): use a smaller dt")
+        failure = (k, PlanStatus.DEVIATION, (f"the tool leaves the path by {dev.max():.3g} m "
+                   f"between samples (allowed {max_deviation:g} m): use a smaller dt"))
     qs_, qd_, qdd_ = traj(t[:good])
     samples = Samples(t[:good].copy(), qs_, qd_, qdd_)
     mdev = float(dev.max()) if dev.size else 0.0
@@ -430,4 +430,4 @@ def cartesian_arc(robot: Any, T0: Any, p_via: Any, T1: Any, *, duration: float, 
                  max_deviation=max_deviation, T_first=A0)
 
 
-__all__ = ["cartesian_line", "cartesian_arc", "CartesianPlan", "PlanFailure", "PlanStatus"]
+__all__ = ["CartesianPlan", "PlanFailure", "PlanStatus", "cartesian_arc", "cartesian_line"]

@@ -175,4 +175,4 @@ def first_collision(robot: Any, q: np.ndarray, *, floor: float | None = 0.0,
     return found
 
 
-__all__ = ["segment_distance", "first_collision", "Contact"]
+__all__ = ["Contact", "first_collision", "segment_distance"]

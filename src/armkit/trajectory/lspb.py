@@ -107,19 +107,21 @@ def lspb(q0: Any, qf: Any, tf: float, *, velocity: Any = None,
     shape = a.shape
     if velocity is None and acceleration is None:
         # default cruise speed 1.5 |h| / T: t_b = T/3 for every joint, one shared shape
-        w, t0 = 1.5 / T, T / 3.0
-        half = 0.5 * w / t0
-        s = np.array([[0.0, 0.0, half], [0.5 * w * t0, w, 0.0], [1.0 - 0.5 * w * t0, w, -half]])
+        w0, t0 = 1.5 / T, T / 3.0
+        half = 0.5 * w0 / t0
+        s = np.array([[0.0, 0.0, half], [0.5 * w0 * t0, w0, 0.0],
+                      [1.0 - 0.5 * w0 * t0, w0, -half]])
 
-        def blend() -> Any:
+        def blend_of() -> Any:
             tb = np.where(h != 0, t0, 0.0)
             return float(tb) if not shape else tb
 
-        return _scaled(np.array([0.0, t0, T - t0, T]), s, a, h, "lspb", {"blend_time": blend},
-                       clean=True)
+        return _scaled(np.array([0.0, t0, T - t0, T]), s, a, h, "lspb",
+                       {"blend_time": blend_of}, clean=True)
     D = np.abs(h)
     sig = np.sign(h)
     moving = D > 0
+    tb: Any
     if velocity is not None and acceleration is not None:
         raise TrajectoryError("lspb takes velocity or acceleration, not both (either one "
                               "fixes the blend time)")
@@ -150,7 +152,7 @@ def lspb(q0: Any, qf: Any, tf: float, *, velocity: Any = None,
         tb = np.where(moving, T / 2 - np.sqrt(np.maximum(T * T / 4 - D / safe, 0.0)), 0.0)
         w = acc * tb
     tb = np.asarray(tb, dtype=np.float64)
-    blend = float(tb) if tb.ndim == 0 else tb
+    blend: Any = float(tb) if tb.ndim == 0 else tb
     if moving.all() and np.all(tb == tb.reshape(-1)[0]):
         t0 = float(tb.reshape(-1)[0])
         # one normalised shape shared by every joint: s(t) with unit cruise speed / D
@@ -167,7 +169,7 @@ def lspb(q0: Any, qf: Any, tf: float, *, velocity: Any = None,
     else:
         tb_knots[...] = T / 3.0
     Tarr = np.full(shape, T)
-    knots, c = _pieces(a, b, tb_knots, w, Tarr, T)
+    knots, c = _pieces(a, b, tb_knots, np.broadcast_to(w, shape), Tarr, T)
     return _from_joint_pieces(knots[:, :4], c[:, :3], shape, "lspb", {"blend_time": blend})
 
 
@@ -196,9 +198,9 @@ def trapezoid_time(q0: Any, qf: Any, *, vmax: Any, amax: Any = None) -> np.ndarr
     >>> trapezoid_time(0.0, 1.0, vmax=2.0, amax=1.0)                      # a triangle
     2.0
     """
-    a, b, h = _checks.joints(q0, qf)
+    a, _, h = _checks.joints(q0, qf)
     V = _checks.positive_limit(vmax, a.shape, "vmax")
-    D = np.abs(b - a)
+    D = np.abs(h)
     if amax is None:
         tf = D / V
     else:
@@ -286,20 +288,20 @@ def trapezoid(q0: Any, qf: Any, *, vmax: Any, amax: Any = None,
         blend = np.where(moving, tb, 0.0)
         return _scaled(breaks, s, a, h, "trapezoid",
                        {"blend_time": float(blend) if not shape else blend})
-    tb, w, T = _trapezoid_shape(D, V, A)
-    T = np.where(moving, T, 0.0)
-    total = float(T.max())
+    tbj, wj, Tj = _trapezoid_shape(D, V, A)
+    Tj = np.where(moving, Tj, 0.0)
+    total = float(Tj.max())
     if sync == "time":        # stretch the faster joints: lower cruise speed, same limits
         if A is None:
-            w = np.where(moving, D / total, 0.0)
+            wj = np.where(moving, D / total, 0.0)
         else:
             root = np.sqrt(np.maximum(A * A * total * total - 4.0 * A * D, 0.0))
-            w = np.where(moving, 0.5 * (A * total - root), 0.0)
-            tb = np.where(moving, w / A, 0.0)
-        T = np.where(moving, total, 0.0)
-    tb = np.where(moving, tb, 0.0)
-    knots, c = _pieces(a, b, tb, np.where(moving, w, 0.0), T, total)
-    return _from_joint_pieces(knots, c, shape, "trapezoid", {"blend_time": tb})
+            wj = np.where(moving, 0.5 * (A * total - root), 0.0)
+            tbj = np.where(moving, wj / A, 0.0)
+        Tj = np.where(moving, total, 0.0)
+    tbj = np.where(moving, tbj, 0.0)
+    knots, c = _pieces(a, b, tbj, np.where(moving, wj, 0.0), Tj, total)
+    return _from_joint_pieces(knots, c, shape, "trapezoid", {"blend_time": tbj})
 
 
 __all__ = ["lspb", "trapezoid", "trapezoid_time"]

@@ -39,7 +39,7 @@ def cubic(q0: Any, qf: Any, tf: float, *, v0: Any = 0.0, vf: Any = 0.0) -> Traje
     >>> traj([1, 2, 3, 4])[0].round(2).tolist()
     [34.68, 45.84, 59.16, 70.32]
     """
-    a, b, h = _checks.joints(q0, qf)
+    a, _b, h = _checks.joints(q0, qf)
     T = _checks.duration(tf)
     va = _checks.per_joint(v0, a.shape, "v0")
     vb = _checks.per_joint(vf, a.shape, "vf")
@@ -77,7 +77,7 @@ def quintic(q0: Any, qf: Any, tf: float, *, v0: Any = 0.0, vf: Any = 0.0,
     >>> traj.coefficients.round(4).tolist()
     [30.0, 0.0, 2.5, 1.6, -0.58, 0.0464]
     """
-    a, b, h = _checks.joints(q0, qf)
+    a, _b, h = _checks.joints(q0, qf)
     T = _checks.duration(tf)
     shape = a.shape
     va = _checks.per_joint(v0, shape, "v0")
@@ -140,4 +140,4 @@ def cubic_time(q0: Any, qf: Any, *, amax: Any, vmax: Any = None) -> np.ndarray |
     return float(tf) if tf.ndim == 0 else tf
 
 
-__all__ = ["cubic", "quintic", "cubic_time"]
+__all__ = ["cubic", "cubic_time", "quintic"]

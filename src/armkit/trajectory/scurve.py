@@ -87,7 +87,7 @@ def _pieces(D: float, V: float, A: float, J: float, T: float | None = None
     p = v = a = 0.0
     t = 0.0
     knots = [0.0]
-    coef = []
+    coef: list[list[float]] = []
     tiny = 1e-12 * (4.0 * tj + 2.0 * ta + tv)
     for h, j in zip(durations, jerks):
         if h <= tiny and coef:
@@ -127,7 +127,7 @@ def scurve_time(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any) -> np.ndar
     >>> scurve_time(0.0, 10.0, vmax=2.0, amax=1.0, jmax=1.0)   # 10/2 + 2/1 + 1/1
     8.0
     """
-    a, b, h = _checks.joints(q0, qf)
+    a, _b, h = _checks.joints(q0, qf)
     V, A, J = _limits(a, vmax, amax, jmax)
     D = np.abs(h).reshape(-1)
     out = np.empty(D.size)
@@ -168,7 +168,7 @@ def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
     >>> [round(float(x), 6) for x in traj(4.0)]     # mid-cruise: 5 units, 2 units/s
     [5.0, 2.0, 0.0]
     """
-    a, b, h = _checks.joints(q0, qf)
+    a, _b, h = _checks.joints(q0, qf)
     V, A, J = _limits(a, vmax, amax, jmax)
     if sync not in SYNC_MODES:
         raise ParameterError(f"sync must be one of {SYNC_MODES}; got {sync!r}")
@@ -182,25 +182,25 @@ def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
         knots, coef = _pieces(1.0, *limits)
         return _scaled(np.array(knots), np.array(coef), a, h, "scurve", clean=True)
     n = a.size
-    per = [_pieces(d, v, ac, j) for d, v, ac, j in zip(D, V, A, J)]
+    per: list[tuple[list[float], list[list[float]]]] = [_pieces(d, v, ac, j) for d, v, ac, j in zip(D, V, A, J)]
     total = max(k[-1] for k, _ in per)
     if sync == "time":                      # every joint lasts the slowest joint's time
         per = [_pieces(d, v, ac, j, total) for d, v, ac, j in zip(D, V, A, J)]
     S = max(len(cf) for _, cf in per) + 1
-    knots = np.zeros((n, S + 1))
+    kn = np.zeros((n, S + 1))
     c = np.zeros((n, S, 4))
     a_flat, h_flat = a.reshape(-1), h.reshape(-1)
     sig = np.sign(h_flat)
     for i, (k, cf) in enumerate(per):
         m = len(cf)
         pad = S - 1 - m                     # empty pieces at the start keep the shapes equal
-        knots[i, pad:pad + m + 1] = k
-        knots[i, S] = total
+        kn[i, pad:pad + m + 1] = k
+        kn[i, S] = total
         c[i, pad:pad + m] = np.asarray(cf) * sig[i]
         c[i, :pad] = c[i, pad]
         c[i, :S - 1, 0] += a_flat[i]
         c[i, S - 1, 0] = a_flat[i] + h_flat[i]
-    return _from_joint_pieces(knots, c, a.shape, "scurve")
+    return _from_joint_pieces(kn, c, a.shape, "scurve")
 
 
 __all__ = ["scurve", "scurve_time"]

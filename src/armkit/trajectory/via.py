@@ -162,4 +162,4 @@ def via(points: Any, times: Any, *, velocities: Any = None, mode: str | None = N
     return _make(breaks.copy(), c, shape, "via")
 
 
-__all__ = ["via", "heuristic_velocities", "spline_velocities"]
+__all__ = ["heuristic_velocities", "spline_velocities", "via"]
