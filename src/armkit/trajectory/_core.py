@@ -189,14 +189,22 @@ class Trajectory:
         V = np.empty((max(P, 2), K))
         V[0] = 1.0
         x = V[1]
-        np.maximum(ta.reshape(-1), 0.0, out=x)
-        np.minimum(x, self.duration, out=x)
-        if not math.isfinite(float(x.sum())):        # NaN survives the clamping
-            raise NonFiniteError(f"times must not be NaN; got {ta.tolist()}")
+        flat = ta.reshape(-1)
+        dur = self.duration
+        # sorted times (the usual case) are checked once: NaN makes the check fail, and
+        # times already inside [0, duration] need no clamping
+        srt = S > 1 and S <= 16 and (K < 2 or bool((flat[1:] >= flat[:-1]).all()))
+        if srt and K and flat[0] >= 0.0 and flat[-1] <= dur:
+            np.copyto(x, flat)
+        else:
+            np.maximum(flat, 0.0, out=x)
+            np.minimum(x, dur, out=x)
+            if not math.isfinite(float(x.sum())):        # NaN survives the clamping
+                raise NonFiniteError(f"times must not be NaN; got {ta.tolist()}")
         cl = None
         if S > 1:
             b = self._breaks
-            if S <= 16 and (K < 2 or bool((x[1:] >= x[:-1]).all())):
+            if srt:
                 cl = [0, *np.searchsorted(x, b[1:-1], side="left").tolist(), K]
                 for s in range(1, S):                 # local time in each piece
                     if cl[s + 1] > cl[s]:
