@@ -27,17 +27,37 @@ def test_react_lets_the_motion_finish(puma):
     assert ctl.reactions == []
 
 
-def test_reacti_stops_the_motion_at_that_tick(puma):
-    ctl = _ctl(puma)
+def test_reacti_brakes_the_motion_from_that_tick(puma):
+    ref = Controller(puma)
+    ref.move(("joints", Q1))
+    ctl = _ctl(puma, at=0.2)
     ctl.watch(16, immediate=True)
     ctl.move(("joints", Q1))
-    assert ctl.time == pytest.approx(0.25)
+    assert ctl.time < ref.time                       # stopped short of Q1
     assert not np.allclose(ctl.q, Q1)
-    s = ctl.samples
-    assert np.allclose(s.q[-1], ctl.q) and np.allclose(s.qd[-1], 0)
+    s, r = ctl.samples, ref.samples
+    k = int(round(0.2 / 0.01))
+    assert np.allclose(s.q[:k + 1], r.q[:k + 1])      # the same motion up to the trigger
+    assert np.allclose(s.qd[-1], 0)                   # then to rest
+    acc = np.diff(s.qd, axis=0) / 0.01
+    assert np.all(np.abs(acc) <= puma.qdd_max * (1 + 1e-6))
+    moving = Q1 != s.q[0]
+    frac = (s.q[k:, moving] - s.q[0, moving]) / (Q1 - s.q[0])[moving]   # on the path
+    assert np.allclose(frac, frac[:, :1], atol=1e-9)
     assert np.allclose(ctl.pose, puma.fk(ctl.q))
-    assert ctl.pop_reaction().immediate is True
-    assert "stopped by REACTI" in ctl.log[-2].message or "stopped by REACTI" in ctl.log[-1].message
+    react = ctl.pop_reaction()
+    assert react.immediate is True and react.time == pytest.approx(0.2)
+    assert any("stopped by REACTI" in e.message for e in ctl.log)
+
+
+def test_reacti_late_in_a_motion_lets_it_finish(puma):
+    ref = Controller(puma)
+    ref.move(("joints", Q1))
+    ctl = _ctl(puma, at=ref.time - 0.02)
+    ctl.watch(16, immediate=True)
+    ctl.move(("joints", Q1))
+    assert np.allclose(ctl.q, Q1) and ctl.time == pytest.approx(ref.time)
+    assert ctl.pop_reaction() is not None
 
 
 def test_react_cuts_a_delay_and_a_wait_short(puma):

@@ -696,7 +696,8 @@ class Controller:
 
         ``immediate=False`` (REACT): a motion in progress completes first; a delay or a
         wait is cut short at the transition. ``immediate=True`` (REACTI): a motion in
-        progress also stops at that tick, where the robot then stands.
+        progress also brakes to a stop from that tick, all joints together within their
+        acceleration limits (see :meth:`armkit.controller.motion.Motion.stopped`).
         """
         port = self._port(n)
         self._watches[port] = _Watch(bool(on), bool(immediate), callback,
@@ -811,6 +812,12 @@ class Controller:
                               f"{res.message or status}", kind_)
         return np.asarray(res.q, dtype=np.float64), bool(request)
 
+    def _brake(self) -> np.ndarray:
+        """Deceleration limits of a REACTI stop: those of the program speed (or the rated
+        ones if the speed is above 100 %)."""
+        frac = min(self.speed_fraction, 1.0)
+        return self.robot.qdd_max * frac * min(self._accel) / 100.0
+
     def _left(self) -> float:
         """Seconds left of the time budget."""
         return (self._max_ticks - self._tick) * self._dt + 1e-9
@@ -838,7 +845,7 @@ class Controller:
         planned = m.ticks
         stop = self._first_trigger(m.ticks, immediate_only=True)
         if stop is not None and stop < m.ticks:
-            m = m.truncated(stop)
+            m = m.stopped(stop, self._brake(), self._dt, self.robot.qlim)
         t0 = self.time
         self._append(m)
         note = " (stopped by REACTI)" if m.ticks < planned else ""

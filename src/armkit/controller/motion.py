@@ -41,13 +41,37 @@ class Motion:
     ticks: int
     q_end: np.ndarray
 
-    def truncated(self, k: int) -> Motion:
-        """The first ``k`` ticks of this motion (a stop at tick ``k``, velocity zeroed)."""
-        q, qd = self.q[:k].copy(), self.qd[:k].copy()
-        if k:
-            qd[-1] = 0.0
-        end = q[-1].copy() if k else self.q_end * np.nan
-        return Motion(self.kind, q, qd, k, end)
+    def stopped(self, k: int, amax: np.ndarray, dt: float, qlim: np.ndarray) -> Motion:
+        """This motion interrupted at tick ``k`` (1..ticks): the first k samples, then a
+        braking ramp that brings every joint to rest together, each decelerating at most
+        at ``amax`` (along the tangent at tick k, which is the path itself for a joint
+        move). When the ramp would not end before the motion does, the motion simply
+        completes; when it would leave the joint limits, the robot stops at tick k.
+
+        >>> m = joint_motion(np.zeros(1), np.ones(1), np.ones(1), np.ones(1), 0.1)
+        >>> b = m.stopped(10, np.ones(1), 0.1, np.array([[-5.0, 5.0]]))
+        >>> b.ticks, round(float(b.q_end[0]), 3), float(b.qd[-1, 0])
+        (20, 1.0, 0.0)
+        """
+        if k >= self.ticks:
+            return self
+        q_k, qd_k = self.q[k - 1], self.qd[k - 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t_stop = float(np.max(np.where(qd_k != 0, np.abs(qd_k) / amax, 0.0)))
+        n_brake = int(math.ceil(t_stop / dt - 1e-9))
+        if n_brake >= self.ticks - k:
+            return self
+        q, qd = self.q[:k], self.qd[:k].copy()
+        if n_brake > 0:
+            T = n_brake * dt
+            t = np.arange(1, n_brake + 1, dtype=np.float64)[:, None] * dt
+            qb = q_k + qd_k * (t - t * t / (2 * T))
+            qdb = qd_k * (1 - t / T)
+            if np.all((qb >= qlim[:, 0] - LIMIT_TOL) & (qb <= qlim[:, 1] + LIMIT_TOL)):
+                q = np.ascontiguousarray(np.concatenate([q, qb]))
+                qd = np.concatenate([qd, qdb])
+        qd[-1] = 0.0
+        return Motion(self.kind, q, qd, q.shape[0], q[-1].copy())
 
 
 def _too_long(duration: float, max_duration: float) -> None:
