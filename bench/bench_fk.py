@@ -138,13 +138,19 @@ def check_agreement(name: str, impl: dict[str, Any]) -> float:
     return worst
 
 
-def first_call_ms(name: str, batch: int) -> float:
-    """Wall time (ms) of the first fk call in a fresh interpreter (after import + get)."""
+def first_call_ms(name: str, batch: int, *, after: int | None = None) -> float:
+    """Wall time (ms) of the first ``robot.fk`` call in a fresh interpreter (after import
+    and models.get): one q when ``batch`` is 0, else ``batch`` rows; with ``after``, the
+    time of that call made after one untimed call of ``after`` rows (0: one q)."""
+    def q_of(N: int) -> str:
+        return f"np.tile(r.pose('ready'), ({N}, 1))" if N else "r.pose('ready')"
+
     code = (
         "import time, numpy as np\n"
         "from armkit.models import get\n"
         f"r = get({name!r})\n"
-        f"q = np.tile(r.pose('ready'), ({batch}, 1)) if {batch} else r.pose('ready')\n"
+        + (f"r.fk({q_of(after)})\n" if after is not None else "")
+        + f"q = {q_of(batch)}\n"
         "t = time.perf_counter(); r.fk(q); print((time.perf_counter() - t) * 1e3)\n"
     )
     env = {k: v for k, v in os.environ.items() if k != "ARMKIT_NO_NUMBA"}
@@ -173,7 +179,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     from armkit import _accel
 
     print(f"numba kernels: {'on' if _accel.ENABLED else 'off (ARMKIT_NO_NUMBA)'}; "
-          f"cpus: {os.cpu_count()}")
+          f"cpus: {os.cpu_count()}; load average at start: "
+          f"{', '.join(f'{v:.1f}' for v in os.getloadavg())}")
     single_rows, batch_rows, summary = [], [], []
     for name in ROBOTS:
         impl = implementations(name, peers)
@@ -230,10 +237,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     imp, numba_loaded = import_ms()
     lat = [("import armkit + models.get", imp, "numba loaded" if numba_loaded else "no numba")]
-    for name, N in (("puma560", 0), ("puma560", 100), ("puma560", 100_000)):
-        label = "robot.fk(q), one q" if N == 0 else f"robot.fk(Q), N = {N}"
-        lat.append((f"first {label}", first_call_ms(name, N), "fresh interpreter"))
+    lat += [
+        ("first robot.fk(q), one q", first_call_ms("puma560", 0),
+         "imports numba, loads the cached kernels"),
+        ("first robot.fk(Q), N = 100", first_call_ms("puma560", 100), "the same, one thread"),
+        ("first robot.fk(Q), N = 1e5", first_call_ms("puma560", 100_000),
+         "first call runs on one thread"),
+        ("robot.fk(Q), N = 1e5, after a first call", first_call_ms("puma560", 100_000, after=0),
+         "loads the threaded kernel"),
+    ]
     print_table(lat, ["step", "ms", "note"], title="armkit first-call latency (PUMA 560)")
+    print(f"load average at end: {', '.join(f'{v:.1f}' for v in os.getloadavg())}")
     return 0
 
 
