@@ -62,8 +62,8 @@ def _states(robot: "Robot", names: Sequence[str], values: Sequence[object]) -> l
         arrs.append(a)
     lead = {a.shape[0] for a in arrs if a.ndim == 2}
     if len(lead) > 1:
-        raise ShapeError(f"{', '.join(names)}: batches of different sizes "
-                         f"{[a.shape for a in arrs]}")
+        raise ShapeError(f"{', '.join(names)}: expected batches of one size N (or single "
+                         f"states), got shapes {[a.shape for a in arrs]}")
     if lead:
         N = lead.pop()
         arrs = [a if a.ndim == 2 else np.broadcast_to(a, (N, n)).copy() for a in arrs]
