@@ -107,17 +107,30 @@ class Trajectory:
     75.0
     """
 
-    __slots__ = ("_breaks", "_c", "_d", "_extra", "_shape", "duration", "kind")
+    __slots__ = ("_breaks", "_c", "_d", "_duration", "_extra", "_kind", "_shape")
 
     def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, shape: tuple[int, ...],
                  kind: str, extra: dict[str, Any] | None = None) -> None:
+        breaks.flags.writeable = False         # a Trajectory never changes once built
+        coefficients.flags.writeable = False
         self._breaks = breaks
         self._c = coefficients
         self._shape = shape
-        self.kind = kind
+        self._kind = kind
         self._extra = extra or {}
         self._d: dict[tuple[int, ...], np.ndarray] = {}
-        self.duration = float(breaks[-1])
+        self._duration = float(breaks[-1])
+
+    @property
+    def duration(self) -> float:
+        """Duration (s); the trajectory runs over [0, duration]."""
+        return self._duration
+
+    @property
+    def kind(self) -> str:
+        """What built it: "cubic", "quintic", "lspb", "trapezoid", "scurve", "via",
+        "cartesian" or "piecewise" (a concatenation of different kinds)."""
+        return self._kind
 
     # ------------------------------------------------------------------ description
     @property
