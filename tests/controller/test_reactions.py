@@ -27,10 +27,22 @@ def test_react_lets_the_motion_finish(puma):
     assert ctl.reactions == []
 
 
+def test_reacti_halts_the_motion_at_that_tick(puma):
+    ctl = _ctl(puma)
+    ctl.watch(16, immediate=True)
+    ctl.move(("joints", Q1))
+    assert ctl.time == pytest.approx(0.25)
+    assert not np.allclose(ctl.q, Q1)
+    s = ctl.samples
+    assert np.allclose(s.q[-1], ctl.q) and np.allclose(s.qd[-1], 0)
+    assert np.allclose(ctl.pose, puma.fk(ctl.q))
+    assert ctl.pop_reaction().immediate is True
+
+
 def test_reacti_brakes_the_motion_from_that_tick(puma):
     ref = Controller(puma)
     ref.move(("joints", Q1))
-    ctl = _ctl(puma, at=0.2)
+    ctl = _ctl(puma, at=0.2, reacti_stop="brake")
     ctl.watch(16, immediate=True)
     ctl.move(("joints", Q1))
     assert ctl.time < ref.time                       # stopped short of Q1
@@ -53,7 +65,7 @@ def test_reacti_brakes_the_motion_from_that_tick(puma):
 def test_reacti_late_in_a_motion_lets_it_finish(puma):
     ref = Controller(puma)
     ref.move(("joints", Q1))
-    ctl = _ctl(puma, at=ref.time - 0.02)
+    ctl = _ctl(puma, at=ref.time - 0.02, reacti_stop="brake")
     ctl.watch(16, immediate=True)
     ctl.move(("joints", Q1))
     assert np.allclose(ctl.q, Q1) and ctl.time == pytest.approx(ref.time)

@@ -176,6 +176,10 @@ class Controller:
     plan_dt : float
         Spacing (s) of the IK knots of a straight line (at least ``sample_dt``; made
         denser when the line tolerance needs it).
+    reacti_stop : {"halt", "brake"}
+        How a REACTI interrupts a motion: ``"halt"`` (default) stops it at the tick of the
+        transition, where the robot then stands; ``"brake"`` brakes from there to rest
+        within the joints' deceleration limits.
 
     Examples
     --------
@@ -189,7 +193,11 @@ class Controller:
     def __init__(self, robot: Any, cell: Any = None, *, speed: float = 100.0,
                  sample_dt: float = 0.01, max_time: float = 3600.0, q0: object = None,
                  grasp_angle_tol: float = math.radians(15.0), line_tolerance: float = 1e-4,
-                 plan_dt: float = 0.04) -> None:
+                 plan_dt: float = 0.04, reacti_stop: str = "halt") -> None:
+        if reacti_stop not in ("halt", "brake"):
+            raise ParameterError(f"reacti_stop: expected 'halt' or 'brake', got "
+                                 f"{reacti_stop!r}")
+        self.reacti_stop = reacti_stop
         self.robot = robot
         self.line_tolerance = float(line_tolerance)
         self.plan_dt = float(plan_dt)
@@ -696,8 +704,9 @@ class Controller:
 
         ``immediate=False`` (REACT): a motion in progress completes first; a delay or a
         wait is cut short at the transition. ``immediate=True`` (REACTI): a motion in
-        progress also brakes to a stop from that tick, all joints together within their
-        acceleration limits (see :meth:`armkit.controller.motion.Motion.stopped`).
+        progress is also interrupted at that tick: it stops there (``reacti_stop="halt"``,
+        the default) or brakes from there to rest within the joints' deceleration limits
+        (``reacti_stop="brake"``, see :meth:`armkit.controller.motion.Motion.stopped`).
         """
         port = self._port(n)
         self._watches[port] = _Watch(bool(on), bool(immediate), callback,
@@ -845,7 +854,8 @@ class Controller:
         planned = m.ticks
         stop = self._first_trigger(m.ticks, immediate_only=True)
         if stop is not None and stop < m.ticks:
-            m = m.stopped(stop, self._brake(), self._dt, self.robot.qlim)
+            m = (m.stopped(stop, self._brake(), self._dt, self.robot.qlim)
+                 if self.reacti_stop == "brake" else m.halted(stop))
         t0 = self.time
         self._append(m)
         note = " (stopped by REACTI)" if m.ticks < planned else ""

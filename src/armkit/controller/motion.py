@@ -41,6 +41,20 @@ class Motion:
     ticks: int
     q_end: np.ndarray
 
+    def halted(self, k: int) -> Motion:
+        """The first ``k`` ticks of this motion, at rest at tick k (an instant stop).
+
+        >>> m = joint_motion(np.zeros(1), np.ones(1), np.ones(1), np.ones(1), 0.1)
+        >>> h = m.halted(5)
+        >>> h.ticks, float(h.qd[-1, 0]), bool(np.allclose(h.q_end, m.q[4]))
+        (5, 0.0, True)
+        """
+        if k >= self.ticks:
+            return self
+        q, qd = self.q[:k].copy(), self.qd[:k].copy()
+        qd[-1] = 0.0
+        return Motion(self.kind, q, qd, k, q[-1].copy())
+
     def stopped(self, k: int, amax: np.ndarray, dt: float, qlim: np.ndarray) -> Motion:
         """This motion interrupted at tick ``k`` (1..ticks): the first k samples, then a
         braking ramp that brings every joint to rest together, each decelerating at most
