@@ -65,9 +65,11 @@ def fk3x4(q, PF, out):  # type: ignore
 @njit
 def finish(cand, code, why, const, rev, lo, hi, qref, limit_tol, PF, T, rotmode,  # type: ignore
            tol_p, tol_r):
-    """Joint vectors q (N, B, n), residuals rp, rr (N, B) and status codes (N, B)."""
+    """Joint vectors q (N, B, n), residuals rp, rr (N, B), status codes (N, B) and a
+    bit mask (N, B) of the joints outside their limits (bit j for joint j + 1)."""
     N, B, n = cand.shape
     q = np.empty((N, B, n))
+    bad = np.zeros((N, B), dtype=np.int64)
     rp = np.empty((N, B))
     rr = np.empty((N, B))
     st = np.empty((N, B), dtype=np.int8)
@@ -82,6 +84,7 @@ def finish(cand, code, why, const, rev, lo, hi, qref, limit_tol, PF, T, rotmode,
                 st[k, b] = OUT_OF_REACH
                 continue
             inside = True
+            mask = 0
             for j in range(n):
                 x = cand[k, b, j] - const[j]
                 if rev[j]:
@@ -91,12 +94,15 @@ def finish(cand, code, why, const, rev, lo, hi, qref, limit_tol, PF, T, rotmode,
                         x = lo[j]
                     else:
                         inside = False
+                        mask |= 1 << j
                 elif x > hi[j]:
                     if x <= hi[j] + limit_tol:
                         x = hi[j]
                     else:
                         inside = False
+                        mask |= 1 << j
                 q[k, b, j] = x
+            bad[k, b] = mask
             fk3x4(q[k, b], PF, Tf)
             e = math.sqrt((Tf[0, 3] - T[k, 0, 3]) ** 2 + (Tf[1, 3] - T[k, 1, 3]) ** 2
                           + (Tf[2, 3] - T[k, 2, 3]) ** 2)
@@ -111,7 +117,7 @@ def finish(cand, code, why, const, rev, lo, hi, qref, limit_tol, PF, T, rotmode,
                 st[k, b] = SINGULAR
             else:
                 st[k, b] = SOLVED
-    return q, rp, rr, st
+    return q, rp, rr, st, bad
 
 
 @njit
@@ -167,3 +173,64 @@ def first_bad_transform(T, tol):  # type: ignore
         if det < 0.0:
             return k
     return -1
+
+
+@njit
+def keep_mask(q, st, dup_tol):  # type: ignore
+    """Branches of one target worth returning: those with a q (not out of reach), without
+    repeating an earlier branch's q (within dup_tol; dup_tol < 0 keeps repeats)."""
+    B, n = q.shape
+    keep = np.zeros(B, dtype=np.bool_)
+    for b in range(B):
+        if st[b] == OUT_OF_REACH and q[b, 0] != q[b, 0]:
+            continue
+        dup = False
+        if dup_tol >= 0.0:
+            for c in range(b):
+                if keep[c]:
+                    m = 0.0
+                    for j in range(n):
+                        m = max(m, abs(q[b, j] - q[c, j]))
+                    if m < dup_tol:
+                        dup = True
+                        break
+        keep[b] = not dup
+    allout = True
+    for b in range(B):
+        if st[b] != OUT_OF_REACH:
+            allout = False
+    if allout:
+        keep[:] = False
+    return keep
+
+
+@njit
+def pick(q, st, q0, match):  # type: ignore
+    """Index (N,) of the branch ik returns: among branches whose labels match, an ok one
+    (SOLVED/SINGULAR) nearest q0; else a JOINT_LIMITS one nearest q0; else any with a q;
+    else the first matching one (out of reach)."""
+    N, B, n = q.shape
+    out = np.zeros(N, dtype=np.int64)
+    for k in range(N):
+        best = np.inf
+        bi = -1
+        for b in range(B):
+            if not match[b]:
+                continue
+            if bi < 0:
+                bi = b
+            s = st[k, b]
+            if s == OUT_OF_REACH and q[k, b, 0] != q[k, b, 0]:
+                rank = 3.0
+                dist = 0.0
+            else:
+                dist = 0.0
+                for j in range(n):
+                    dist += (q[k, b, j] - q0[j]) ** 2
+                rank = 0.0 if s <= SINGULAR else (1.0 if s == JOINT_LIMITS else 2.0)
+            score = rank * 1e12 + min(dist, 1e11)
+            if score < best:
+                best = score
+                bi = b
+        out[k] = bi
+    return out

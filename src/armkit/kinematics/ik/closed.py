@@ -73,6 +73,11 @@ class ClosedForm:
     const: np.ndarray
     bare: bool = True
 
+    @property
+    def solver(self) -> str:
+        """The name results carry: ``"closed-form:<family>"``."""
+        return "closed-form:" + self.family
+
 
 def _close(x: float, y: float) -> bool:
     return abs(x - y) < 1e-9

@@ -17,8 +17,9 @@ armkit.errors.IKFailedError: OUT_OF_REACH: target is 0.500 m beyond the reach of
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass
-from typing import Iterator
+import functools
+from dataclasses import dataclass, field
+from typing import Callable, Iterator
 
 import numpy as np
 
@@ -123,8 +124,11 @@ class IKBatchResult:
     task : tuple of str
     config : tuple of frozenset, length N
     iterations : ndarray of int, shape (N,)
-    messages : tuple of str, length N
     solver : str
+    messages : tuple of str, length N
+        What happened to each target ("" when solved); made on first access from
+        ``explain`` (a callable returning the messages), so a large batch does not pay
+        for formatting messages nobody reads.
     """
 
     ok: np.ndarray
@@ -134,8 +138,15 @@ class IKBatchResult:
     task: tuple[str, ...]
     config: tuple[frozenset[str], ...]
     iterations: np.ndarray
-    messages: tuple[str, ...]
     solver: str = ""
+    explain: Callable[[], tuple[str, ...]] | None = field(default=None, repr=False)
+
+    @functools.cached_property
+    def messages(self) -> tuple[str, ...]:
+        """One message per target ("" when solved)."""
+        if self.explain is None:
+            return ("",) * len(self)
+        return tuple(self.explain())
 
     def __len__(self) -> int:
         return int(self.ok.shape[0])

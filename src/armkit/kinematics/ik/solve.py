@@ -96,18 +96,40 @@ def _run_closed(robot: "Robot", cf: ClosedForm, A: np.ndarray, qref: np.ndarray,
     hold = qref + cf.const
     cf.kernel(Tb, cf.geom, hold, tol, singular_tol, cand, code, why, amount)
     rev = p.prismatic < 0.5
-    q, rp, rr, st = V.finish(cand, code, why, cf.const, rev, robot.qlim[:, 0],
+    q, rp, rr, st, bad = V.finish(cand, code, why, cf.const, rev, robot.qlim[:, 0],
                              robot.qlim[:, 1], qref, limit_tol, NUM.pack(robot)[2], A,
                              cf.rotmode, tol, rot_tol)
-    return q, rp, rr, st, why, amount
+    return q, rp, rr, st, why, amount, bad
 
 
 def _fmt(x: float) -> str:
     return f"{x:.3f}" if abs(x) >= 1e-3 else f"{x:.3g}"
 
 
+_LIMIT_TEXT: dict[tuple[int, int], str] = {}
+
+
+def _limits_text(robot: "Robot", mask: int) -> str:
+    """"joint 3 is outside its limits [lo, hi] rad; ..." for the joints in the bit mask."""
+    key = (id(robot), mask)
+    txt = _LIMIT_TEXT.get(key)
+    if txt is None:
+        parts = []
+        for j, lk in enumerate(robot.links):
+            if mask >> j & 1:
+                lo, hi = robot.qlim[j]
+                parts.append(f"joint {j + 1} is outside its limits [{lo:.4g}, {hi:.4g}] "
+                             f"{'rad' if lk.revolute else 'm'}")
+        txt = "; ".join(parts) or "a joint is outside its limits"
+        if len(_LIMIT_TEXT) > 4096:
+            _LIMIT_TEXT.clear()
+        _LIMIT_TEXT[key] = txt
+    return txt
+
+
 def _message(robot: "Robot", status: int, why: int, amount: float, q: np.ndarray | None,
-             rp: float, rr: float, tol: float, rot_tol: float, extra: str = "") -> str:
+             rp: float, rr: float, tol: float, rot_tol: float, extra: str = "",
+             bad: int = -1) -> str:
     name = robot.name or "the robot"
     if status == V.SOLVED:
         return ""
@@ -128,24 +150,22 @@ def _message(robot: "Robot", status: int, why: int, amount: float, q: np.ndarray
                     f"(its tool axis must stay vertical)")
         return f"target is out of reach of {name}"
     if status == V.JOINT_LIMITS and q is not None:
-        bad = []
-        for j, (x, (lo, hi)) in enumerate(zip(q, robot.qlim)):
-            if x < lo or x > hi:
-                unit = "rad" if robot.links[j].revolute else "m"
-                bad.append(f"joint {j + 1} = {x:.4g} {unit} is outside its limits "
-                           f"[{lo:.4g}, {hi:.4g}]")
-        return "; ".join(bad) + extra
+        if bad < 0:
+            lo, hi = robot.qlim[:, 0], robot.qlim[:, 1]
+            bad = int(sum(1 << j for j in np.flatnonzero((q < lo) | (q > hi))))
+        return _limits_text(robot, bad) + extra
     return (f"no solution reproduced T within tolerance (best residual {rp:.3g} m, {rr:.3g} "
             f"rad; tol {tol:g} m, {rot_tol:g} rad){extra}")
 
 
 def _result(robot: "Robot", cf: ClosedForm, b: int, qk: np.ndarray, rp: float, rr: float,
-            st: int, why: int, amount: float, tol: float, rot_tol: float) -> IKResult:
-    ok = st <= 1
-    qv = None if st == V.OUT_OF_REACH and not np.isfinite(qk).all() else qk
-    msg = "" if st == 0 else _message(robot, st, why, amount, qv, rp, rr, tol, rot_tol)
-    return IKResult(ok, qv, _STATUS[st], (rp, rr), cf.task, cf.labels[b], 0, msg,
-                    "closed-form:" + cf.family)
+            st: int, why: int, amount: float, tol: float, rot_tol: float,
+            bad: int) -> IKResult:
+    qv = None if st == 2 and qk[0] != qk[0] else qk
+    msg = "" if st == 0 else _message(robot, st, why, amount, qv, rp, rr, tol, rot_tol,
+                                      bad=bad)
+    return IKResult(st <= 1, qv, _STATUS[st], (rp, rr), cf.task, cf.labels[b], 0, msg,
+                    cf.solver)
 
 
 def ik_all(robot: "Robot", T: object, *, q0: object = None, tol: float = 1e-9,
@@ -186,59 +206,58 @@ def ik_all(robot: "Robot", T: object, *, q0: object = None, tol: float = 1e-9,
     tol, rot_tol = _tol("tol", tol), _tol("rot_tol", rot_tol)
     limit_tol, singular_tol = _tol("limit_tol", limit_tol), _tol("singular_tol", singular_tol)
     qref = _q0(robot, q0)
-    q, rp, rr, st, why, amount = _run_closed(robot, cf, A, qref, tol, rot_tol, limit_tol,
-                                             singular_tol)
+    q, rp, rr, st, why, amount, bad = _run_closed(robot, cf, A, qref, tol, rot_tol, limit_tol,
+                                                  singular_tol)
     B = len(cf.labels)
     if single:
-        if np.all(st[0] == V.OUT_OF_REACH):
-            return []
-        out: list[IKResult] = []
-        kept: list[np.ndarray] = []
-        for b in range(B):
-            if st[0, b] == V.OUT_OF_REACH and not np.isfinite(q[0, b]).all():
-                continue
-            if unique and any(np.max(np.abs(q[0, b] - k)) < 1e-9 for k in kept):
-                continue
-            kept.append(q[0, b])
-            out.append(_result(robot, cf, b, q[0, b], float(rp[0, b]), float(rr[0, b]),
-                               int(st[0, b]), int(why[0]), float(amount[0]), tol, rot_tol))
-        return out
-    return [_batch(robot, cf.task, "closed-form:" + cf.family, q[:, b], rp[:, b], rr[:, b],
+        keep = V.keep_mask(q[0], st[0], 1e-9 if unique else -1.0)
+        w0, a0 = int(why[0]), float(amount[0])
+        rpl, rrl, stl, bl = rp[0].tolist(), rr[0].tolist(), st[0].tolist(), bad[0].tolist()
+        return [_result(robot, cf, b, q[0, b], rpl[b], rrl[b], stl[b], w0, a0, tol, rot_tol,
+                        bl[b]) for b in range(B) if keep[b]]
+    return [_batch(robot, cf.task, cf.solver, q[:, b], rp[:, b], rr[:, b],
                    st[:, b], why, amount, [cf.labels[b]] * A.shape[0],
-                   np.zeros(A.shape[0], dtype=np.int64), tol, rot_tol) for b in range(B)]
+                   np.zeros(A.shape[0], dtype=np.int64), tol, rot_tol, bad[:, b])
+            for b in range(B)]
 
 
 def _batch(robot: "Robot", task: tuple[str, ...], solver: str, q: np.ndarray, rp: np.ndarray,
            rr: np.ndarray, st: np.ndarray, why: np.ndarray, amount: np.ndarray,
            config: list[frozenset[str]], iters: np.ndarray, tol: float,
-           rot_tol: float) -> IKBatchResult:
+           rot_tol: float, bad: np.ndarray | None = None) -> IKBatchResult:
     st = np.asarray(st, dtype=np.int8)
-    msgs = tuple("" if s == 0 else _message(robot, int(s), int(why[k]), float(amount[k]),
-                                            q[k], float(rp[k]), float(rr[k]), tol, rot_tol)
-                 for k, s in enumerate(st))
+    badl = [-1] * st.shape[0] if bad is None else bad.tolist()
+
+    def explain() -> tuple[str, ...]:
+        return tuple("" if s == 0 else _message(robot, s, w, a, qk, p, r, tol, rot_tol,
+                                                bad=m)
+                     for s, w, a, qk, p, r, m in zip(st.tolist(), why.tolist(),
+                                                     amount.tolist(), q, rp.tolist(),
+                                                     rr.tolist(), badl))
+
     return IKBatchResult(ok=st <= 1, q=q, status=st, residual=np.stack([rp, rr], axis=1),
-                         task=task, config=tuple(config), iterations=iters, messages=msgs,
-                         solver=solver)
+                         task=task, config=tuple(config), iterations=iters, solver=solver,
+                         explain=explain)
 
 
-def _pick(cf: ClosedForm, q: np.ndarray, st: np.ndarray, q0: np.ndarray,
-          wanted: frozenset[str]) -> np.ndarray:
-    """Index (N,) of the branch to return: ok and matching config, nearest q0; else the
-    nearest matching branch with a q; else any matching branch."""
-    match = np.array([wanted <= lab for lab in cf.labels])
-    if not match.any():
-        known = sorted(set().union(*cf.labels))
-        raise ParameterError(f"config {' '.join(sorted(wanted))} names no configuration of this "
-                             f"arm ({cf.family}); its labels are: "
-                             f"{', '.join(known) if known else 'none'}")
-    dist = np.sum((q - q0) ** 2, axis=-1)
-    dist = np.where(np.isnan(dist), np.inf, dist)
-    big = np.where(match[None, :], 0.0, np.inf)
-    okd = np.where(st <= 1, dist, np.inf) + big
-    lim = np.where(st == V.JOINT_LIMITS, dist, np.inf) + big
-    other = np.where(np.isfinite(dist), dist + 1e6, 1e12) + big
-    best = np.minimum(np.minimum(okd, lim + 1e3), other)
-    return np.argmin(best, axis=1)
+_MATCH: dict[tuple[int, frozenset[str]], np.ndarray] = {}
+
+
+def _match(cf: ClosedForm, wanted: frozenset[str]) -> np.ndarray:
+    """Which branches of cf carry every label in ``wanted`` (cached)."""
+    key = (id(cf), wanted)
+    m = _MATCH.get(key)
+    if m is None:
+        m = np.array([wanted <= lab for lab in cf.labels])
+        if not m.any():
+            known = sorted(set().union(*cf.labels))
+            raise ParameterError(f"config {' '.join(sorted(wanted))} names no configuration of "
+                                 f"this arm ({cf.family}); its labels are: "
+                                 f"{', '.join(known) if known else 'none'}")
+        if len(_MATCH) > 4096:
+            _MATCH.clear()
+        _MATCH[key] = m
+    return m
 
 
 def ik(robot: "Robot", T: object, *, q0: object = None, config: object = None,
@@ -299,17 +318,19 @@ def ik(robot: "Robot", T: object, *, q0: object = None, config: object = None,
             raise ParameterError(f"config {' '.join(sorted(wanted))}: the numeric solver "
                                  f"does not choose configurations; give q0 instead")
         return _ik_numeric(robot, A, single, qs, tol, rot_tol, numeric)
-    q, rp, rr, st, why, amount = _run_closed(robot, cf, A, qs, tol, rot_tol, limit_tol,
-                                             singular_tol)
-    pick = _pick(cf, q, st, qs, wanted)
+    q, rp, rr, st, why, amount, bad = _run_closed(robot, cf, A, qs, tol, rot_tol, limit_tol,
+                                                  singular_tol)
+    pick = V.pick(q, st, qs, _match(cf, wanted))
     N = A.shape[0]
+    if single:
+        b = int(pick[0])
+        return _result(robot, cf, b, q[0, b], float(rp[0, b]), float(rr[0, b]), int(st[0, b]),
+                       int(why[0]), float(amount[0]), tol, rot_tol, int(bad[0, b]))
     idx = np.arange(N)
     qb, rpb, rrb, stb = q[idx, pick], rp[idx, pick], rr[idx, pick], st[idx, pick]
-    if single:
-        return _result(robot, cf, int(pick[0]), qb[0], float(rpb[0]), float(rrb[0]),
-                       int(stb[0]), int(why[0]), float(amount[0]), tol, rot_tol)
-    return _batch(robot, cf.task, "closed-form:" + cf.family, qb, rpb, rrb, stb, why, amount,
-                  [cf.labels[int(b)] for b in pick], np.zeros(N, dtype=np.int64), tol, rot_tol)
+    return _batch(robot, cf.task, cf.solver, qb, rpb, rrb, stb, why, amount,
+                  [cf.labels[b] for b in pick.tolist()], np.zeros(N, dtype=np.int64), tol,
+                  rot_tol, bad[idx, pick])
 
 
 def _ik_numeric(robot: "Robot", A: np.ndarray, single: bool, q0: np.ndarray, tol: float,
