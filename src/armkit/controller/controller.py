@@ -351,7 +351,12 @@ class Controller:
         self._log(f"speed {self._program_speed:g}%")
 
     def set_monitor_speed(self, percent: float) -> None:
-        """The monitor speed, percent (the VAL monitor's ``SPEED``)."""
+        """The monitor speed, percent (the VAL monitor's ``SPEED``).
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.set_monitor_speed(20); ctl.speed_fraction
+        0.2
+        """
         self._monitor = _percent(percent, "monitor speed")
 
     @property
@@ -361,7 +366,13 @@ class Controller:
 
     def set_tool_speed(self, mps: float) -> None:
         """Linear tool speed (m/s) of straight-line motions (VAL ``SPEED v MMPS``), scaled by
-        the monitor speed; reorientation stays within the joints' limits."""
+        the monitor speed; reorientation stays within the joints' limits.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.set_tool_speed(0.1)
+        >>> ctl.log[-1].message
+        'tool speed 100 mm/s'
+        """
         v = float(mps)
         if not (math.isfinite(v) and v >= MIN_TOOL_SPEED):
             raise ParameterError(f"tool speed: expected a speed >= {MIN_TOOL_SPEED:g} m/s, "
@@ -371,7 +382,13 @@ class Controller:
 
     def set_accel(self, accel_percent: float, decel_percent: float | None = None) -> None:
         """Acceleration and deceleration, percent of the rated ones (at most 100). The
-        profiles are symmetric, so the smaller of the two is used for both."""
+        profiles are symmetric, so the smaller of the two is used for both.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.set_accel(50, 80)
+        >>> ctl.move(("joints", [0.5, 1.2, -1.6, 0, 0, 0])); round(ctl.time, 2)
+        0.88
+        """
         a = _percent(accel_percent, "ACCEL", upper=100.0)
         d = a if decel_percent is None else _percent(decel_percent, "ACCEL decel", upper=100.0)
         self._accel = (a, d)
@@ -379,7 +396,13 @@ class Controller:
     def request_config(self, labels: object) -> None:
         """Ask for configuration labels (LEFTY/RIGHTY, ABOVE/BELOW, FLIP/NOFLIP) at the next
         joint-interpolated motion to a transformation. A later request replaces the earlier
-        label of the same pair."""
+        label of the same pair.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.request_config("lefty above")
+        >>> sorted(ctl.requested_config)
+        ['ABOVE', 'LEFTY']
+        """
         from armkit.kinematics.ik.labels import OPPOSITE, parse_config
 
         new = parse_config(labels)
@@ -388,17 +411,37 @@ class Controller:
         self._log(f"configuration requested: {' '.join(sorted(self._config_request))}")
 
     def set_tool(self, T: object) -> None:
-        """The TOOL transform (4, 4): the tool frame relative to the robot's last frame."""
+        """The TOOL transform (4, 4): the tool frame relative to the robot's last frame.
+
+        >>> from armkit.models import get
+        >>> from armkit.spatial import transl
+        >>> ctl = Controller(get("puma560")); ctl.set_tool(transl([0, 0, 0.1]))
+        >>> ctl.pose[:3, 3].round(4).tolist()
+        [0.0203, -0.15, 1.6354]
+        """
         self._retool(check_transform(T, "TOOL").copy(), self._base)
         self._log("tool set")
 
     def set_base(self, T: object) -> None:
-        """The BASE transform (4, 4): the robot's base frame in the world."""
+        """The BASE transform (4, 4): the robot's base frame in the world.
+
+        >>> from armkit.models import get
+        >>> from armkit.spatial import transl
+        >>> ctl = Controller(get("puma560")); ctl.set_base(transl([1.0, 0, 0]))
+        >>> ctl.pose[:3, 3].round(4).tolist()
+        [1.0203, -0.15, 1.5354]
+        """
         self._retool(self._tool, check_transform(T, "BASE").copy())
         self._log("base set")
 
     def context(self, line: int, instruction: str) -> None:
-        """Name the program line now running (used in the log)."""
+        """Name the program line now running (used in the log).
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.context(12, "DELAY 1"); ctl.delay(1)
+        >>> ctl.log[-1]
+        Event(time=1.0, line=12, instruction='DELAY 1', message='delay 1 s')
+        """
         self._line, self._instruction = int(line), str(instruction)
 
     # ================================================================== motion
@@ -419,6 +462,13 @@ class Controller:
         ControllerFault
             kind ``"unreachable"``, ``"joint_limit"``, ``"singular"``, ``"speed"``,
             ``"floor"`` or ``"time_budget"``; nothing has moved.
+
+        >>> from armkit.models import get
+        >>> from armkit.spatial import zyz2tr
+        >>> ctl = Controller(get("puma560"))
+        >>> T = zyz2tr(np.radians([0, 180, 0]), [0.6, 0.1, 0.4])    # tool pointing down
+        >>> ctl.move(T); bool(np.allclose(ctl.pose, T)), round(ctl.time, 2)
+        (True, 1.16)
         """
         q1, used_request = self._target(target, "MOVE")
         vmax, amax = self._limits()
@@ -439,6 +489,14 @@ class Controller:
         the IK branch). A line that would need a change of configuration (a pending
         request that differs, or an end pose reachable only in another configuration)
         faults with kind ``"config"``.
+
+        >>> from armkit.models import get
+        >>> from armkit.spatial import transl, zyz2tr
+        >>> ctl = Controller(get("puma560"))
+        >>> ctl.move(zyz2tr(np.radians([0, 180, 0]), [0.6, 0.1, 0.4]))
+        >>> ctl.move_straight(transl([0, 0, 0.1]) @ ctl.pose)       # 100 mm straight up
+        >>> ctl.pose[:3, 3].round(6).tolist()
+        [0.6, 0.1, 0.5]
         """
         try:
             from armkit.trajectory import cartesian_line
@@ -506,7 +564,13 @@ class Controller:
 
     @_logs_faults
     def move_joints_delta(self, dq: Mapping[int, float]) -> None:
-        """Joint-interpolated move by increments: joint index (1-based) -> change (rad/m)."""
+        """Joint-interpolated move by increments: joint index (1-based) -> change (rad/m).
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.move_joints_delta({1: 0.5})
+        >>> ctl.q.round(3).tolist()
+        [0.5, 1.571, -1.571, 0.0, 0.0, 0.0]
+        """
         q1 = self._q.copy()
         for j, d in dict(dq).items():
             jj = self._joint_index(j)
@@ -521,7 +585,13 @@ class Controller:
     @_logs_faults
     def drive(self, joint: int, change: float, speed_percent: float) -> None:
         """Move one joint by ``change`` (rad or m) at ``speed_percent`` of its rated speed
-        and acceleration (times the monitor speed)."""
+        and acceleration (times the monitor speed).
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.drive(1, 0.5, 50)
+        >>> round(float(ctl.q[0]), 3), round(ctl.time, 2)
+        (0.5, 0.91)
+        """
         j = self._joint_index(joint)
         sp = _percent(speed_percent, "DRIVE speed")
         frac = sp / 100.0 * self._monitor / 100.0
@@ -538,7 +608,13 @@ class Controller:
 
     @_logs_faults
     def ready(self) -> None:
-        """Joint move to the robot's ``ready`` pose."""
+        """Joint move to the robot's ``ready`` pose.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560"), q0=np.zeros(6)); ctl.ready()
+        >>> ctl.q.round(4).tolist()
+        [0.0, 1.5708, -1.5708, 0.0, 0.0, 0.0]
+        """
         self.move(("joints", self.robot.poses["ready"]))
 
     @_logs_faults
@@ -563,7 +639,13 @@ class Controller:
     @_logs_faults
     def open_gripper(self, immediate: bool = False) -> None:
         """Open the fingers: at the start of the next motion, or now (then the gripper's
-        ``speed_s`` passes). A held part is released where it is."""
+        ``speed_s`` passes). A held part is released where it is.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.close_gripper(True); ctl.open_gripper(True)
+        >>> ctl.gripper.open, round(ctl.time, 2), ctl.outputs
+        (True, 0.4, {5: True, 6: False})
+        """
         act = GripperAction(close=False)
         if immediate:
             self._gripper_now(act, self.cell.gripper.speed_s, "open")
@@ -576,7 +658,13 @@ class Controller:
                       force: float | None = None) -> None:
         """Close the fingers, to ``gap`` (m) or fully, with ``force`` (N) or the gripper's
         ``max_force``: at the start of the next motion, or now. A part between the fingers
-        at its location is picked (see :meth:`armkit.controller.parts.Parts.pick`)."""
+        at its location is picked (see :meth:`armkit.controller.parts.Parts.pick`).
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.close_gripper(True, gap=0.05, force=20.0)
+        >>> g = ctl.gripper; g.open, round(g.gap_m, 3), g.holding
+        (False, 0.05, None)
+        """
         g = self.cell.gripper
         if gap is not None:
             gv = float(gap)
@@ -598,7 +686,12 @@ class Controller:
 
     @_logs_faults
     def grasp(self, min_gap: float) -> bool:
-        """Close now; False when the fingers end below ``min_gap`` (m): nothing was gripped."""
+        """Close now; False when the fingers end below ``min_gap`` (m): nothing was gripped.
+
+        >>> from armkit.models import get
+        >>> Controller(get("puma560")).grasp(0.01)      # nothing between the fingers
+        False
+        """
         self.close_gripper(True)
         ok = self._gripper.gap >= float(min_gap) - 1e-12
         self._log(f"grasp: gap {self._gripper.gap * 1e3:.1f} mm "
@@ -608,13 +701,24 @@ class Controller:
     @_logs_faults
     def center(self) -> None:
         """Close slowly until contact (twice the gripper time); a gripped part is re-seated
-        with its grasp frame on the tool frame."""
+        with its grasp frame on the tool frame.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.center(); round(ctl.time, 2)
+        0.4
+        """
         self._gripper_now(GripperAction(close=True), 2 * self.cell.gripper.speed_s, "center")
         if self._gripper.holding is not None:
             self._parts.center(self._gripper.holding)
 
     def relax(self) -> None:
-        """Both gripper valves off: no force; the fingers (and any part) stay where they are."""
+        """Both gripper valves off: no force; the fingers (and any part) stay where they are.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.close_gripper(True); ctl.relax()
+        >>> ctl.gripper.relaxed, ctl.gripper.force_n, ctl.outputs
+        (True, 0.0, {5: False, 6: False})
+        """
         g = self.cell.gripper
         for s in (g.open_signal, g.close_signal):
             if s is not None:
@@ -626,7 +730,12 @@ class Controller:
         self._deliver()
 
     def operate_tool(self, rpm: float) -> None:
-        """Run a powered tool at ``rpm`` (0 stops it)."""
+        """Run a powered tool at ``rpm`` (0 stops it).
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.operate_tool(1500); ctl.gripper.tool_rpm
+        1500.0
+        """
         r = float(rpm)
         if not math.isfinite(r):
             raise NonFiniteError(f"OPERATE TOOL: rpm must be finite, got {rpm!r}")
@@ -636,7 +745,13 @@ class Controller:
     # ================================================================== signals
     def signal(self, n: int, on: bool) -> None:
         """Set output ``n``. Turning on the cell's gripper open / close line opens / closes
-        the gripper at once (without waiting for the fingers)."""
+        the gripper at once (without waiting for the fingers).
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560")); ctl.signal(6, True)    # the cell's close line
+        >>> ctl.outputs, ctl.gripper.open
+        ({6: True}, False)
+        """
         port = self._port(n)
         self._signals.set_output(port, bool(on), self.time)
         self._log(f"output {port} {'on' if on else 'off'}")
@@ -649,7 +764,13 @@ class Controller:
         self._deliver()
 
     def input(self, n: int) -> bool:
-        """State of input ``n`` now (from the cell's script; off when not scripted)."""
+        """State of input ``n`` now (from the cell's script; off when not scripted).
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560"), {"inputs": {3: {"follows": 4}}})
+        >>> ctl.input(3), (ctl.signal(4, True), ctl.input(3))[1]
+        (False, True)
+        """
         return self._signals.input(self._port(n), self.time)
 
     @_logs_faults
@@ -660,6 +781,15 @@ class Controller:
         interrupted the wait (see :meth:`watch`). After ``timeout`` seconds (default: the
         cell's ``wait_timeout``) time stands at the deadline and ``ControllerFault`` of kind
         ``"timeout"`` is raised; at the time budget, kind ``"time_budget"``.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560"), {"inputs": {12: [{"at": 2.0, "on": True}]}})
+        >>> ctl.wait_input(12), ctl.time
+        (True, 2.0)
+        >>> ctl.wait_input(13, timeout=1.5)
+        Traceback (most recent call last):
+        ...
+        armkit.errors.ControllerFault: WAIT: input 13 did not turn on within 1.5 s (simulated)
         """
         port = self._port(n)
         want = bool(on)
@@ -707,17 +837,36 @@ class Controller:
         progress is also interrupted at that tick: it stops there (``reacti_stop="halt"``,
         the default) or brakes from there to rest within the joints' deceleration limits
         (``reacti_stop="brake"``, see :meth:`armkit.controller.motion.Motion.stopped`).
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560"), {"inputs": {16: [{"at": 0.3, "on": True}]}})
+        >>> ctl.watch(16, immediate=True)
+        >>> ctl.move(("joints", [1.0, 1.2, -1.6, 0, 0, 0])); round(ctl.time, 2)
+        0.3
+        >>> ctl.pop_reaction()
+        Reaction(port=16, on=True, time=0.3, immediate=True)
         """
         port = self._port(n)
         self._watches[port] = _Watch(bool(on), bool(immediate), callback,
                                      self._signals.input(port, self.time))
 
     def unwatch(self, n: int) -> None:
-        """Stop watching input ``n`` (IGNORE); no error when it was not watched."""
+        """Stop watching input ``n`` (IGNORE); no error when it was not watched.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560"), {"inputs": {16: [{"at": 0.3, "on": True}]}})
+        >>> ctl.watch(16); ctl.unwatch(16); ctl.delay(1.0); ctl.reactions
+        []
+        """
         self._watches.pop(self._port(n), None)
 
     def pop_reaction(self) -> Reaction | None:
-        """The earliest reaction not yet taken, or None."""
+        """The earliest reaction not yet taken, or None.
+
+        >>> from armkit.models import get
+        >>> Controller(get("puma560")).pop_reaction() is None
+        True
+        """
         return self._reactions.pop(0) if self._reactions else None
 
     @property

@@ -133,7 +133,13 @@ def joint_motion(q0: np.ndarray, q1: np.ndarray, vmax: np.ndarray, amax: np.ndar
 
 
 def stretch_factor(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: float) -> float:
-    """How much slower ``traj`` must run for its sampled peaks to respect the limits."""
+    """How much slower ``traj`` must run for its sampled peaks to respect the limits
+    (speeds scale with 1/f, accelerations with 1/f^2).
+
+    >>> from armkit.trajectory import cubic
+    >>> round(stretch_factor(cubic(0.0, 1.0, 1.0), np.ones(()), np.full((), 100.0), 0.01), 3)
+    1.5
+    """
     if traj.duration <= 0:
         return 1.0
     k = max(8, int(math.ceil(traj.duration / dt)) * 2)

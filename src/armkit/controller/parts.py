@@ -57,6 +57,19 @@ class Parts:
         The cell's transformation locations (world, m), to name where a part rests.
     angle_tol : float
         Largest angle (rad) between the tool's z axis and the part's z axis for a pick.
+
+    Examples
+    --------
+    >>> from armkit.controller.cell import load_cell
+    >>> from armkit.spatial import transl
+    >>> cell = load_cell({"locations": {"A": [500, 0, 300], "B": [0, 500, 300]},
+    ...                   "parts": [{"name": "w", "at": "A", "size": [40, 40, 40]}]})
+    >>> parts = Parts(cell.parts, {k: v.value for k, v in cell.locations.items()},
+    ...               angle_tol=0.26)
+    >>> parts.present("A", 0.0), parts.pick(cell.location("A").value, 0.0, 0.08, 0.0)
+    (True, 'w')
+    >>> parts.release("w", cell.location("B").value), parts.present("A", 1.0)
+    ('B', False)
     """
 
     def __init__(self, specs: tuple[PartSpec, ...], locations: dict[str, np.ndarray], *,
