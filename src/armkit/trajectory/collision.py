@@ -18,10 +18,12 @@ from typing import Any
 
 import numpy as np
 
+from armkit.errors import ShapeError
+
 
 def segment_distance(p1: np.ndarray, q1: np.ndarray, p2: np.ndarray, q2: np.ndarray
                      ) -> np.ndarray:
-    """Shortest distance between segments p1-q1 and p2-q2 (arrays (..., 3)), batched.
+    """Shortest distance between segments p1-q1 and p2-q2 (arrays (..., 3), broadcast).
 
     Examples
     --------
@@ -29,34 +31,16 @@ def segment_distance(p1: np.ndarray, q1: np.ndarray, p2: np.ndarray, q2: np.ndar
     ...                  np.array([0.5, 1, 0]), np.array([0.5, 2, 0])).item()
     1.0
     """
-    def cols(x: np.ndarray) -> np.ndarray:     # (3, ...) contiguous: fast component maths
-        return np.ascontiguousarray(np.moveaxis(np.asarray(x, dtype=np.float64), -1, 0))
+    from armkit.trajectory._collision_kernels import distances
 
-    P1, P2 = cols(p1), cols(p2)
-    d1 = cols(q1) - P1
-    d2 = cols(q2) - P2
-    r = P1 - P2
-
-    def dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-
-    a, e, f, c, b = dot(d1, d1), dot(d2, d2), dot(d2, r), dot(d1, r), dot(d1, d2)
-    tiny = 1e-18
-    pa, pe = a <= tiny, e <= tiny
-    safe_a = np.where(pa, 1.0, a)
-    safe_e = np.where(pe, 1.0, e)
-    denom = a * e - b * b
-    s = np.where(denom > tiny * np.maximum(a * e, tiny),
-                 np.clip((b * f - c * e) / np.where(denom > 0, denom, 1.0), 0.0, 1.0), 0.0)
-    t = (b * s + f) / safe_e
-    s = np.where(t < 0.0, np.clip(-c / safe_a, 0.0, 1.0),
-                 np.where(t > 1.0, np.clip((b - c) / safe_a, 0.0, 1.0), s))
-    t = np.clip(t, 0.0, 1.0)
-    # degenerate segments (points)
-    s = np.where(pa, 0.0, np.where(pe, np.clip(-c / safe_a, 0.0, 1.0), s))
-    t = np.where(pe, 0.0, np.where(pa, np.clip(f / safe_e, 0.0, 1.0), t))
-    gap = r + s * d1 - t * d2
-    return np.sqrt(dot(gap, gap))
+    arrs = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64) for x in (p1, q1, p2, q2)))
+    if arrs[0].shape[-1:] != (3,):
+        raise ShapeError(f"segment end points must have shape (..., 3); got {arrs[0].shape}")
+    shape = arrs[0].shape[:-1]
+    flat = [np.ascontiguousarray(x.reshape(-1, 3)) for x in arrs]
+    out = np.empty(flat[0].shape[0])
+    distances(flat[0], flat[1], flat[2], flat[3], out)
+    return out.reshape(shape)
 
 
 @dataclass(frozen=True)
@@ -162,16 +146,16 @@ def first_collision(robot: Any, q: np.ndarray, *, floor: float | None = 0.0,
     if self_collision:
         I, J = _free_pairs(robot, radii)
         if I.size:
-            d = segment_distance(starts[:, I], ends[:, I], starts[:, J], ends[:, J])
-            hit = d < radii[I] + radii[J]
-            rows = np.flatnonzero(hit.any(axis=1))
-            if rows.size and rows[0] < first:
-                k = int(rows[0])
-                p = int(np.flatnonzero(hit[k])[0])
+            from armkit.trajectory._collision_kernels import first_overlap
+
+            k, p, d = first_overlap(np.ascontiguousarray(starts[:first]),
+                                    np.ascontiguousarray(ends[:first]), I, J,
+                                    radii[I] + radii[J])
+            if k >= 0:
                 name = [f"link {x + 1}" if x < radii.size - 1 else "the tool"
                         for x in (I[p], J[p])]
-                found = Contact(k, "self", f"{name[0]} and {name[1]} collide (their capsules "
-                                           f"overlap by {radii[I[p]] + radii[J[p]] - d[k, p]:.3g} m)")
+                found = Contact(int(k), "self", f"{name[0]} and {name[1]} collide (their "
+                                f"capsules overlap by {radii[I[p]] + radii[J[p]] - d:.3g} m)")
     return found
 
 
