@@ -246,3 +246,11 @@ def test_random_moves_never_exceed_limits(puma, u, speed):
     assert np.all(np.abs(s.qd) <= puma.qd_max * frac * (1 + 1e-9) + 1e-12)
     assert np.all((s.q >= lo - 1e-9) & (s.q <= hi + 1e-9))
     assert np.allclose(ctl.q, q)
+
+
+def test_unreadable_target_is_a_shape_error(puma):
+    ctl = Controller(puma)
+    with pytest.raises(ShapeError, match="expected a"):
+        ctl.move("PICK-UP")
+    with pytest.raises(ShapeError):
+        ctl.move(("joints", [[1, 2], [3]]))

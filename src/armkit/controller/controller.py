@@ -475,7 +475,7 @@ class Controller:
         if via is None:
             m = joint_motion(self._q, q1, vmax, amax, self._dt, max_duration=self._left())
         else:
-            qv, _ = self._target(via, "MOVE VIA", consume=False)
+            qv, _ = self._target(via, "MOVE VIA")
             m = via_motion(self._q, qv, q1, vmax, amax, self._dt, max_duration=self._left())
             check_limits(self.robot.qlim, m.q, "the move through the via point")
         self._run(m, "move", consume_request=used_request)
@@ -944,13 +944,16 @@ class Controller:
         return (self.robot.qd_max * frac,
                 self.robot.qdd_max * frac * min(self._accel) / 100.0)
 
-    def _target(self, target: object, what: str, *, consume: bool = True
-                ) -> tuple[np.ndarray, bool]:
+    def _target(self, target: object, what: str) -> tuple[np.ndarray, bool]:
         """Joint vector for a motion target; True when it used the configuration request."""
         kind, value = "pose", target
         if isinstance(target, tuple) and len(target) == 2 and isinstance(target[0], str):
             kind, value = target
-        arr = np.asarray(value, dtype=np.float64)
+        try:
+            arr = np.asarray(value, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ShapeError(f"{what}: expected a (4, 4) pose or {self.robot.n} joint "
+                             f"values, got {value!r}") from None
         if kind == "joints" or (kind == "pose" and arr.ndim == 1):
             q = self._joints(arr, f"{what} target")
             check_limits(self.robot.qlim, q[None], f"{what} to the precision point")
