@@ -256,3 +256,25 @@ def test_vector_blocks_and_row_fallback_agree(name):
     Q[2 * K._B + 7, 1] = np.nan
     with pytest.raises(NonFiniteError):
         r.fk(Q)
+
+
+@needs_numba
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
+def test_child_forked_after_threaded_batches_still_computes():
+    """GNU OpenMP kills a child forked after threads ran when it starts threads again;
+    such a child stays on one thread."""
+    code = f"""
+        import json, os
+        import numpy as np
+        from armkit.models import get
+        r = get("puma560")
+        Q = np.random.default_rng(0).random(({K.PARALLEL_MIN} + 100, 6))
+        r.fk(Q)
+        T0 = r.fk(Q)  # the threaded kernel
+        pid = os.fork()
+        if pid == 0:
+            os._exit(0 if np.array_equal(r.fk(Q), T0) else 3)
+        _, status = os.waitpid(pid, 0)
+        print(json.dumps(os.waitstatus_to_exitcode(status)))
+    """
+    assert _run(code, {}) == 0

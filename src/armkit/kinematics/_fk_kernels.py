@@ -25,6 +25,7 @@ public ``fk`` then uses the vectorised numpy path instead.
 """
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from typing import Any
 
@@ -359,14 +360,29 @@ def _fk_threads(Q, P, out):  # type: ignore[no-untyped-def]
 
 
 _PARALLEL: list[Callable[..., Any]] = []
+#: set in a child forked after the threaded kernel ran: GNU OpenMP (numba's usual
+#: threading layer) kills such a child when it starts threads, so it stays on one thread
+_FORKED_AFTER_THREADS = [False]
+
+
+def _after_fork_in_child() -> None:
+    if _PARALLEL:
+        _FORKED_AFTER_THREADS[0] = True
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_after_fork_in_child)
 
 
 def fk_parallel() -> Callable[..., Any]:
-    """The multi-threaded batch kernel, compiled or loaded from cache on first request.
+    """The multi-threaded batch kernel, compiled or loaded from cache on first request
+    (the one-thread kernel in a process forked after threads ran).
 
     Its chunks of rows are handed to the threads one at a time (numba's chunk size 1,
     set around each call), so that a core busy with other work does not stall the call.
     """
+    if _FORKED_AFTER_THREADS[0]:
+        return fk_serial  # type: ignore[no-any-return]
     if not _PARALLEL:
         import numba
 
