@@ -97,8 +97,10 @@ def manipulability(robot: "Robot", q: object, *, task: object = "all") -> Any:
     return np.prod(s, axis=-1)
 
 
-def condition_number(robot: "Robot", q: object, *, task: object = "all") -> Any:
-    """sigma_max / sigma_min of the task rows (inf at a singularity).
+def condition_number(robot: "Robot", q: object, *, task: object = "all",
+                     tol: float = 1e-12) -> Any:
+    """sigma_max / sigma_min of the task rows; inf at a singularity, i.e. where
+    sigma_min <= tol * sigma_max (rounding leaves sigma_min ~ 1e-17 there, not 0).
 
     >>> import numpy as np
     >>> from armkit.models import get
@@ -106,9 +108,8 @@ def condition_number(robot: "Robot", q: object, *, task: object = "all") -> Any:
     2.618034
     """
     s = singular_values(robot, q, task=task)
-    with np.errstate(divide="ignore"):
-        return np.where(s[..., -1] > 0, s[..., 0] / np.where(s[..., -1] > 0, s[..., -1], 1),
-                        np.inf)
+    good = s[..., -1] > tol * s[..., 0]
+    return np.where(good, s[..., 0] / np.where(good, s[..., -1], 1.0), np.inf)
 
 
 class Regularity(enum.Enum):

@@ -104,7 +104,7 @@ def _vec(x: object, k: int, name: str) -> np.ndarray:
 
 def resolved_rate(robot: "Robot", q0: object, *, twist: object = None, target: object = None,
                   duration: float, dt: float = 0.01, task: object = "all",
-                  frame: str = "base", gain: float = 20.0, sigma_tol: float = 1e-3,
+                  frame: str = "base", gain: float | None = None, sigma_tol: float = 1e-3,
                   eps: float = 0.05, lambda_max: float = 0.05,
                   limit_gain: float = 0.0) -> RateResult:
     """Move the tool along a constant twist (or to a pose) for ``duration`` seconds.
@@ -119,8 +119,11 @@ def resolved_rate(robot: "Robot", q0: object, *, twist: object = None, target: o
         Alternatively a pose to reach in ``duration`` along a straight line (and a rotation
         about a fixed axis).
     task : rows to control (``"vx vy"`` for a planar arm); the others are left free.
-    gain : float
-        Drift correction, 1/s (a pose error decays like exp(-gain t)).
+    gain : float, optional
+        Drift correction, 1/s: the commanded twist adds ``gain`` times the pose error.
+        Default 1 / dt (dead-beat: each step aims at the wanted pose of the next sample,
+        so the error stays at the one-step integration error and never accumulates);
+        0 switches the correction off.
     sigma_tol : float
         Stop when the smallest singular value of the task Jacobian falls below this.
     eps, lambda_max : damping of :func:`~armkit.kinematics.differential.joint_rates`.
@@ -142,6 +145,8 @@ def resolved_rate(robot: "Robot", q0: object, *, twist: object = None, target: o
         raise ParameterError(f"duration and dt: expected 0 < dt <= duration, got "
                              f"{duration!r}, {dt!r}")
     rows = list(task_rows(task))
+    if gain is None:
+        gain = 1.0 / dt
     T0 = robot.fk(qa)
     p0, R0 = T0[:3, 3].copy(), T0[:3, :3].copy()
     if twist is not None:
