@@ -262,7 +262,7 @@ def test_vector_blocks_and_row_fallback_agree(name):
 @pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
 def test_child_forked_after_threaded_batches_still_computes():
     """GNU OpenMP kills a child forked after threads ran when it starts threads again;
-    such a child stays on one thread."""
+    a forked child stays on one thread."""
     code = f"""
         import json, os
         import numpy as np

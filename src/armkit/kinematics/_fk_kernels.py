@@ -360,14 +360,14 @@ def _fk_threads(Q, P, out):  # type: ignore[no-untyped-def]
 
 
 _PARALLEL: list[Callable[..., Any]] = []
-#: set in a child forked after the threaded kernel ran: GNU OpenMP (numba's usual
-#: threading layer) kills such a child when it starts threads, so it stays on one thread
-_FORKED_AFTER_THREADS = [False]
+#: set in a forked child: GNU OpenMP (numba's usual threading layer) kills a child that
+#: starts threads when its parent had run any threaded kernel (armkit's or another's), so
+#: a forked child (typically a pool worker already) stays on one thread
+_FORKED = [False]
 
 
 def _after_fork_in_child() -> None:
-    if _PARALLEL:
-        _FORKED_AFTER_THREADS[0] = True
+    _FORKED[0] = True
 
 
 if hasattr(os, "register_at_fork"):
@@ -376,12 +376,12 @@ if hasattr(os, "register_at_fork"):
 
 def fk_parallel() -> Callable[..., Any]:
     """The multi-threaded batch kernel, compiled or loaded from cache on first request
-    (the one-thread kernel in a process forked after threads ran).
+    (the one-thread kernel in a forked child).
 
     Its chunks of rows are handed to the threads one at a time (numba's chunk size 1,
     set around each call), so that a core busy with other work does not stall the call.
     """
-    if _FORKED_AFTER_THREADS[0]:
+    if _FORKED[0]:
         return fk_serial  # type: ignore[no-any-return]
     if not _PARALLEL:
         import numba
