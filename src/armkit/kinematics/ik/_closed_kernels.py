@@ -82,14 +82,16 @@ def planar2(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
 
 
 @njit
-def elbow_position(x, y, z, g, hold1, tol, sing, out, codes):  # type: ignore
+def elbow_position(x, y, z, g, hold1, hold2, tol, sing, out, codes):  # type: ignore
     """Shoulder, upper arm and forearm of an elbow arm for the wrist centre (x, y, z).
 
     g = (d1, a2, L, beta, delta, s_alpha1): L and beta give the forearm (L = a3, beta = 0
     for the notes' elbow arm; L = sqrt(a3^2 + d4^2), beta = atan2(d4, a3) for the PUMA);
     delta = s_alpha1 (d2 + d3) is the shoulder offset with sin(theta1 - phi) = delta / r.
     Branches: 0 RIGHTY ABOVE, 1 RIGHTY BELOW, 2 LEFTY ABOVE, 3 LEFTY BELOW.
-    out (4, 3) gets the DH angles; codes (4,); returns (why, amount).
+    out (4, 3) gets the DH angles; codes (4,); returns (why, amount). hold1, hold2: the
+    DH angles theta1, theta2 take where they are free (wrist centre on z0; wrist centre at
+    the shoulder, possible when a2 = L).
     """
     d1, a2, L, beta, delta, sa = g[0], g[1], g[2], g[3], g[4], g[5]
     r = math.hypot(x, y)
@@ -126,11 +128,13 @@ def elbow_position(x, y, z, g, hold1, tol, sing, out, codes):  # type: ignore
         fwd = 1.0 if X * sa >= 0.0 else -1.0
         Y = sa * s
         t2, t3p, s3 = two_link(X, Y, a2, L, D, up_sign * fwd)
+        if rho < sing:  # folded onto the shoulder: theta2 is free; hold it
+            t2 = hold2
         out[b, 0] = t1
         out[b, 1] = t2
         out[b, 2] = t3p - beta
         c = 0
-        if singular_shoulder or abs(s3) < sing:
+        if singular_shoulder or abs(s3) < sing or rho < sing:
             c = 1
         codes[b] = c
     return 0, 0.0
@@ -142,8 +146,8 @@ def elbow3(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
     out = np.empty((4, 3))
     codes = np.empty(4, dtype=np.int8)
     for k in range(Tb.shape[0]):
-        w, am = elbow_position(Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3], g, hold[0], tol, sing,
-                               out, codes)
+        w, am = elbow_position(Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3], g, hold[0], hold[1], tol,
+                               sing, out, codes)
         why[k] = w
         amount[k] = am
         for b in range(4):
@@ -221,7 +225,7 @@ def puma(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
         x = Tb[k, 0, 3] - d6 * Tb[k, 0, 2]
         y = Tb[k, 1, 3] - d6 * Tb[k, 1, 2]
         z = Tb[k, 2, 3] - d6 * Tb[k, 2, 2]
-        w, am = elbow_position(x, y, z, ge, hold[0], tol, sing, out, codes)
+        w, am = elbow_position(x, y, z, ge, hold[0], hold[1], tol, sing, out, codes)
         why[k] = w
         amount[k] = am
         for arm in range(4):

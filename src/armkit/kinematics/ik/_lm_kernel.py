@@ -22,7 +22,7 @@ import math
 import numpy as np
 
 from armkit._accel import njit
-from armkit.kinematics.ik._verify import fk3x4, rot_angle, wrap_into
+from armkit.kinematics.ik._verify import fk3x4, wrap_into
 
 
 @njit
@@ -150,6 +150,7 @@ def lm_solve(Tt, q0, P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts,  
     T = np.empty((4, 4))
     J = np.empty((6, n))
     e = np.empty(6)
+    ev = np.empty(6)
     A = np.empty((n, n))
     g = np.empty(n)
     Lc = np.empty((n, n))
@@ -193,14 +194,21 @@ def lm_solve(Tt, q0, P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts,  
                 best_p = ep
                 best_r = er
             if ep <= tol_p and er <= tol_r:
-                # verify with armkit's fk chain (the same one fk() uses)
+                # verify with armkit's fk chain (the one fk() uses), on the same components
                 fk3x4(q, PF, Tf)
+                for i in range(3):
+                    for j in range(4):
+                        T[i, j] = Tf[i, j]
+                pose_err(Tt, T, ev)
                 vp = 0.0
+                vr = 0.0
                 for i in range(3):
                     if w[i] > 0.0:
-                        vp += (Tf[i, 3] - Tt[i, 3]) ** 2
+                        vp += ev[i] * ev[i]
+                    if w[i + 3] > 0.0:
+                        vr += ev[i + 3] * ev[i + 3]
                 vp = math.sqrt(vp)
-                vr = rot_angle(Tf, Tt) if use_rot else 0.0
+                vr = math.sqrt(vr)
                 if vp <= tol_p and vr <= tol_r:
                     return q, True, iters, attempt + 1, vp, vr
             damp = lam * E + mu

@@ -1,0 +1,113 @@
+"""``armkit ik ROBOT x y z [roll pitch yaw]``: inverse kinematics from the command line.
+
+Lengths in metres unless ``--mm``, angles in radians unless ``--deg``; the orientation is
+roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll)). Without an orientation, an arm that
+controls its orientation is solved for the position only (numerically). Exit status 0 when
+a solution is found (with ``--all``: at least one branch is ok), 1 when there is none, 2 on
+bad input.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+from typing import Any
+
+from armkit.cli._common import add_unit_flags, get_robot, joints_in, joints_out, numbers, \
+    print_json
+
+
+def _target(args: argparse.Namespace) -> tuple[Any, bool]:
+    from armkit.errors import ParameterError
+    from armkit.spatial import rpy2tr
+
+    v = numbers(args.pose, "pose")
+    if v.size not in (3, 6):
+        raise ParameterError(f"ik: expected x y z or x y z roll pitch yaw, got {v.size} "
+                             f"numbers")
+    p = v[:3] * (1e-3 if args.mm else 1.0)
+    rpy = v[3:] * (math.pi / 180.0 if args.deg else 1.0) if v.size == 6 else [0.0, 0.0, 0.0]
+    return rpy2tr(rpy, p), v.size == 6
+
+
+def _row(robot: Any, r: Any, args: argparse.Namespace) -> dict[str, Any]:
+    return {"ok": r.ok, "status": r.status.name,
+            "q": None if r.q is None else joints_out(robot, r.q, args),
+            "config": sorted(r.config), "residual": {"position_m": r.residual[0],
+                                                     "rotation_rad": r.residual[1]},
+            "task": list(r.task), "iterations": r.iterations, "solver": r.solver,
+            "message": r.message}
+
+
+def _ik(args: argparse.Namespace) -> int:
+    from armkit.errors import ParameterError
+    from armkit.kinematics.ik.closed import closed_form
+
+    robot = get_robot(args.robot)
+    T, oriented = _target(args)
+    q0 = joints_in(robot, args.q0, args) if args.q0 else None
+    try:
+        task = closed_form(robot).task
+    except Exception:  # noqa: BLE001 - no closed form: numeric
+        task = ("x", "y", "z", "rx", "ry", "rz")
+    pos_only = not oriented and any(c.startswith("r") for c in task)
+    if args.all:
+        if pos_only:
+            raise ParameterError(f"--all needs an orientation (roll pitch yaw): {robot.name} "
+                                 f"controls its tool orientation")
+        results = robot.ik_all(T, q0=q0)
+        if args.config:
+            from armkit.kinematics.ik.labels import parse_config
+
+            want = parse_config(args.config)
+            results = [r for r in results if want <= r.config]
+    elif pos_only:
+        if args.config:
+            raise ParameterError("--config needs an orientation (roll pitch yaw) for "
+                                 f"{robot.name}; without one it is solved numerically")
+        results = [robot.ik(T, q0=q0, position_only=True)]
+    else:
+        results = [robot.ik(T, q0=q0, config=args.config)]
+    ok = any(r.ok for r in results)
+    if args.json:
+        print_json({"robot": robot.name, "ok": ok, "position_only": pos_only,
+                    "units": {"length": "mm" if args.mm else "m",
+                              "angle": "deg" if args.deg else "rad"},
+                    "results": [_row(robot, r, args) for r in results]})
+        return 0 if ok else 1
+    if not results:
+        print(f"{robot.name}: no solution: the target is out of reach (try without --all for "
+              f"by how much)")
+        return 1
+    unit_a = "deg" if args.deg else "rad"
+    unit_l = "mm" if args.mm else "m"
+    for r in results:
+        cfg = " ".join(sorted(r.config)) or "-"
+        print(f"{r.status.name:<13} ok={str(r.ok):<5} config={cfg}")
+        if r.q is not None:
+            vals = joints_out(robot, r.q, args)
+            print("  q = [" + ", ".join(f"{x:.6f}" for x in vals)
+                  + f"]  ({unit_a} for revolute, {unit_l} for prismatic joints)")
+            print(f"  residual: {r.residual[0]:.3g} m, {r.residual[1]:.3g} rad "
+                  f"(task {' '.join(r.task)})")
+        if r.message:
+            print(f"  {r.message}")
+    return 0 if ok else 1
+
+
+def register(sub: Any) -> None:
+    """Add the ``ik`` sub-command."""
+    p = sub.add_parser("ik", help="inverse kinematics",
+                       description="Inverse kinematics of ROBOT for the tool at x y z (and "
+                       "roll pitch yaw). Closed form where the robot has one, numeric "
+                       "otherwise. Exit 0 when solved, 1 when there is no solution.")
+    p.add_argument("robot", help="zoo name or robot file")
+    p.add_argument("pose", nargs="+", metavar="x y z [roll pitch yaw]",
+                   help="tool position, optionally roll pitch yaw")
+    p.add_argument("--all", action="store_true",
+                   help="every closed-form branch (out-of-limit ones included)")
+    p.add_argument("--config", default=None,
+                   help="configuration labels, e.g. LEFTY,ABOVE,NOFLIP")
+    p.add_argument("--q0", nargs="+", default=None, metavar="Q",
+                   help="start / reference joint values (default: the ready pose)")
+    add_unit_flags(p)
+    p.set_defaults(func=_ik)
