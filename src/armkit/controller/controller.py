@@ -137,6 +137,16 @@ def _logs_faults(fn: Callable[..., Any]) -> Callable[..., Any]:
     return wrapper
 
 
+def _actuation(default: float, seconds: float | None) -> float:
+    """The time (s) of an immediate gripper action: ``seconds`` if given (>= 0)."""
+    if seconds is None:
+        return default
+    s = float(seconds)
+    if not (math.isfinite(s) and s >= 0):
+        raise ParameterError(f"gripper: expected a time >= 0 (s), got {seconds!r}")
+    return s
+
+
 def _percent(value: object, name: str, *, upper: float | None = None) -> float:
     try:
         v = float(value)  # type: ignore[arg-type]
@@ -237,6 +247,10 @@ class Controller:
         self._chunks: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = [
             (np.zeros(1, dtype=np.int64), self._q[None].copy(), np.zeros((1, robot.n)))]
         self._record: SampleRecord | None = None
+        #: (+) a motion guard (AML force monitors, :mod:`armkit.controller.force`): called
+        #: with the tool poses (K, 4, 4) of a planned motion's ticks 1..K; a tick number
+        #: k (1..K) it returns stops the motion there, at rest. None: no guard.
+        self.guard: Callable[[np.ndarray], int | None] | None = None
 
     # ================================================================== state
     @property
@@ -637,9 +651,10 @@ class Controller:
 
     # ================================================================== end effector
     @_logs_faults
-    def open_gripper(self, immediate: bool = False) -> None:
+    def open_gripper(self, immediate: bool = False, *, seconds: float | None = None) -> None:
         """Open the fingers: at the start of the next motion, or now (then the gripper's
-        ``speed_s`` passes). A held part is released where it is.
+        ``speed_s`` passes, or ``seconds`` (+) when given). A held part is released where
+        it is.
 
         >>> from armkit.models import get
         >>> ctl = Controller(get("puma560")); ctl.close_gripper(True); ctl.open_gripper(True)
@@ -648,17 +663,18 @@ class Controller:
         """
         act = GripperAction(close=False)
         if immediate:
-            self._gripper_now(act, self.cell.gripper.speed_s, "open")
+            self._gripper_now(act, _actuation(self.cell.gripper.speed_s, seconds), "open")
         else:
             self._gripper.pending = act
             self._log("open (at the next motion)")
 
     @_logs_faults
     def close_gripper(self, immediate: bool = False, *, gap: float | None = None,
-                      force: float | None = None) -> None:
+                      force: float | None = None, seconds: float | None = None) -> None:
         """Close the fingers, to ``gap`` (m) or fully, with ``force`` (N) or the gripper's
         ``max_force``: at the start of the next motion, or now. A part between the fingers
         at its location is picked (see :meth:`armkit.controller.parts.Parts.pick`).
+        ``seconds`` (+): the time an immediate close takes instead of ``speed_s``.
 
         >>> from armkit.models import get
         >>> ctl = Controller(get("puma560")); ctl.close_gripper(True, gap=0.05, force=20.0)
@@ -679,7 +695,7 @@ class Controller:
             force = fv
         act = GripperAction(close=True, gap=gap, force=force)
         if immediate:
-            self._gripper_now(act, g.speed_s, "close")
+            self._gripper_now(act, _actuation(g.speed_s, seconds), "close")
         else:
             self._gripper.pending = act
             self._log("close (at the next motion)")
@@ -1008,9 +1024,15 @@ class Controller:
         if stop is not None and stop < m.ticks:
             m = (m.stopped(stop, self._brake(), self._dt, self.robot.qlim)
                  if self.reacti_stop == "brake" else m.halted(stop))
+        guarded = False
+        if self.guard is not None and m.ticks:
+            k = self.guard(self._arm.fk(np.ascontiguousarray(m.q)))
+            if k is not None and 1 <= k < m.ticks:
+                m, guarded = m.halted(int(k)), True
         t0 = self.time
         self._append(m)
-        note = " (stopped by REACTI)" if m.ticks < planned else ""
+        note = (" (stopped by a force monitor)" if guarded else
+                " (stopped by REACTI)" if m.ticks < planned else "")
         self._log(f"{what} done in {self.time - t0:.2f} s{note}")
         self._deliver()
 
