@@ -160,29 +160,23 @@ def elbow3(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
 def spherical_wrist(M, sigma, hold4, sing, flip, out):  # type: ignore
     """Wrist angles for R_3^6 = M = Rz(t4) Ry(sigma t5) Rz(t6) (ZYZ, spherical wrist).
 
-    NOFLIP (flip = False) takes the middle ZYZ angle >= 0, FLIP the other one (as
-    roboticstoolbox-python's ``eul()`` / ``eul(flip=True)``). At the singularity
-    (sin t5 = 0) t4 is held at hold4. Returns 1 when singular, else 0."""
+    t4 = atan2(M12, M02) (NOFLIP: the middle ZYZ angle >= 0) or that + pi (FLIP), as
+    roboticstoolbox-python's ``eul()`` / ``eul(flip=True)``; then, with N = Rz(-t4) M,
+    the middle angle atan2(N02, N22) and t6 = atan2(N10, N11). Taking t5 and t6 from t4
+    this way makes Rz Ry Rz reproduce M to rounding even when sin t5 is tiny. At the
+    singularity (sin t5 < sing) t4 is held at hold4. Returns 1 when singular, else 0."""
     sb = math.hypot(M[0, 2], M[1, 2])
-    cb = M[2, 2]
     c = 0
     if sb < sing:
         a = hold4
-        if cb >= 0.0:
-            b = 0.0
-            cc = math.atan2(M[1, 0], M[0, 0]) - a
-        else:
-            b = math.pi
-            cc = a - math.atan2(-M[1, 0], -M[0, 0])
         c = 1
     else:
         a = math.atan2(M[1, 2], M[0, 2])
-        b = math.atan2(sb, cb)
-        cc = math.atan2(M[2, 1], -M[2, 0])
     if flip:
         a = a + math.pi
-        b = -b
-        cc = cc + math.pi
+    ca, sa = math.cos(a), math.sin(a)
+    b = math.atan2(ca * M[0, 2] + sa * M[1, 2], M[2, 2])
+    cc = math.atan2(-sa * M[0, 0] + ca * M[1, 0], -sa * M[0, 1] + ca * M[1, 1])
     out[0] = a
     out[1] = sigma * b
     out[2] = cc
