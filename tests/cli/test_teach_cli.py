@@ -3,6 +3,9 @@ import os
 import subprocess
 import sys
 
+import numpy as np
+import pytest
+
 from armkit import store
 
 ARMKIT = [sys.executable, "-c",
@@ -99,3 +102,45 @@ def test_two_pendants_teaching_into_one_cell(tmp_path):
         assert c.path("PATHA").locations == tuple(f"A{i}" for i in range(n))
         assert c.path("PATHB").locations == tuple(f"B{i}" for i in range(n))
         assert {c.location("B3").taught_by, c.location("A3").taught_by} == {"A", "B"}
+
+
+def test_key_pendant_on_a_terminal(tmp_path):
+    pty = pytest.importorskip("pty")
+    import select
+    import time
+
+    db = os.fspath(tmp_path / "k.db")
+    pid, fd = pty.fork()
+    if pid == 0:  # the child: armkit teach on the pseudo-terminal
+        os.execv(sys.executable, [*ARMKIT, "teach", "puma560", "--cell", db])
+    seen = b""
+
+    def until(text, timeout=60.0):
+        nonlocal seen
+        end = time.time() + timeout
+        while text.encode() not in seen:
+            assert time.time() < end, f"no {text!r} on the screen: {seen[-600:]!r}"
+            if select.select([fd], [], [], 0.2)[0]:
+                try:
+                    seen += os.read(fd, 65536)
+                except OSError:
+                    break
+
+    try:
+        until("pendant ready")
+        for key, shows in (("]", "step 10 mm / 5 deg"), ("2", "jog joint 2 +: ok"),
+                           ("w", "jog joint 2 -: ok"), ("2", "J2= 95.000"), ("m", "mode world")):
+            os.write(fd, key.encode())
+            until(shows)
+        os.write(fd, b"h")
+        until("HERE name")
+        os.write(fd, b"#P1\n")
+        until("#P1 taught (precision point)")
+        os.write(fd, b"x")
+    finally:
+        _, status = os.waitpid(pid, 0)
+        os.close(fd)
+    assert os.waitstatus_to_exitcode(status) == 0
+    with store.open(db) as c:
+        assert c.path("TAUGHT").locations == ("#P1",)
+        assert c.location("#P1").joints[1] == pytest.approx(np.radians(95.0))
