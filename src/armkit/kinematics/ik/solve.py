@@ -5,8 +5,8 @@
 >>> puma = get("puma560")
 >>> T = puma.fk([0.3, 0.5, -2.0, 0.1, -0.4, 0.2])
 >>> sols = ik_all(puma, T)
->>> len(sols), all(s.ok for s in sols[:2])
-(8, True)
+>>> len(sols), sum(s.ok for s in sols)        # 8 branches, 2 of them within the limits
+(8, 2)
 >>> r = ik(puma, T, config="RIGHTY ABOVE NOFLIP")
 >>> r.status.name, r.q.round(6).tolist()
 ('SOLVED', [0.3, 0.5, -2.0, 0.1, -0.4, 0.2])
@@ -288,9 +288,13 @@ def ik(robot: "Robot", T: object, *, q0: object = None, config: object = None,
     -------
     IKResult for one pose, IKBatchResult for (N, 4, 4).
 
+    >>> import math
     >>> from armkit.models import get
     >>> r = get("puma560")
-    >>> far = r.fk(r.poses["stretch"]).copy(); far[0, 3] += 0.132
+    >>> stretched = r.fk([0, 0, -math.atan2(0.4318, 0.0203), 0, 0, 0])   # forearm in line
+    >>> ik(r, stretched).status.name
+    'SINGULAR'
+    >>> far = stretched.copy(); far[0, 3] += 0.132
     >>> ik(r, far).message
     'target is 0.132 m beyond the reach of puma560'
     """
