@@ -470,49 +470,44 @@ def _fd(q, qd, tau, P, g, out, S, M, h):  # type: ignore[no-untyped-def]
 
 # ----------------------------------------------------------------------------- one state
 # P is (n + 1, NCOL): the link rows, then gravity (base frame) in row n, columns 0..2.
-@_entry(f"{_V}({_V}, {_V}, {_V}, {_M})")
-def rne_one(q, qd, qdd, P):  # type: ignore[no-untyped-def]
+# Single-state kernels write into an output array the caller allocates: returning a
+# freshly allocated array from a compiled function costs more than np.empty in Python.
+@_entry(f"void({_V}, {_V}, {_V}, {_M}, {_V})")
+def rne_one(q, qd, qdd, P, out):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
-    if q.shape[0] != n or qd.shape[0] != n or qdd.shape[0] != n:
+    if q.shape[0] != n or qd.shape[0] != n or qdd.shape[0] != n or out.shape[0] != n:
         raise ShapeError("q, qd, qdd: wrong length")
-    out = np.empty(n)
     S = np.empty((n, NS))
     if not _rne(q, qd, qdd, P, P[n, :3], True, out, S):
         raise NonFiniteError("q, qd, qdd: not finite")
-    return out
 
 
-@_entry(f"{_V}({_V}, {_M})")
-def grav_one(q, P):  # type: ignore[no-untyped-def]
+@_entry(f"void({_V}, {_M}, {_V})")
+def grav_one(q, P, out):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
-    if q.shape[0] != n:
+    if q.shape[0] != n or out.shape[0] != n:
         raise ShapeError("q: wrong length")
-    z = np.zeros(n)
-    out = np.empty(n)
     S = np.empty((n, NS))
+    z = np.zeros(n)
     if not _rne(q, z, z, P, P[n, :3], False, out, S):
         raise NonFiniteError("q: not finite")
-    return out
 
 
-@_entry(f"{_M}({_V}, {_M})")
-def mass_one(q, P):  # type: ignore[no-untyped-def]
+@_entry(f"void({_V}, {_M}, {_M})")
+def mass_one(q, P, M):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
-    if q.shape[0] != n:
+    if q.shape[0] != n or M.shape[0] != n or M.shape[1] != n:
         raise ShapeError("q: wrong length")
-    M = np.empty((n, n))
     S = np.empty((n, 15))
     if not _crba(q, P, M, S):
         raise NonFiniteError("q: not finite")
-    return M
 
 
-@_entry(f"{_V}({_V}, {_V}, {_V}, {_M})")
-def fd_one(q, qd, tau, P):  # type: ignore[no-untyped-def]
+@_entry(f"void({_V}, {_V}, {_V}, {_M}, {_V})")
+def fd_one(q, qd, tau, P, out):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
-    if q.shape[0] != n or qd.shape[0] != n or tau.shape[0] != n:
+    if q.shape[0] != n or qd.shape[0] != n or tau.shape[0] != n or out.shape[0] != n:
         raise ShapeError("q, qd, tau: wrong length")
-    out = np.empty(n)
     S = np.empty((n, 15))
     M = np.empty((n, n))
     h = np.empty(n)
@@ -521,7 +516,6 @@ def fd_one(q, qd, tau, P):  # type: ignore[no-untyped-def]
         raise NonFiniteError("q, qd, tau: not finite")
     if st == 2:
         raise ValueError("mass matrix is not positive definite")
-    return out
 
 
 @_inner
@@ -552,16 +546,14 @@ def _coriolis(q, qd, P, C, S, a, b, tmp, z):  # type: ignore[no-untyped-def]
     return ok and fin == 0.0
 
 
-@_entry(f"{_M}({_V}, {_V}, {_M})")
-def cor_one(q, qd, P):  # type: ignore[no-untyped-def]
+@_entry(f"void({_V}, {_V}, {_M}, {_M})")
+def cor_one(q, qd, P, C):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
-    if q.shape[0] != n or qd.shape[0] != n:
+    if q.shape[0] != n or qd.shape[0] != n or C.shape[0] != n or C.shape[1] != n:
         raise ShapeError("q, qd: wrong length")
-    C = np.empty((n, n))
     S = np.empty((n, NS))
     if not _coriolis(q, qd, P, C, S, np.empty(n), np.empty(n), np.empty(n), np.empty(n)):
         raise NonFiniteError("q, qd: not finite")
-    return C
 
 
 # ----------------------------------------------------------------------------- batches

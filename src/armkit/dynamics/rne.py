@@ -70,6 +70,9 @@ def _states(robot: "Robot", names: Sequence[str], values: Sequence[object]) -> l
     return arrs
 
 
+_empty = np.empty
+
+
 def _P(robot: "Robot", friction: bool, motor_inertia: bool, payload: object,
        gravity: object) -> np.ndarray:
     """The kernels' parameter array; the common case is one dict lookup."""
@@ -109,16 +112,25 @@ def inverse_dynamics(robot: "Robot", q: object, qd: object, qdd: object, *,
     >>> inverse_dynamics(r, [0.0, 0.0], [0.0, 0.0], [1.0, 0.0], gravity=[0, 0, 0]).round(6)
     array([2.666667, 0.833333])
     """
-    P = _P(robot, friction, motor_inertia, payload, gravity)
+    e = _CACHE.get(id(robot))
+    if e is not None and gravity is None and payload is None and friction is True and \
+            motor_inertia is True and e.ref() is robot:
+        P = e.P
+    else:
+        P = _P(robot, friction, motor_inertia, payload, gravity)
     try:
         if getattr(q, "ndim", 1) == 2:
             return K.rne_many(q, qd, qdd, P)  # type: ignore[no-any-return]
-        return K.rne_one(q, qd, qdd, P)  # type: ignore[no-any-return]
+        out = _empty(robot.n)
+        K.rne_one(q, qd, qdd, P, out)
+        return out
     except _SLOW:
         pass
     a, b, c = _states(robot, ("q", "qd", "qdd"), (q, qd, qdd))
     if a.ndim == 1:
-        return K.rne_one(a, b, c, P)  # type: ignore[no-any-return]
+        out = _empty(robot.n)
+        K.rne_one(a, b, c, P, out)
+        return out
     return K.rne_many(a, b, c, P)  # type: ignore[no-any-return]
 
 
@@ -138,16 +150,24 @@ def gravity_torque(robot: "Robot", q: object, *, gravity: object = None,
     >>> gravity_torque(get("planar2"), [0.0, 1.5707963267948966]).round(6)
     array([14.715,  0.   ])
     """
-    P = _P(robot, True, True, payload, gravity)
+    e = _CACHE.get(id(robot))
+    if e is not None and gravity is None and payload is None and e.ref() is robot:
+        P = e.P
+    else:
+        P = _P(robot, True, True, payload, gravity)
     try:
         if getattr(q, "ndim", 1) == 2:
             return K.grav_many(q, P)  # type: ignore[no-any-return]
-        return K.grav_one(q, P)  # type: ignore[no-any-return]
+        out = _empty(robot.n)
+        K.grav_one(q, P, out)
+        return out
     except _SLOW:
         pass
     (a,) = _states(robot, ("q",), (q,))
     if a.ndim == 1:
-        return K.grav_one(a, P)  # type: ignore[no-any-return]
+        out = _empty(robot.n)
+        K.grav_one(a, P, out)
+        return out
     return K.grav_many(a, P)  # type: ignore[no-any-return]
 
 
@@ -170,16 +190,25 @@ def mass_matrix(robot: "Robot", q: object, *, payload: object = None,
     array([[1.666667, 0.333333],
            [0.333333, 0.333333]])
     """
-    P = _P(robot, True, motor_inertia, payload, None)
+    e = _CACHE.get(id(robot))
+    if e is not None and payload is None and motor_inertia is True and e.ref() is robot:
+        P = e.P
+    else:
+        P = _P(robot, True, motor_inertia, payload, None)
+    n = robot.n
     try:
         if getattr(q, "ndim", 1) == 2:
             return K.mass_many(q, P)  # type: ignore[no-any-return]
-        return K.mass_one(q, P)  # type: ignore[no-any-return]
+        out = _empty((n, n))
+        K.mass_one(q, P, out)
+        return out
     except _SLOW:
         pass
     (a,) = _states(robot, ("q",), (q,))
     if a.ndim == 1:
-        return K.mass_one(a, P)  # type: ignore[no-any-return]
+        out = _empty((n, n))
+        K.mass_one(a, P, out)
+        return out
     return K.mass_many(a, P)  # type: ignore[no-any-return]
 
 
@@ -207,12 +236,16 @@ def coriolis(robot: "Robot", q: object, qd: object, *, payload: object = None) -
     try:
         if getattr(q, "ndim", 1) == 2:
             return K.cor_many(q, qd, P)  # type: ignore[no-any-return]
-        return K.cor_one(q, qd, P)  # type: ignore[no-any-return]
+        out = _empty((robot.n, robot.n))
+        K.cor_one(q, qd, P, out)
+        return out
     except _SLOW:
         pass
     a, b = _states(robot, ("q", "qd"), (q, qd))
     if a.ndim == 1:
-        return K.cor_one(a, b, P)  # type: ignore[no-any-return]
+        out = _empty((robot.n, robot.n))
+        K.cor_one(a, b, P, out)
+        return out
     return K.cor_many(a, b, P)  # type: ignore[no-any-return]
 
 
@@ -239,18 +272,27 @@ def forward_dynamics(robot: "Robot", q: object, qd: object, tau: object, *,
     >>> bool(np.allclose(forward_dynamics(r, q, qd, tau), qdd, atol=1e-12))
     True
     """
-    P = _P(robot, friction, motor_inertia, payload, gravity)
+    e = _CACHE.get(id(robot))
+    if e is not None and gravity is None and payload is None and friction is True and \
+            motor_inertia is True and e.ref() is robot:
+        P = e.P
+    else:
+        P = _P(robot, friction, motor_inertia, payload, gravity)
     try:
         if getattr(q, "ndim", 1) == 2:
             return K.fd_many(q, qd, tau, P)  # type: ignore[no-any-return]
-        return K.fd_one(q, qd, tau, P)  # type: ignore[no-any-return]
+        out = _empty(robot.n)
+        K.fd_one(q, qd, tau, P, out)
+        return out
     except _SLOW as exc:
         if isinstance(exc, ValueError) and "positive definite" in str(exc):
             raise _not_spd(robot) from None
     a, b, c = _states(robot, ("q", "qd", "tau"), (q, qd, tau))
     try:
         if a.ndim == 1:
-            return K.fd_one(a, b, c, P)  # type: ignore[no-any-return]
+            out = _empty(robot.n)
+            K.fd_one(a, b, c, P, out)
+            return out
         return K.fd_many(a, b, c, P)  # type: ignore[no-any-return]
     except ValueError as exc:
         if "positive definite" in str(exc):

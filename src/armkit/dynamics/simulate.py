@@ -215,7 +215,13 @@ def _rk4_callable(robot: "Robot", q0: np.ndarray, qd0: np.ndarray, fn: Torque,
     QD = np.empty((Kt, n))
     TAU = np.zeros((Kt, n))
     Q[0], QD[0] = q0, qd0
-    fd = K.fd_one
+    fd1 = K.fd_one
+
+    def fd(q: np.ndarray, v: np.ndarray, tau: np.ndarray, P: np.ndarray) -> np.ndarray:
+        out = np.empty(n)
+        fd1(q, v, tau, P, out)
+        return out
+
     status, msg = SimStatus.COMPLETED, ""
     k = 0
     try:
@@ -255,7 +261,12 @@ def _adaptive(robot: "Robot", q0: np.ndarray, qd0: np.ndarray, fn: Torque | None
     from scipy.integrate import solve_ivp
 
     n = robot.n
-    fd = K.fd_one
+    fd1 = K.fd_one
+
+    def fd(q: np.ndarray, v: np.ndarray, tau: np.ndarray, P: np.ndarray) -> np.ndarray:
+        out = np.empty(n)
+        fd1(q, v, tau, P, out)
+        return out
 
     def rhs(tt: float, y: np.ndarray) -> np.ndarray:
         q = np.ascontiguousarray(y[:n])
