@@ -169,6 +169,7 @@ class Cell:
     name: str = ""
     description: str = ""
     units: tuple[str, str] = ("mm", "deg")
+    force: Any = None          # (+) armkit.controller.force.ForceSpec or None (section force:)
 
     def location(self, name: str) -> Location:
         """The location ``name`` (case-insensitive); an error lists the known names.
@@ -250,6 +251,8 @@ class Cell:
             out["tool"] = pose(self.tool)
         if self.base is not None:
             out["base"] = pose(self.base)
+        if self.force is not None:
+            out["force"] = self.force.to_dict(1.0 / L)
         return out
 
 
@@ -481,11 +484,21 @@ def _yaml(text: str, where: str) -> Any:
         raise CellError(f"{where}: not valid YAML: {exc}") from None
 
 
+def _force(r: _Reader, raw: Any, locations: dict[str, Location]) -> Any:
+    """(+) The ``force:`` section (contact model for force sensing), or None."""
+    if raw is None:
+        return None
+    from armkit.controller.force import parse_force
+
+    return parse_force(r, raw, locations)
+
+
 def _build(raw: Mapping[str, Any], source: str) -> Cell:
     version = raw.get("armkit_cell", FORMAT_VERSION)
     if version != FORMAT_VERSION:
         raise CellError(f"{source}: armkit_cell: expected {FORMAT_VERSION}, got {version!r}")
     known = {"armkit_cell", "name", "description", "robot", "units", "locations", "inputs",
+             "force",
              "gripper", "parts", "feeders", "floor_z", "wait_timeout", "tool", "base"}
     extra = set(raw) - known
     if extra:
@@ -537,7 +550,7 @@ def _build(raw: Mapping[str, Any], source: str) -> Cell:
         tool=None if raw.get("tool") is None else r.pose("tool", raw["tool"]),
         base=None if raw.get("base") is None else r.pose("base", raw["base"]),
         name=str(raw.get("name", "")), description=str(raw.get("description", "")),
-        units=r.units)
+        units=r.units, force=_force(r, raw.get("force"), locations))
 
 
 __all__ = ["Cell", "GripperSpec", "InputSpec", "Location", "PartSpec", "load_cell"]
