@@ -66,6 +66,7 @@ class _Frame:
     pc: int
     kind: str               # "call", "gosub", "block", "react"
     block: str = ""
+    data: Any = None        # CallSub: (saved slots, result slots, the call)
 
 
 #: no robot reaches farther than this (m): a target beyond it is unreachable at once
@@ -120,6 +121,9 @@ class Machine:
         self.cycles_done = 0
         self.current: isa.Instr | None = None
         self._cycle_routine = unit.main_name
+        self.monitors: dict[str, Any] = {}      # AML force monitors (armkit.controller.force)
+        self.armed: tuple[Any, ...] = ()
+        self._sensors: Any = None
         self._dispatch: dict[type, Callable[[Any], None]] = {
             getattr(isa, k): getattr(self, "x_" + k) for k in dir(isa)
             if isinstance(getattr(isa, k), type) and issubclass(getattr(isa, k), isa.Instr)
@@ -551,7 +555,9 @@ class Machine:
                 parts.append(e.value)
             else:
                 parts.append(f"{self.ev.num(e):g}")
-        text = "".join(parts)
+        self._print(i, "".join(parts))
+
+    def _print(self, i: isa.Instr, text: str) -> None:
         self.typed.append((float(self.ctl.time), i.line, text))
         log = getattr(self.ctl, "log", None)
         if isinstance(log, list):
@@ -570,3 +576,149 @@ class Machine:
 
     def x_Nop(self, i: isa.Nop) -> None:
         pass
+
+    # ------------------------------------------------- AML instructions (armkit.aml)
+    def sensors(self) -> Any:
+        """The force sensors (:class:`armkit.controller.force.Sensors`) of the controller."""
+        if self._sensors is None:
+            from armkit.controller.force import Sensors
+
+            self._sensors = Sensors(self.ctl)
+        return self._sensors
+
+    def x_MoveJointsTo(self, i: isa.MoveJointsTo) -> None:
+        scale = L.joint_scale(self.joint_types)
+        q = np.array(self.ctl.q, dtype=float)
+        for j, e in zip(i.joints, i.values):
+            jj = self._joint(j, e)
+            q[jj - 1] = self.ev.num(e) * scale[jj - 1]
+        self.ctl.move(("joints", q))
+
+    def x_MoveFingers(self, i: isa.MoveFingers) -> None:
+        s = self.sensors()
+        gap = self.ev.num(i.gap) + (s.finger_gap() / L.MM if i.relative else 0.0)
+        top = self.ctl.cell.gripper.max_gap / L.MM
+        if not -1e-9 <= gap <= top + 1e-9:
+            raise ValError(f"the fingers open from 0 to {top:g} mm, asked for {gap:g} mm",
+                           i.gap.line, i.gap.col)
+        s.move_fingers(gap * L.MM, self.armed)
+
+    def x_SetMonitor(self, i: isa.SetMonitor) -> None:
+        from armkit.controller.force import SENSORS, Monitor
+
+        codes = []
+        for e in i.sensors:
+            v = self.ev.num(e)
+            if v not in SENSORS.values():
+                raise ValError(f"MONITOR: expected a force sensor ({', '.join(SENSORS)}), got "
+                               f"{v:g}", e.line, e.col)
+            codes.append(int(v))
+        test = self.ev.num(i.test)
+        if test not in (1.0, 2.0):
+            raise ValError(f"MONITOR: the test is 1 (trip outside [low, high]) or 2 (inside), "
+                           f"got {test:g}", i.test.line, i.test.col)
+        lo, hi = self.ev.num(i.low), self.ev.num(i.high)
+        if lo > hi:
+            raise ValError(f"MONITOR: the low limit {lo:g} N is above the high limit {hi:g} N",
+                           i.low.line, i.low.col)
+        self.monitors[i.name] = Monitor(tuple(codes), int(test), lo, hi)
+
+    def _monitor(self, name: str, i: isa.Instr) -> Any:
+        try:
+            return self.monitors[name]
+        except KeyError:
+            raise ValError(f"monitor {name.split('.')[-1]} has no value yet", i.line,
+                           i.col) from None
+
+    def x_CopyMonitor(self, i: isa.CopyMonitor) -> None:
+        self.monitors[i.name] = self._monitor(i.source, i)
+
+    def x_ArmMonitors(self, i: isa.ArmMonitors) -> None:
+        mons = tuple(self._monitor(n, i) for n in i.monitors)
+        for m in mons:
+            m.tripped = False
+        s = self.sensors()
+        if s.trips_now(mons):
+            self.pc = i.target
+            return
+        self.armed = mons
+        self.ctl.guard = s.guard(mons)
+
+    def x_DisarmMonitors(self, i: isa.DisarmMonitors) -> None:
+        self.armed = ()
+        self.ctl.guard = None
+
+    def x_Query(self, i: isa.Query) -> None:
+        w = i.what
+        if w == "MONITOR":
+            v = 1.0 if self._monitor(str(i.arg), i).tripped else 0.0
+        elif w == "JOINT":
+            j = int(i.arg)  # type: ignore[arg-type]
+            self._joint(j, isa.Const(i.line, i.col, float(j)))
+            v = float(L.joints_user(self.ctl.q, self.joint_types)[j - 1])
+        elif w == "GRIPPER":
+            v = self.sensors().finger_gap() / L.MM
+        elif w in ("X", "Y", "Z"):
+            v = float(np.asarray(self.ctl.pose)["XYZ".index(w), 3]) / L.MM
+        elif w == "SENSOR":
+            assert isinstance(i.arg, isa.Expr)
+            from armkit.controller.force import SENSORS
+
+            n = self.ev.num(i.arg)
+            if n not in SENSORS.values():
+                raise ValError(f"expected a force sensor ({', '.join(SENSORS)}), got {n:g}",
+                               i.arg.line, i.arg.col)
+            v = self.sensors().read(int(n))
+        else:
+            raise ValError(f"unknown query {w}", i.line, i.col)
+        self.reals[i.name] = v
+
+    def _store(self, kind: str) -> dict[str, Any]:
+        return self.reals if kind == "num" else (self.locations if kind == "loc"
+                                                 else self.monitors)
+
+    def _arg(self, kind: str, e: isa.Expr, i: isa.Instr) -> Any:
+        if kind == "num":
+            return self.ev.num(e)
+        if kind == "loc":
+            return self.ev.loc(e)
+        assert isinstance(e, isa.Const)
+        return self._monitor(str(e.value), i)
+
+    def x_CallSub(self, i: isa.CallSub) -> None:
+        vals = [self._arg(k, e, i) for k, e in zip(i.kinds, i.args)]
+        missing = object()
+        saved = tuple((slot, kind, self._store(kind).pop(slot, missing))
+                      for slot, kind in i.saves)
+        self._push("call")
+        self.stack[-1].data = (saved, missing, i)
+        for slot, kind, v in zip(i.params, i.kinds, vals):
+            self._store(kind)[slot] = v
+        self.routine, self.pc = self.unit.routines[i.routine], 0
+
+    def x_ReturnValues(self, i: isa.ReturnValues) -> None:
+        if not self.stack or self.stack[-1].data is None:
+            raise _EndCycle
+        vals = [self._arg(k, e, i) for k, e in zip(i.kinds, i.values)]
+        saved, missing, call = self.stack[-1].data
+        self._return()
+        for slot, kind, v in saved:
+            store = self._store(kind)
+            if v is missing:
+                store.pop(slot, None)
+            else:
+                store[slot] = v
+        if call.results:
+            if len(vals) != len(call.results):
+                raise ValError(f"{call.routine} ended without RETURN(value), but line "
+                               f"{call.line} uses its value", i.line, i.col)
+            for slot, kind, v in zip(call.results, call.rkinds, vals):
+                self._store(kind)[slot] = v
+
+    def x_Display(self, i: isa.Display) -> None:
+        parts = []
+        for e, k in zip(i.items, i.kinds):
+            v = self.ev.num(e)
+            parts.append(i.strings[int(v) - 1] if k == "str" and 1 <= v <= len(i.strings)
+                         else f"{v:g}")
+        self._print(i, " ".join(parts))

@@ -26,10 +26,15 @@ __all__ = [
     "FUNCTIONS",
     "LOCATION_FUNCTIONS",
     "Align",
+    "ArmMonitors",
     "CallRoutine",
+    "CallSub",
     "Const",
+    "CopyMonitor",
     "Delay",
     "Depart",
+    "DisarmMonitors",
+    "Display",
     "Drive",
     "EndBlock",
     "Expr",
@@ -45,21 +50,26 @@ __all__ = [
     "JumpIf",
     "JumpIfSignals",
     "Loc",
+    "MoveFingers",
     "MoveJoints",
+    "MoveJointsTo",
     "MoveTo",
     "Nop",
     "Op",
     "OperateTool",
     "Pause",
+    "Query",
     "React",
     "Ready",
     "Real",
     "Return",
+    "ReturnValues",
     "Routine",
     "SetAccel",
     "SetBase",
     "SetConfig",
     "SetLoc",
+    "SetMonitor",
     "SetReal",
     "SetSignals",
     "SetSpeed",
@@ -375,6 +385,109 @@ class Halt(Instr):
 @dataclass(frozen=True, slots=True)
 class Nop(Instr):
     pass
+
+
+# ------------------------------------------- added for AML (armkit.aml); VAL does not emit them
+@dataclass(frozen=True, slots=True)
+class MoveJointsTo(Instr):
+    """Joint-interpolated move of the listed joints (1-based) to absolute values (degrees;
+    mm for prismatic joints); the other joints stay where they are."""
+
+    joints: tuple[int, ...]
+    values: tuple[Expr, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class MoveFingers(Instr):
+    """Move the gripper's fingers to an opening of ``gap`` mm (``relative``: by ``gap`` mm)
+    at the gripper's speed, with the force model of :mod:`armkit.controller.force`; a
+    closing guarded by armed monitors stops where one trips."""
+
+    gap: Expr
+    relative: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class SetMonitor(Instr):
+    """Monitor ``name`` := ``MONITOR(sensors, test, low, high)``: sensor numbers
+    (:data:`armkit.controller.force.SENSORS`), test 1 (trip outside [low, high]) or 2
+    (inside), limits in N."""
+
+    name: str
+    sensors: tuple[Expr, ...]
+    test: Expr
+    low: Expr
+    high: Expr
+
+
+@dataclass(frozen=True, slots=True)
+class CopyMonitor(Instr):
+    """Monitor ``name`` := monitor ``source`` (the same monitor, shared)."""
+
+    name: str
+    source: str
+
+
+@dataclass(frozen=True, slots=True)
+class ArmMonitors(Instr):
+    """Guard the following motion with ``monitors`` (clearing their trips). When one trips
+    on the readings now, the motion is skipped: jump to ``target``."""
+
+    monitors: tuple[str, ...]
+    target: int
+
+
+@dataclass(frozen=True, slots=True)
+class DisarmMonitors(Instr):
+    """End the guard set by :class:`ArmMonitors`."""
+
+
+@dataclass(frozen=True, slots=True)
+class Query(Instr):
+    """Numeric variable ``name`` := a reading: ``what`` "MONITOR" (``arg`` a monitor
+    name: 1 when it tripped in its last guarded motion, else 0), "JOINT" (``arg`` the joint
+    number: degrees or mm), "GRIPPER" (finger opening, mm), "X", "Y", "Z" (tool point, mm,
+    world) or "SENSOR" (``arg`` an expression: a sensor number; N)."""
+
+    name: str
+    what: str
+    arg: Expr | str | int | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class CallSub(Instr):
+    """Call routine ``routine`` with arguments: ``params`` (the callee's slots) receive
+    ``args``, of ``kinds`` "num", "loc" or "mon" (a "mon" argument is a :class:`Const`
+    naming the monitor). Every (slot, kind) of ``saves`` is saved before and restored at
+    the return (so recursion has its own locals); the returned values go to ``results``
+    (the caller's slots, of ``rkinds``)."""
+
+    routine: str
+    args: tuple[Expr, ...]
+    params: tuple[str, ...]
+    kinds: tuple[str, ...]
+    saves: tuple[tuple[str, str], ...]
+    results: tuple[str, ...] = ()
+    rkinds: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class ReturnValues(Instr):
+    """Return from a :class:`CallSub` with ``values`` (of ``kinds``; none for a plain
+    return)."""
+
+    values: tuple[Expr, ...] = ()
+    kinds: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class Display(Instr):
+    """Print items (as :class:`Type`): numbers, or for kind "str" a string's number
+    (1-based) in ``strings``."""
+
+    items: tuple[Expr, ...]
+    kinds: tuple[str, ...]
+    strings: tuple[str, ...] = ()
 
 
 # ------------------------------------------------------------------------------- routines
