@@ -63,20 +63,18 @@ def test_reference_data_single_and_batch(name):
 
 @settings(derandomize=True, max_examples=40)
 @given(st.lists(st.floats(-7.0, 7.0), min_size=7, max_size=7))
-def test_python_kernels_agree_with_compiled(qs):
-    """The kernels' own Python code (what runs without numba) gives the compiled result."""
+def test_kernel_entry_points_agree_with_numpy_path(qs):
     for r in (models.get("panda").replace(base=BASE), models.get("stanford").replace(tool=TOOL)):
         q = np.array(qs[: r.n])
         P = K.pack(r._p)
-        out_py, out_nb = np.empty((4, 4)), np.empty((4, 4))
-        assert getattr(K.fk_one, "py_func", K.fk_one)(q, P, out_py) == K.OK
-        assert K.fk_one(q, P, out_nb) == K.OK
-        assert np.abs(out_py - out_nb).max() < 1e-14
-        assert np.abs(out_nb - _fk_checked(r, q)).max() < 1e-14
+        out = np.empty((4, 4))
+        assert K.fk_one(q, P, out) == K.OK
+        assert np.abs(out - _fk_checked(r, q)).max() < 1e-14
         Q = np.stack([q, -q, 0.5 * q])
         outs = np.empty((3, 4, 4))
-        assert getattr(K.fk_serial, "py_func", K.fk_serial)(Q, P, outs) == K.OK
-        assert np.abs(outs - fk(r, Q)).max() < 1e-14
+        assert K.fk_serial(Q, P, outs) == K.OK
+        assert np.array_equal(outs[0], out)
+        assert np.abs(outs - _fk_checked(r, Q)).max() < 1e-14
 
 
 def test_last_row_exact_and_output_fresh():
@@ -92,8 +90,8 @@ def test_last_row_exact_and_output_fresh():
     assert TB[:, 3].tolist() == [[0.0, 0.0, 0.0, 1.0]] * 3
 
 
-@pytest.mark.parametrize("N", [0, 1, 2, 17, K.PARALLEL_MIN - 1, K.PARALLEL_MIN,
-                               K.PARALLEL_MIN + 1, 3 * K.CHUNK + 5])
+@pytest.mark.parametrize("N", [0, 1, 2, 17, K._B - 1, K._B, K._B + 1, K.PARALLEL_MIN - 1,
+                               K.PARALLEL_MIN, K.PARALLEL_MIN + 3 * K.CHUNK + 5])
 def test_batch_sizes_match_single_calls(N):
     r = models.get("panda")
     Q = _random_q(r, np.random.default_rng(N), N)
@@ -180,6 +178,8 @@ def _run(code, env_extra, *args):
 
 
 def test_without_numba_same_results_and_errors():
+    """ARMKIT_NO_NUMBA=1: fk (numpy path) and the kernels run as plain Python agree with
+    the compiled kernels (bit for bit for the kernels) and the reference data."""
     d = load_data("panda_fk.json")
     Q = np.array(d["q"])
     code = """
@@ -190,18 +190,25 @@ def test_without_numba_same_results_and_errors():
         r = get("panda")
         Q = np.array(json.loads(sys.argv[1]))
         TB, T1 = r.fk(Q), np.array([r.fk(q) for q in Q])
+        from armkit.kinematics import _fk_kernels as K  # plain Python without numba
+        P = K.pack(r._p)
+        TK = np.empty((len(Q), 4, 4))
+        status = [K.fk_serial(Q, P, TK), K.fk_one(np.full(7, np.nan), P, np.empty((4, 4))),
+                  K.fk_one(np.zeros(6), P, np.empty((4, 4)))]
         try:
             r.fk(np.full(7, np.nan)); nan = "no error"
         except NonFiniteError as e:
             nan = str(e)
-        print(json.dumps({"TB": TB.tolist(), "T1": T1.tolist(), "nan": nan,
-                          "numba": "numba" in sys.modules}))
+        print(json.dumps({"TB": TB.tolist(), "T1": T1.tolist(), "TK": TK.tolist(),
+                          "status": status, "nan": nan, "numba": "numba" in sys.modules}))
     """
     got = _run(code, {"ARMKIT_NO_NUMBA": "1"}, json.dumps(Q.tolist()))
     assert got["numba"] is False
     assert got["nan"].startswith("q: expected finite joint values")
+    assert got["status"] == [K.OK, K.NONFINITE, K.BAD_LENGTH]
     r = models.get("panda")
-    for key in ("TB", "T1"):
+    assert np.array_equal(np.array(got["TK"]), r.fk(Q)) or not _accel.ENABLED
+    for key in ("TB", "T1", "TK"):
         assert np.abs(np.array(got[key]) - r.fk(Q)).max() < 1e-14
         assert np.abs(np.array(got[key]) - np.array(d["T"])).max() < 1e-14
 

@@ -40,8 +40,9 @@ _TOOL = 16  # tool, rows 0..2, 12 values
 _LINKS = 28  # then per link: a, cos alpha, sin alpha, d, theta, offset, prismatic
 _STRIDE = 7
 
-#: below this many configurations the batch runs on one thread
-PARALLEL_MIN = 4096
+#: below this many configurations (about 0.6 ms of work) a batch runs on one thread: on a
+#: busy machine a thread that waits for a core can stall a threaded call by a time slice
+PARALLEL_MIN = 16384
 
 
 def pack(p: Any) -> np.ndarray:
