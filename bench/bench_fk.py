@@ -204,7 +204,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             if N > 100_000:  # the Python loops of pin take seconds here: armkit and rtb only
                 runs = [(lb, b) for lb, b in runs if not lb.startswith("pin")]
             tb = best_us([lambda f=b, Q=Q: f(Q) for _, b in runs],
-                         repeat=max(2, repeat // 3) if N > 10_000 else repeat,
+                         repeat=max(2, repeat // 3) if N > 100_000 else repeat,
                          min_time=min_time)
             tbs = dict(zip([lb for lb, _ in runs], tb))
             for lb, t in tbs.items():
