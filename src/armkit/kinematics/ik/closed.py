@@ -239,6 +239,18 @@ BUILDERS: dict[str, Callable[["Robot"], ClosedForm]] = {
 _CACHE: dict[int, tuple[Any, ClosedForm | NoClosedFormError]] = {}
 
 
+def closed_form_or_none(robot: "Robot") -> ClosedForm | None:
+    """The checked closed-form solver of ``robot``, or None (no exception, cached)."""
+    hit = _CACHE.get(id(robot))
+    if hit is not None and hit[0]() is robot:
+        out = hit[1]
+        return None if isinstance(out, NoClosedFormError) else out
+    try:
+        return closed_form(robot)
+    except NoClosedFormError:
+        return None
+
+
 def closed_form(robot: "Robot") -> ClosedForm:
     """The checked closed-form solver of ``robot`` (cached per robot object).
 
@@ -275,4 +287,4 @@ def closed_form(robot: "Robot") -> ClosedForm:
     return out
 
 
-__all__ = ["ClosedForm", "closed_form", "BUILDERS"]
+__all__ = ["ClosedForm", "closed_form", "closed_form_or_none", "BUILDERS"]

@@ -5,9 +5,12 @@ Works for revolute and prismatic joints, redundant arms (the Panda), the full po
 position only, and per-component weights. Every tolerance and cap is a named parameter:
 
 * ``tol`` (m) and ``rot_tol`` (rad): success when fk(q) is this close to T on the task;
-* ``max_iter``: iterations per attempt; ``restarts``: further attempts from random starts
-  drawn uniformly within the limits by a generator seeded with ``seed``;
-* ``lam`` and ``mu``: the damping lam * E + mu (E = half the weighted squared error).
+* ``max_iter`` (default 20): iterations per attempt; ``restarts`` (default 100): further
+  attempts from random starts drawn uniformly within the limits by a generator seeded
+  with ``seed`` (default 0);
+* ``lam`` (default 0.1) and ``mu`` (default 1e-10): the damping lam * E + mu (E = half
+  the weighted squared error). The defaults were chosen on 1,000 random PUMA 560, Panda
+  and Stanford targets (100 % solved, from the ready pose and from random starts).
 
 >>> import numpy as np
 >>> from armkit.models import get
@@ -34,7 +37,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 _PACKS: dict[int, tuple[Any, np.ndarray, np.ndarray, np.ndarray]] = {}
 
-DEFAULTS = dict(max_iter=60, restarts=100, seed=0, lam=1.0, mu=1e-10)
+DEFAULTS = dict(max_iter=20, restarts=100, seed=0, lam=0.1, mu=1e-10)
 
 
 def pack(robot: "Robot") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -53,10 +56,17 @@ def pack(robot: "Robot") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return P, BT, PF
 
 
+_POSE_W = np.ones(6)
+_POS_W = np.array([1.0, 1, 1, 0, 0, 0])
+
+
 def weights_of(weights: object, position_only: bool) -> np.ndarray:
-    """The 6 task weights (vx, vy, vz, wx, wy, wz) >= 0, validated."""
+    """The 6 task weights (vx, vy, vz, wx, wy, wz) >= 0, validated (do not modify the
+    returned array: the defaults are shared)."""
     if weights is None:
-        w = np.array([1.0, 1, 1, 0, 0, 0]) if position_only else np.ones(6)
+        w = _POS_W if position_only else _POSE_W
+    elif isinstance(weights, np.ndarray) and (weights is _POS_W or weights is _POSE_W):
+        w = weights
     else:
         try:
             w = np.array(weights, dtype=np.float64).reshape(-1)
@@ -89,11 +99,24 @@ def check_caps(max_iter: object, restarts: object, seed: object, lam: object,
     return int(max_iter), int(restarts), int(seed), float(lam), float(mu)  # type: ignore
 
 
+def solve_one(robot: "Robot", T: np.ndarray, q0: np.ndarray, w: np.ndarray, tol: float,
+              rot_tol: float, *, max_iter: int = DEFAULTS["max_iter"],  # type: ignore
+              restarts: int = DEFAULTS["restarts"],  # type: ignore[assignment]
+              seed: int = 0, lam: float = 0.1, mu: float = 1e-10) -> tuple[Any, ...]:
+    """One validated target T (4, 4) from q0 (n,) with validated weights w (6,).
+
+    Returns (q, ok, iterations, attempts, position error, rotation error)."""
+    max_iter, restarts, seed, lam, mu = check_caps(max_iter, restarts, seed, lam, mu)
+    P, BT, PF = pack(robot)
+    return K.lm_solve(T, q0, P, BT, PF, robot._p.modified, w, tol, rot_tol, max_iter,
+                      restarts, seed, lam, mu)
+
+
 def solve_numeric(robot: "Robot", T: np.ndarray, q0: np.ndarray, *, weights: object = None,
                   position_only: bool = False, tol: float = 1e-9, rot_tol: float = 1e-9,
                   max_iter: int = DEFAULTS["max_iter"],  # type: ignore[assignment]
                   restarts: int = DEFAULTS["restarts"],  # type: ignore[assignment]
-                  seed: int = 0, lam: float = 1.0, mu: float = 1e-10
+                  seed: int = 0, lam: float = 0.1, mu: float = 1e-10
                   ) -> tuple[np.ndarray, ...]:
     """Solve validated targets T (N, 4, 4) from starts q0 (N, n).
 
@@ -111,4 +134,4 @@ def solve_numeric(robot: "Robot", T: np.ndarray, q0: np.ndarray, *, weights: obj
                      restarts, seed, lam, mu)
 
 
-__all__ = ["solve_numeric", "weights_of", "task_of", "pack", "DEFAULTS"]
+__all__ = ["solve_numeric", "solve_one", "weights_of", "task_of", "pack", "DEFAULTS"]

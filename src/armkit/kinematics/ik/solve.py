@@ -22,7 +22,7 @@ from armkit.errors import NoClosedFormError, ParameterError, ShapeError
 from armkit.kinematics.check import check_q
 from armkit.kinematics.ik import _verify as V
 from armkit.kinematics.ik import numeric as NUM
-from armkit.kinematics.ik.closed import ClosedForm, closed_form
+from armkit.kinematics.ik.closed import ClosedForm, closed_form, closed_form_or_none
 from armkit.kinematics.ik.labels import parse_config
 from armkit.kinematics.ik.result import IKBatchResult, IKResult, IKStatus
 
@@ -310,13 +310,9 @@ def ik(robot: "Robot", T: object, *, q0: object = None, config: object = None,
     limit_tol, singular_tol = _tol("limit_tol", limit_tol), _tol("singular_tol", singular_tol)
     qs = _q0(robot, q0)
     cf: ClosedForm | None = None
-    if method != "numeric" and not (numeric.get("weights") is not None
-                                    or numeric.get("position_only")):
-        try:
-            cf = closed_form(robot)
-        except NoClosedFormError:
-            if method == "closed":
-                raise
+    if method != "numeric" and not (numeric and (numeric.get("weights") is not None
+                                                 or numeric.get("position_only"))):
+        cf = closed_form(robot) if method == "closed" else closed_form_or_none(robot)
     if cf is None:
         if wanted:
             raise ParameterError(f"config {' '.join(sorted(wanted))}: the numeric solver "
@@ -341,19 +337,20 @@ def _ik_numeric(robot: "Robot", A: np.ndarray, single: bool, q0: np.ndarray, tol
                 rot_tol: float, kw: dict[str, Any]) -> Any:
     N = A.shape[0]
     opts = {k: kw[k] for k in _NUMERIC_KW if k in kw}
-    w = NUM.weights_of(opts.get("weights"), bool(opts.get("position_only", False)))
+    w = NUM.weights_of(opts.pop("weights", None), bool(opts.pop("position_only", False)))
     task = NUM.task_of(w)
-    q, ok, it, att, ep, er = NUM.solve_numeric(robot, A, np.broadcast_to(q0, (N, robot.n)),
-                                               tol=tol, rot_tol=rot_tol, **opts)
+    if single:
+        qk, okk, itk, attk, epk, erk = NUM.solve_one(robot, A[0], q0, w, tol, rot_tol, **opts)
+        st1 = V.SOLVED if okk else V.NOT_CONVERGED
+        msg = "" if okk else _message(robot, V.NOT_CONVERGED, 0, 0.0, qk, epk, erk, tol, rot_tol,
+                                      f" after {attk} attempts and {itk} iterations (the "
+                                      f"target may be out of reach)")
+        return IKResult(bool(okk), qk, _STATUS[st1], (epk, erk), task, frozenset(), itk, msg,
+                        "numeric:lm")
+    q, ok, it, att, ep, er = NUM.solve_numeric(robot, A, np.ascontiguousarray(
+        np.broadcast_to(q0, (N, robot.n))), weights=w, tol=tol, rot_tol=rot_tol, **opts)
     st = np.where(ok, V.SOLVED, V.NOT_CONVERGED).astype(np.int8)
     why = np.zeros(N, dtype=np.int8)
-    if single:
-        msg = "" if ok[0] else _message(robot, V.NOT_CONVERGED, 0, 0.0, q[0], float(ep[0]),
-                                        float(er[0]), tol, rot_tol,
-                                        f" after {int(att[0])} attempts and {int(it[0])} "
-                                        f"iterations (the target may be out of reach)")
-        return IKResult(bool(ok[0]), q[0], _STATUS[int(st[0])], (float(ep[0]), float(er[0])),
-                        task, frozenset(), int(it[0]), msg, "numeric:lm")
     return _batch(robot, task, "numeric:lm", q, ep, er, st, why, np.zeros(N),
                   [frozenset()] * N, it, tol, rot_tol)
 
