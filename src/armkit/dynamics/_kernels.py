@@ -32,12 +32,16 @@ def _entry(sig: str, parallel: bool = False):  # type: ignore[no-untyped-def]
     return njit(sig, fastmath=_FM, error_model="numpy", parallel=parallel)
 
 
+SC = 17  # scratch columns for _crba (and _fd)
 NS = 9  # scratch columns per link for _rne: ct, st, d, F (3), N (3)
 
 
 @_inner
-def _rne(q, qd, qdd, P, g, fric, out, S):  # type: ignore[no-untyped-def]
-    """Joint torques for one state into out (n,); returns False if any input is not finite."""
+def _rne(q, qd, qdd, P, g, fric, out, S, acc=True, pre=False):  # type: ignore[no-untyped-def]
+    """Joint torques for one state into out (n,); returns False if any input is not finite.
+
+    ``acc=False`` takes qdd as zero (it is not read); ``pre=True`` reads cos/sin of the
+    joint angles from S[:, 15:17] (left there by :func:`_crba`) instead of computing them."""
     n = q.shape[0]
     modified = P[0, 7] > 0.5
     w0 = 0.0
@@ -53,7 +57,7 @@ def _rne(q, qd, qdd, P, g, fric, out, S):  # type: ignore[no-untyped-def]
     for i in range(n):
         qi = q[i]
         vi = qd[i]
-        ai = qdd[i]
+        ai = qdd[i] if acc else 0.0
         fin += qi * 0.0 + vi * 0.0 + ai * 0.0
         prism = P[i, 6] > 0.5
         if prism:
@@ -62,8 +66,12 @@ def _rne(q, qd, qdd, P, g, fric, out, S):  # type: ignore[no-untyped-def]
         else:
             th = P[i, 4] + qi + P[i, 5]
             di = P[i, 3]
-        ct = np.cos(th)
-        st = np.sin(th)
+        if pre:
+            ct = S[i, 15]
+            st = S[i, 16]
+        else:
+            ct = np.cos(th)
+            st = np.sin(th)
         ca = P[i, 1]
         sa = P[i, 2]
         a = P[i, 0]
@@ -165,12 +173,20 @@ def _rne(q, qd, qdd, P, g, fric, out, S):  # type: ignore[no-untyped-def]
         ixy = P[i, 15]
         ixz = P[i, 16]
         iyz = P[i, 17]
-        h0 = ixx * w0 + ixy * w1 + ixz * w2
-        h1 = ixy * w0 + iyy * w1 + iyz * w2
-        h2 = ixz * w0 + iyz * w1 + izz * w2
-        S[i, 6] = ixx * e0 + ixy * e1 + ixz * e2 + w1 * h2 - w2 * h1
-        S[i, 7] = ixy * e0 + iyy * e1 + iyz * e2 + w2 * h0 - w0 * h2
-        S[i, 8] = ixz * e0 + iyz * e1 + izz * e2 + w0 * h1 - w1 * h0
+        if ixy == 0.0 and ixz == 0.0 and iyz == 0.0:
+            h0 = ixx * w0
+            h1 = iyy * w1
+            h2 = izz * w2
+            S[i, 6] = ixx * e0 + w1 * h2 - w2 * h1
+            S[i, 7] = iyy * e1 + w2 * h0 - w0 * h2
+            S[i, 8] = izz * e2 + w0 * h1 - w1 * h0
+        else:
+            h0 = ixx * w0 + ixy * w1 + ixz * w2
+            h1 = ixy * w0 + iyy * w1 + iyz * w2
+            h2 = ixz * w0 + iyz * w1 + izz * w2
+            S[i, 6] = ixx * e0 + ixy * e1 + ixz * e2 + w1 * h2 - w2 * h1
+            S[i, 7] = ixy * e0 + iyy * e1 + iyz * e2 + w2 * h0 - w0 * h2
+            S[i, 8] = ixz * e0 + iyz * e1 + izz * e2 + w0 * h1 - w1 * h0
     # inward recursion: f, m of link i+1 on link i, in frame i+1
     f0 = 0.0
     f1 = 0.0
@@ -260,7 +276,9 @@ def _rne(q, qd, qdd, P, g, fric, out, S):  # type: ignore[no-untyped-def]
                 t = m2
         if fric:
             vi = qd[i]
-            t += P[i, 18] * qdd[i] + P[i, 19] * vi
+            if acc:
+                t += P[i, 18] * qdd[i]
+            t += P[i, 19] * vi
             if vi > 0.0:
                 t += P[i, 20]
             elif vi < 0.0:
@@ -271,7 +289,8 @@ def _rne(q, qd, qdd, P, g, fric, out, S):  # type: ignore[no-untyped-def]
 
 @_inner
 def _crba(q, P, M, S):  # type: ignore[no-untyped-def]
-    """Mass matrix for one q into M (n, n) (with G^2 Jm on the diagonal); S is (n, 15)."""
+    """Mass matrix for one q into M (n, n) (with G^2 Jm on the diagonal); S is (n, SC).
+    Leaves cos/sin of the joint angles in S[:, 15:17] for :func:`_rne` (``pre=True``)."""
     n = q.shape[0]
     modified = P[0, 7] > 0.5
     R00, R01, R02 = 1.0, 0.0, 0.0
@@ -290,6 +309,8 @@ def _crba(q, P, M, S):  # type: ignore[no-untyped-def]
             di = P[i, 3]
         ct = np.cos(th)
         st = np.sin(th)
+        S[i, 15] = ct
+        S[i, 16] = st
         ca = P[i, 1]
         sa = P[i, 2]
         a = P[i, 0]
@@ -297,31 +318,35 @@ def _crba(q, P, M, S):  # type: ignore[no-untyped-def]
             # joint axis: z of frame i-1 through its origin
             z0, z1, z2 = R02, R12, R22
             x0, x1, x2 = o0, o1, o2
-            # local A: R = Rz Rx, t = (a ct, a st, d)
-            l00, l01, l02 = ct, -st * ca, st * sa
-            l10, l11, l12 = st, ct * ca, -ct * sa
-            l20, l21, l22 = 0.0, sa, ca
-            t0, t1, t2 = a * ct, a * st, di
+            # R <- R Rz(theta) Rx(alpha), column by column; o <- o + a x_new + d z_old
+            u0 = ct * R00 + st * R01
+            u1 = ct * R10 + st * R11
+            u2 = ct * R20 + st * R21
+            v0 = ct * R01 - st * R00
+            v1 = ct * R11 - st * R10
+            v2 = ct * R21 - st * R20
+            o0 += a * u0 + di * R02
+            o1 += a * u1 + di * R12
+            o2 += a * u2 + di * R22
+            R00, R10, R20 = u0, u1, u2
+            R01, R11, R21, R02, R12, R22 = (ca * v0 + sa * R02, ca * v1 + sa * R12,
+                                            ca * v2 + sa * R22, ca * R02 - sa * v0,
+                                            ca * R12 - sa * v1, ca * R22 - sa * v2)
         else:
-            l00, l01, l02 = ct, -st, 0.0
-            l10, l11, l12 = st * ca, ct * ca, -sa
-            l20, l21, l22 = st * sa, ct * sa, ca
-            t0, t1, t2 = a, -sa * di, ca * di
-        o0 += R00 * t0 + R01 * t1 + R02 * t2
-        o1 += R10 * t0 + R11 * t1 + R12 * t2
-        o2 += R20 * t0 + R21 * t1 + R22 * t2
-        n00 = R00 * l00 + R01 * l10 + R02 * l20
-        n01 = R00 * l01 + R01 * l11 + R02 * l21
-        n02 = R00 * l02 + R01 * l12 + R02 * l22
-        n10 = R10 * l00 + R11 * l10 + R12 * l20
-        n11 = R10 * l01 + R11 * l11 + R12 * l21
-        n12 = R10 * l02 + R11 * l12 + R12 * l22
-        n20 = R20 * l00 + R21 * l10 + R22 * l20
-        n21 = R20 * l01 + R21 * l11 + R22 * l21
-        n22 = R20 * l02 + R21 * l12 + R22 * l22
-        R00, R01, R02 = n00, n01, n02
-        R10, R11, R12 = n10, n11, n12
-        R20, R21, R22 = n20, n21, n22
+            # R <- R Rx(alpha) Rz(theta); o <- o + a x_old + d z_new
+            v0 = ca * R01 + sa * R02
+            v1 = ca * R11 + sa * R12
+            v2 = ca * R21 + sa * R22
+            w0_ = ca * R02 - sa * R01
+            w1_ = ca * R12 - sa * R11
+            w2_ = ca * R22 - sa * R21
+            o0 += a * R00 + di * w0_
+            o1 += a * R10 + di * w1_
+            o2 += a * R20 + di * w2_
+            R00, R10, R20, R01, R11, R21 = (ct * R00 + st * v0, ct * R10 + st * v1,
+                                            ct * R20 + st * v2, ct * v0 - st * R00,
+                                            ct * v1 - st * R10, ct * v2 - st * R20)
+            R02, R12, R22 = w0_, w1_, w2_
         if modified:
             z0, z1, z2 = R02, R12, R22
             x0, x1, x2 = o0, o1, o2
@@ -353,15 +378,20 @@ def _crba(q, P, M, S):  # type: ignore[no-untyped-def]
         ixz = P[i, 16]
         iyz = P[i, 17]
         # T = R I, then R I R^T (upper triangle) + m (|c|^2 1 - c c^T)
-        T00 = R00 * ixx + R01 * ixy + R02 * ixz
-        T01 = R00 * ixy + R01 * iyy + R02 * iyz
-        T02 = R00 * ixz + R01 * iyz + R02 * izz
-        T10 = R10 * ixx + R11 * ixy + R12 * ixz
-        T11 = R10 * ixy + R11 * iyy + R12 * iyz
-        T12 = R10 * ixz + R11 * iyz + R12 * izz
-        T20 = R20 * ixx + R21 * ixy + R22 * ixz
-        T21 = R20 * ixy + R21 * iyy + R22 * iyz
-        T22 = R20 * ixz + R21 * iyz + R22 * izz
+        if ixy == 0.0 and ixz == 0.0 and iyz == 0.0:  # principal axes: the common case
+            T00, T01, T02 = R00 * ixx, R01 * iyy, R02 * izz
+            T10, T11, T12 = R10 * ixx, R11 * iyy, R12 * izz
+            T20, T21, T22 = R20 * ixx, R21 * iyy, R22 * izz
+        else:
+            T00 = R00 * ixx + R01 * ixy + R02 * ixz
+            T01 = R00 * ixy + R01 * iyy + R02 * iyz
+            T02 = R00 * ixz + R01 * iyz + R02 * izz
+            T10 = R10 * ixx + R11 * ixy + R12 * ixz
+            T11 = R10 * ixy + R11 * iyy + R12 * iyz
+            T12 = R10 * ixz + R11 * iyz + R12 * izz
+            T20 = R20 * ixx + R21 * ixy + R22 * ixz
+            T21 = R20 * ixy + R21 * iyy + R22 * iyz
+            T22 = R20 * ixz + R21 * iyz + R22 * izz
         mc0 = m * c0
         mc1 = m * c1
         mc2 = m * c2
@@ -419,33 +449,35 @@ def _crba(q, P, M, S):  # type: ignore[no-untyped-def]
 
 
 @_inner
-def _chol_solve(M, b, x, inv):  # type: ignore[no-untyped-def]
-    """Solve M x = b for symmetric positive definite M (its lower triangle is overwritten by
-    the Cholesky factor; inv (n,) receives 1 / diag). Returns False if M is not SPD."""
+def _chol_solve(M, b, x, d):  # type: ignore[no-untyped-def]
+    """Solve M x = b for symmetric positive definite M by L D L^T (no square roots): the
+    lower triangle of M is overwritten by L D, d (n,) receives 1 / D. Returns False if M is
+    not positive definite."""
     n = M.shape[0]
     for j in range(n):
         s = M[j, j]
         for k in range(j):
-            s -= M[j, k] * M[j, k]
+            s -= M[j, k] * M[j, k] * d[k]
         if not s > 0.0:
             return False
-        r = 1.0 / np.sqrt(s)
-        inv[j] = r
+        d[j] = 1.0 / s
         for i in range(j + 1, n):
             s = M[i, j]
             for k in range(j):
-                s -= M[i, k] * M[j, k]
-            M[i, j] = s * r
+                s -= M[i, k] * M[j, k] * d[k]
+            M[i, j] = s
     for i in range(n):
         s = b[i]
         for k in range(i):
-            s -= M[i, k] * x[k]
-        x[i] = s * inv[i]
+            s -= M[i, k] * d[k] * x[k]
+        x[i] = s
+    for i in range(n):
+        x[i] *= d[i]
     for i in range(n - 1, -1, -1):
         s = x[i]
         for k in range(i + 1, n):
-            s -= M[k, i] * x[k]
-        x[i] = s * inv[i]
+            s -= M[k, i] * d[i] * x[k]
+        x[i] = s
     return True
 
 
@@ -453,10 +485,8 @@ def _chol_solve(M, b, x, inv):  # type: ignore[no-untyped-def]
 def _fd(q, qd, tau, P, g, out, S, M, h):  # type: ignore[no-untyped-def]
     """Joint accelerations for one state into out; returns 0 ok, 1 not finite, 2 not SPD."""
     n = q.shape[0]
-    for i in range(n):
-        out[i] = 0.0
-    ok = _rne(q, qd, out, P, g, True, h, S)
     ok2 = _crba(q, P, M, S)
+    ok = _rne(q, qd, qd, P, g, True, h, S, False, True)
     fin = 0.0
     for i in range(n):
         fin += tau[i] * 0.0
@@ -498,7 +528,7 @@ def mass_one(q, P, M):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
     if q.shape[0] != n or M.shape[0] != n or M.shape[1] != n:
         raise ShapeError("q: wrong length")
-    S = np.empty((n, 15))
+    S = np.empty((n, SC))
     if not _crba(q, P, M, S):
         raise NonFiniteError("q: not finite")
 
@@ -508,7 +538,7 @@ def fd_one(q, qd, tau, P, out):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
     if q.shape[0] != n or qd.shape[0] != n or tau.shape[0] != n or out.shape[0] != n:
         raise ShapeError("q, qd, tau: wrong length")
-    S = np.empty((n, 15))
+    S = np.empty((n, SC))
     M = np.empty((n, n))
     h = np.empty(n)
     st = _fd(q, qd, tau, P, P[n, :3], out, S, M, h)
@@ -618,7 +648,7 @@ def mass_many(q, P):  # type: ignore[no-untyped-def]
     C = _chunks(N)
     good = np.empty(C, dtype=np.bool_)
     for c in prange(C):
-        S = np.empty((n, 15))
+        S = np.empty((n, SC))
         ok = True
         for k in range(c * 64, min(N, c * 64 + 64)):
             ok &= _crba(q[k], P, out[k], S)
@@ -640,7 +670,7 @@ def fd_many(q, qd, tau, P):  # type: ignore[no-untyped-def]
     st = np.zeros(C, dtype=np.int64)
     g = P[n, :3]
     for c in prange(C):
-        S = np.empty((n, 15))
+        S = np.empty((n, SC))
         M = np.empty((n, n))
         h = np.empty(n)
         worst = 0

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from armkit.dynamics._kernels import _entry, _fd
+from armkit.dynamics._kernels import SC, _entry, _fd
 
 
 @_entry("int64(float64[::1], float64[::1], float64[::1], float64[:, ::1], float64[::1], "
@@ -20,7 +20,7 @@ def rk4_const(q0, qd0, tau, P, t, Q, QD):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
     K = t.shape[0]
     g = P[n, :3]
-    S = np.empty((n, 15))
+    S = np.empty((n, SC))
     M = np.empty((n, n))
     h = np.empty(n)
     q = np.empty(n)
