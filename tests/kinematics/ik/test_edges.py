@@ -212,3 +212,15 @@ def test_batch_record_and_iteration():
         b.raise_if_failed()
     assert b[-1].status == IKStatus.OUT_OF_REACH
     np.testing.assert_allclose(b[0].raise_if_failed(), Q[0], atol=1e-12)
+
+
+def test_warm_start_follows_a_path():
+    panda = get("panda")
+    q0 = np.array([0.1, -0.3, 0.1, -2.0, 0.1, 1.8, 0.6])
+    T0 = panda.fk(q0)
+    poses = np.repeat(T0[None], 30, axis=0)
+    poses[:, 0, 3] += np.linspace(0.0, 0.15, 30)
+    path = ik(panda, poses, q0=q0, warm_start=True)
+    assert path.all_ok
+    steps = np.abs(np.diff(np.vstack([q0, path.q]), axis=0)).max(axis=1)
+    assert steps.max() < 0.1     # no jump to another branch along the path

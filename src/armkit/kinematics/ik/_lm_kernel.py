@@ -257,8 +257,10 @@ def lm_solve(Tt, q0, P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts,  
 
 @njit
 def lm_many(Tt, q0, P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts, seed, lam,  # type: ignore
-            mu):
-    """lm_solve for N targets Tt (N, 4, 4) from q0 (N, n); target k uses seed + k."""
+            mu, warm):
+    """lm_solve for N targets Tt (N, 4, 4) from q0 (N, n); target k uses seed + k. With
+    warm, target k > 0 starts from the solution of target k - 1 when that one was solved
+    (a path of nearby targets stays on one branch)."""
     N, n = q0.shape
     q = np.empty((N, n))
     ok = np.empty(N, dtype=np.bool_)
@@ -267,8 +269,9 @@ def lm_many(Tt, q0, P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts, se
     ep = np.empty(N)
     er = np.empty(N)
     for k in range(N):
+        start = q[k - 1] if (warm and k > 0 and ok[k - 1]) else q0[k]
         qk, ok[k], it[k], att[k], ep[k], er[k] = lm_solve(
-            Tt[k], q0[k], P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts, seed + k,
+            Tt[k], start, P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts, seed + k,
             lam, mu)
         q[k] = qk
     return q, ok, it, att, ep, er

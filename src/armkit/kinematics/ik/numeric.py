@@ -8,6 +8,7 @@ position only, and per-component weights. Every tolerance and cap is a named par
 * ``max_iter`` (default 20): iterations per attempt; ``restarts`` (default 100): further
   attempts from random starts drawn uniformly within the limits by a generator seeded
   with ``seed`` (default 0);
+* ``warm_start`` (batches only): start each target from the previous target's solution;
 * ``lam`` (default 0.1) and ``mu`` (default 1e-10): the damping lam * E + mu (E = half
   the weighted squared error). The defaults were chosen on 1,000 random PUMA 560, Panda
   and Stanford targets (100 % solved, from the ready pose and from random starts).
@@ -116,22 +117,23 @@ def solve_numeric(robot: "Robot", T: np.ndarray, q0: np.ndarray, *, weights: obj
                   position_only: bool = False, tol: float = 1e-9, rot_tol: float = 1e-9,
                   max_iter: int = DEFAULTS["max_iter"],  # type: ignore[assignment]
                   restarts: int = DEFAULTS["restarts"],  # type: ignore[assignment]
-                  seed: int = 0, lam: float = 0.1, mu: float = 1e-10
-                  ) -> tuple[np.ndarray, ...]:
+                  seed: int = 0, lam: float = 0.1, mu: float = 1e-10,
+                  warm_start: bool = False) -> tuple[np.ndarray, ...]:
     """Solve validated targets T (N, 4, 4) from starts q0 (N, n).
 
     Returns
     -------
     q (N, n), ok (N,), iterations (N,), attempts (N,), position error (N,),
     rotation error (N,) (the errors on the task components, verified by fk when ok).
-    Target k uses the seed ``seed + k``.
+    Target k uses the seed ``seed + k``. ``warm_start``: target k > 0 starts from the
+    solution of target k - 1 when that was solved (for a path of nearby poses).
     """
     w = weights_of(weights, position_only)
     max_iter, restarts, seed, lam, mu = check_caps(max_iter, restarts, seed, lam, mu)
     P, BT, PF = pack(robot)
     modified = robot.convention == "modified"
     return K.lm_many(T, q0, P, BT, PF, modified, w, float(tol), float(rot_tol), max_iter,
-                     restarts, seed, lam, mu)
+                     restarts, seed, lam, mu, bool(warm_start))
 
 
 __all__ = ["solve_numeric", "solve_one", "weights_of", "task_of", "pack", "DEFAULTS"]

@@ -31,7 +31,8 @@ if TYPE_CHECKING:  # pragma: no cover
 
 _F64 = np.dtype(np.float64)
 _STATUS = tuple(IKStatus)
-_NUMERIC_KW = ("weights", "position_only", "max_iter", "restarts", "seed", "lam", "mu")
+_NUMERIC_KW = ("weights", "position_only", "max_iter", "restarts", "seed", "lam", "mu",
+               "warm_start")
 
 
 # ----------------------------------------------------------------------------- inputs
@@ -282,7 +283,8 @@ def ik(robot: "Robot", T: object, *, q0: object = None, config: object = None,
         option (``weights``, ``position_only``) is given.
     **numeric
         ``weights`` (6,), ``position_only``, ``max_iter``, ``restarts``, ``seed``, ``lam``,
-        ``mu``: see :mod:`armkit.kinematics.ik.numeric`.
+        ``mu``, ``warm_start`` (a batch solved as a path: each target starts from the
+        previous solution): see :mod:`armkit.kinematics.ik.numeric`.
 
     Returns
     -------
@@ -340,6 +342,7 @@ def _ik_numeric(robot: "Robot", A: np.ndarray, single: bool, q0: np.ndarray, tol
     w = NUM.weights_of(opts.pop("weights", None), bool(opts.pop("position_only", False)))
     task = NUM.task_of(w)
     if single:
+        opts.pop("warm_start", None)
         qk, okk, itk, attk, epk, erk = NUM.solve_one(robot, A[0], q0, w, tol, rot_tol, **opts)
         st1 = V.SOLVED if okk else V.NOT_CONVERGED
         msg = "" if okk else _message(robot, V.NOT_CONVERGED, 0, 0.0, qk, epk, erk, tol, rot_tol,
