@@ -240,3 +240,23 @@ def test_round_trip_property(tmp_path_factory, values, units):
             assert b.description() == a.description()
             for x, y in zip(a.locations(), b.locations()):
                 assert x.trans.tobytes() == y.trans.tobytes()
+
+
+def test_re_export_drops_what_was_deleted(tmp_path):
+    with _full_cell(os.fspath(tmp_path / "a.db")) as a:
+        a.export(tmp_path / "out")
+        a.delete_program("OTHER")
+        a.delete_recording("REC1")
+        a.export(tmp_path / "out")
+    assert not (tmp_path / "out" / "programs" / "OTHER.val").exists()
+    assert not (tmp_path / "out" / "recordings" / "REC1.csv").exists()
+    with store.import_cell(tmp_path / "out", tmp_path / "b.db") as b:
+        assert [p.name for p in b.programs()] == ["PICKPLACE"] and b.recordings() == []
+
+
+def test_export_refuses_a_folder_that_is_not_an_export(tmp_path):
+    (tmp_path / "proj").mkdir()
+    (tmp_path / "proj" / "notes.txt").write_text("mine")
+    with store.open(tmp_path / "a.db") as a, pytest.raises(CellError, match="not empty"):
+        a.export(tmp_path / "proj")
+    assert (tmp_path / "proj" / "notes.txt").read_text() == "mine"

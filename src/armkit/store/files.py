@@ -88,6 +88,27 @@ def _csv_read(path: str, n_joints: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 # ---------------------------------------------------------------------------- export
+#: what an export writes, folder -> file endings (a re-export replaces exactly these)
+_MANAGED = {"programs": (".val",), "recordings": (".csv",), "runs": (".json", ".csv"),
+            "robots": (".yaml",)}
+
+
+def _prepare_folder(d: str) -> None:
+    """Create the export folder, or clear the files a previous export wrote there (so that a
+    program or recording deleted since does not linger and come back on import). A folder
+    with other content that is not an export is refused."""
+    if os.path.isdir(d) and os.listdir(d):
+        if not os.path.exists(os.path.join(d, "store.yaml")):
+            raise CellError(f"{d} is not empty and is not an exported cell (no store.yaml); "
+                            f"export into a new or empty folder")
+        for sub, ends in _MANAGED.items():
+            for root, _, files in os.walk(os.path.join(d, sub)):
+                for f in files:
+                    if f.endswith(ends):
+                        os.remove(os.path.join(root, f))
+    os.makedirs(d, exist_ok=True)
+
+
 def export_cell(cell: CellStore, directory: str | os.PathLike[str]) -> None:
     """Write the cell to ``directory`` (created if needed) as plain files (layout above).
 
@@ -121,7 +142,7 @@ def export_cell(cell: CellStore, directory: str | os.PathLike[str]) -> None:
                         "n_samples, n_joints, t, q, source, saved_by, saved_at FROM runs "
                         "ORDER BY id")
         robots = cell.robot_files()
-    os.makedirs(d, exist_ok=True)
+    _prepare_folder(d)
     if desc.get("robot") in robots:
         desc["robot"] = f"robots/{desc['robot']}.yaml"
     _yaml_dump(desc, os.path.join(d, "cell.yaml"))
