@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # holds arrays: compared by identity
 class Location:
     """A taught location: a transformation (``kind == "trans"``) or a precision point
     (``kind == "precision"``, name starting with ``#``).
@@ -75,7 +75,7 @@ class Path:
         return tuple(p.location for p in self.points)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # holds arrays: compared by identity
 class Frame:
     """A named frame (VAL ``FRAME(P1, P2, P3)``): its pose and the points that defined it."""
 
@@ -112,7 +112,7 @@ class RecordingInfo:
     recorded_at: str | None = None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # holds arrays: compared by identity
 class Recording(RecordingInfo):
     """A recorded continuous path: times ``t`` (N,) in s and joints ``q`` (N, n)."""
 
@@ -134,7 +134,7 @@ class RunInfo:
     saved_at: str | None = None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # holds arrays: compared by identity
 class Run(RunInfo):
     """A saved run: its result summary, event log and sampled trajectory ``t`` (N,),
     ``q`` (N, n) (empty when none was saved)."""
