@@ -19,8 +19,15 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from peers import (bench_args, load_peer_model, load_peers, print_table, ratio, timeit_us,
-                   urdf_from_dump)
+from peers import (
+    bench_args,
+    load_peer_model,
+    load_peers,
+    print_table,
+    ratio,
+    timeit_us,
+    urdf_from_dump,
+)
 
 
 def rigid_armkit():  # type: ignore[no-untyped-def]
@@ -48,6 +55,38 @@ def rtb_model():  # type: ignore[no-untyped-def]
     return r
 
 
+def _batched(r, pin, m, d, N, rng, T):  # type: ignore[no-untyped-def]
+    """Rows of the batched table for N states."""
+    rows = []
+    Q, QD, QDD = (rng.uniform(-1, 1, (N, 6)) for _ in range(3))
+    TAU = r.inverse_dynamics(Q, QD, QDD)
+    out, outM = np.empty((N, 6)), np.empty((N, 6, 6))
+    rnea, crba, aba = (pin.rnea, pin.crba, pin.aba) if pin else (None, None, None)
+
+    def pin_rnea_loop() -> None:
+        for k in range(N):
+            out[k] = rnea(m, d, Q[k], QD[k], QDD[k])
+
+    def pin_crba_loop() -> None:
+        for k in range(N):
+            outM[k] = crba(m, d, Q[k])
+
+    def pin_aba_loop() -> None:
+        for k in range(N):
+            out[k] = aba(m, d, Q[k], QD[k], TAU[k])
+
+    batch = [
+        ("RNEA", lambda: r.inverse_dynamics(Q, QD, QDD), pin_rnea_loop),
+        ("mass matrix", lambda: r.mass_matrix(Q), pin_crba_loop),
+        ("forward dynamics", lambda: r.forward_dynamics(Q, QD, TAU), pin_aba_loop),
+    ]
+    for name, fa, fp in batch:
+        ta = T(fa) / N
+        tp = T(fp) / N if pin else None
+        rows.append((f"{name}, N = {N}", ta, tp, ratio(tp, ta)))
+    return rows
+
+
 def main(argv: list[str] | None = None) -> None:
     args = bench_args(argv, __doc__.splitlines()[0])
     peers = load_peers(["pinocchio", "roboticstoolbox"], verbose=True)
@@ -60,7 +99,7 @@ def main(argv: list[str] | None = None) -> None:
     q, qd, qdd = (rng.uniform(-1, 1, 6) for _ in range(3))
     tau = r.inverse_dynamics(q, qd, qdd)
     rep = 3 if args.quick else 7
-    T = lambda f: timeit_us(f, repeat=rep)  # noqa: E731
+    T = lambda f: timeit_us(f, repeat=rep)
 
     # correctness first: the three agree
     if pin is not None:
@@ -103,28 +142,7 @@ def main(argv: list[str] | None = None) -> None:
 
     rows = []
     for N in ((1000,) if args.quick else (1000, 10000)):
-        Q, QD, QDD = (rng.uniform(-1, 1, (N, 6)) for _ in range(3))
-        TAU = r.inverse_dynamics(Q, QD, QDD)
-        out, outM = np.empty((N, 6)), np.empty((N, 6, 6))
-
-        def pin_loop(f):  # type: ignore[no-untyped-def]
-            def go() -> None:
-                for k in range(N):
-                    f(k)
-            return go
-
-        batch = [
-            ("RNEA", lambda: r.inverse_dynamics(Q, QD, QDD),
-             pin_loop(lambda k: out.__setitem__(k, pin.rnea(m, d, Q[k], QD[k], QDD[k])))),
-            ("mass matrix", lambda: r.mass_matrix(Q),
-             pin_loop(lambda k: outM.__setitem__(k, pin.crba(m, d, Q[k])))),
-            ("forward dynamics", lambda: r.forward_dynamics(Q, QD, TAU),
-             pin_loop(lambda k: out.__setitem__(k, pin.aba(m, d, Q[k], QD[k], TAU[k])))),
-        ]
-        for name, fa, fp in batch:
-            ta = T(fa) / N
-            tp = T(fp) / N if pin else None
-            rows.append((f"{name}, N = {N}", ta, tp, ratio(tp, ta)))
+        rows += _batched(r, pin, m if pin else None, d if pin else None, N, rng, T)
     print_table(rows, ["batched (us per state)", "armkit batch", "pin loop", "pin/armkit"],
                 title="batched calls (target: pin/armkit >= 10)")
 

@@ -60,3 +60,27 @@ def test_massless_robot_forward_dynamics_is_explained() -> None:
     bare = Robot.from_dh([{"joint": "R", "a": 1, "alpha": 0, "d": 0, "theta": 0}])
     with pytest.raises(ParameterError, match="positive definite"):
         bare.forward_dynamics([0.0], [0.0], [1.0])
+
+
+def test_pure_python_kernels_give_the_same_numbers() -> None:
+    """With ARMKIT_NO_NUMBA=1 the kernels run as plain Python and agree with the compiled."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    code = ("import json, numpy as np; from armkit.models import get; r = get('puma560'); "
+            "q = np.array([0.1, 0.5, -0.4, 0.2, 0.3, 0.1]); v = np.full(6, 0.5); "
+            "print(json.dumps([r.inverse_dynamics(q, v, v).tolist(), "
+            "r.mass_matrix(q).tolist(), r.forward_dynamics(q, v, v).tolist(), "
+            "r.coriolis(q, v).tolist()]))")
+    env = dict(os.environ, ARMKIT_NO_NUMBA="1")
+    out = subprocess.run([sys.executable, "-W", "ignore", "-c", code], env=env,
+                         capture_output=True, text=True, timeout=120, check=True)
+    tau, M, qdd, C = (np.array(x) for x in json.loads(out.stdout))
+    q = np.array([0.1, 0.5, -0.4, 0.2, 0.3, 0.1])
+    v = np.full(6, 0.5)
+    np.testing.assert_allclose(tau, r.inverse_dynamics(q, v, v), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(M, r.mass_matrix(q), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(qdd, r.forward_dynamics(q, v, v), rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(C, r.coriolis(q, v), rtol=1e-10, atol=1e-10)

@@ -18,7 +18,7 @@ def test_totals_use_r_squared_for_damping() -> None:
 
 def test_model_equals_one_link_robot_motion() -> None:
     rob = LINK.to_robot()
-    tau_m = lambda t, th, thd: 0.02 * np.sin(3 * t)   # noqa: E731
+    tau_m = lambda t, th, thd: 0.02 * np.sin(3 * t)
     a = LINK.simulate(1.0, 0.5, t_end=2.0, dt=1e-3, tau_m=tau_m)
     b = armkit.simulate(rob, [1.0], [0.5], t_end=2.0, dt=1e-3,
                         torque=lambda t, q, qd: np.array([LINK.r * tau_m(t, q[0], qd[0])]))

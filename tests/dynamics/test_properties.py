@@ -135,8 +135,8 @@ def test_modified_equals_standard_for_same_arm() -> None:
     I = np.diag([0, 1 / 12, 1 / 12])
     std = get("planar2")
     # in modified DH frame i sits at joint i: the COM is +0.5 m along x_i
-    rows = [dict(joint="R", a=0.0, alpha=0, d=0, theta=0, mass=1.0, com=(0.5, 0, 0), inertia=I),
-            dict(joint="R", a=1.0, alpha=0, d=0, theta=0, mass=1.0, com=(0.5, 0, 0), inertia=I)]
+    rows = [{"joint": "R", "a": a, "alpha": 0, "d": 0, "theta": 0, "mass": 1.0,
+             "com": (0.5, 0, 0), "inertia": I} for a in (0.0, 1.0)]
     mod = Robot.from_dh(rows, convention="modified", gravity=(0, -9.81, 0),
                         tool=np.array([[1, 0, 0, 1.0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]))
     rng = np.random.default_rng(2)

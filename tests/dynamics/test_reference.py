@@ -23,7 +23,7 @@ def case(request):  # type: ignore[no-untyped-def]
     return get(request.param), d
 
 
-RIGID = dict(friction=False, motor_inertia=False)
+RIGID = {"friction": False, "motor_inertia": False}
 
 
 def test_rigid_set(case) -> None:  # type: ignore[no-untyped-def]

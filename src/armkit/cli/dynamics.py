@@ -21,8 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from armkit.cli._common import add_unit_flags, get_robot, joints_in, joints_out, numbers, \
-    print_json
+from armkit.cli._common import add_unit_flags, get_robot, joints_in, joints_out, print_json
 
 
 def _rates_in(robot: Any, values: list[str] | None, args: argparse.Namespace,

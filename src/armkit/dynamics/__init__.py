@@ -16,8 +16,18 @@ from __future__ import annotations
 
 from armkit.dynamics._params import Payload
 from armkit.dynamics.rne import (
-    coriolis, forward_dynamics, gravity_torque, inverse_dynamics, mass_matrix,
+    coriolis,
+    forward_dynamics,
+    gravity_torque,
+    inverse_dynamics,
+    mass_matrix,
 )
 
-__all__ = ["Payload", "inverse_dynamics", "mass_matrix", "gravity_torque", "coriolis",
-           "forward_dynamics"]
+__all__ = [
+    "Payload",
+    "coriolis",
+    "forward_dynamics",
+    "gravity_torque",
+    "inverse_dynamics",
+    "mass_matrix",
+]

@@ -97,7 +97,7 @@ def as_payload(x: object) -> Payload | None:
                              f" got {x!r}") from None
 
 
-def _build(robot: "Robot", friction: bool, motor_inertia: bool,
+def _build(robot: Robot, friction: bool, motor_inertia: bool,
            payload: Payload | None) -> np.ndarray:
     n = robot.n
     p = robot._p
@@ -123,8 +123,7 @@ def _build(robot: "Robot", friction: bool, motor_inertia: bool,
         cp = Rt @ payload.com + pt
         Ip = Rt @ payload.inertia @ Rt.T
         m1, r1 = P[n - 1, C_M], P[n - 1, C_R:C_R + 3].copy()
-        I1 = robot.links[-1].inertia
-        I1 = np.asarray(I1, dtype=np.float64)
+        I1 = np.asarray(robot.links[-1].inertia, dtype=np.float64)
         m2 = payload.mass
         m = m1 + m2
         rc = (m1 * r1 + m2 * cp) / m
@@ -139,7 +138,7 @@ def _build(robot: "Robot", friction: bool, motor_inertia: bool,
     return P  # writeable: numba types read-only arrays differently
 
 
-def gravity_in_base(robot: "Robot", gravity: object) -> np.ndarray:
+def gravity_in_base(robot: Robot, gravity: object) -> np.ndarray:
     """Gravity (world frame, m/s^2) expressed in the robot's base frame, shape (3,)."""
     if gravity is None:
         g = robot.gravity
@@ -154,7 +153,7 @@ def gravity_in_base(robot: "Robot", gravity: object) -> np.ndarray:
     return out
 
 
-def with_gravity(robot: "Robot", P: np.ndarray, gravity: object) -> np.ndarray:
+def with_gravity(robot: Robot, P: np.ndarray, gravity: object) -> np.ndarray:
     """P with its gravity row replaced (gravity in the world frame; None keeps P)."""
     if gravity is None:
         return P
@@ -164,9 +163,9 @@ def with_gravity(robot: "Robot", P: np.ndarray, gravity: object) -> np.ndarray:
 
 
 class _Entry:
-    __slots__ = ("ref", "P", "variants")
+    __slots__ = ("P", "ref", "variants")
 
-    def __init__(self, robot: "Robot") -> None:
+    def __init__(self, robot: Robot) -> None:
         self.ref = weakref.ref(robot)
         self.P = _build(robot, True, True, None)
         self.variants: dict[tuple[bool, bool], np.ndarray] = {}
@@ -179,7 +178,7 @@ def _drop(key: int) -> None:
     _CACHE.pop(key, None)
 
 
-def entry(robot: "Robot") -> _Entry:
+def entry(robot: Robot) -> _Entry:
     """The cached parameters of ``robot`` (built on first use; dropped with the robot)."""
     e = _CACHE.get(id(robot))
     if e is not None and e.ref() is robot:
@@ -194,14 +193,14 @@ def entry(robot: "Robot") -> _Entry:
     return e
 
 
-def params(robot: "Robot", *, friction: bool = True, motor_inertia: bool = True,
+def params(robot: Robot, *, friction: bool = True, motor_inertia: bool = True,
            payload: object = None, gravity: object = None) -> np.ndarray:
     """The (n + 1, NCOL) parameter array for these options (cached unless there is a
     payload or a gravity other than the robot's)."""
     return with_gravity(robot, _params(robot, friction, motor_inertia, payload), gravity)
 
 
-def _params(robot: "Robot", friction: bool, motor_inertia: bool,
+def _params(robot: Robot, friction: bool, motor_inertia: bool,
             payload: object) -> np.ndarray:
     e = entry(robot)
     pl = as_payload(payload)

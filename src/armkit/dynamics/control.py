@@ -19,8 +19,9 @@ True
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -79,7 +80,7 @@ class PDGravity:
         Proportional (N m / rad) and derivative (N m s / rad) gains.
     """
 
-    robot: "Robot"
+    robot: Robot
     reference: Any
     kp: Any = 100.0
     kd: Any = 20.0
@@ -110,7 +111,7 @@ class ComputedTorque:
         Gains of the error dynamics e'' + Kd e' + Kp e = 0 (1/s^2 and 1/s).
     """
 
-    robot: "Robot"
+    robot: Robot
     reference: Any
     kp: Any = 100.0
     kd: Any = 20.0

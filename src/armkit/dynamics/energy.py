@@ -25,7 +25,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
 
 
-def kinetic_energy(robot: "Robot", q: object, qd: object, *, payload: object = None,
+def kinetic_energy(robot: Robot, q: object, qd: object, *, payload: object = None,
                    motor_inertia: bool = True) -> np.ndarray:
     """1/2 qd^T M(q) qd (J); q, qd of shape (n,) or (N, n) -> () or (N,)."""
     a, b = _states(robot, ("q", "qd"), (q, qd))
@@ -33,7 +33,7 @@ def kinetic_energy(robot: "Robot", q: object, qd: object, *, payload: object = N
     return 0.5 * np.einsum("...i,...ij,...j->...", b, M, b)
 
 
-def potential_energy(robot: "Robot", q: object, *, gravity: object = None,
+def potential_energy(robot: Robot, q: object, *, gravity: object = None,
                      payload: object = None) -> np.ndarray:
     """-sum m_i g . c_i (J), world frame; q of shape (n,) or (N, n) -> () or (N,)."""
     (a,) = _states(robot, ("q",), (q,))

@@ -24,8 +24,9 @@ two give the same motion.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -111,7 +112,7 @@ class GearedLink:
              + 0.5 * self.M * self.g * self.L * np.sin(np.asarray(theta, dtype=np.float64)))
         return u / self.r
 
-    def to_robot(self, name: str = "geared_link") -> "Robot":
+    def to_robot(self, name: str = "geared_link") -> Robot:
         """The same arm as a one-link Robot (standard DH, gravity along +x of the base).
 
         >>> rob = GearedLink(r=10.0).to_robot()
@@ -130,7 +131,7 @@ class GearedLink:
                              description="the notes' one-link arm driven through a gearbox")
 
     def simulate(self, theta0: float, thetad0: float = 0.0, *, t_end: float, dt: float,
-                 tau_m: float | Callable[[float, float, float], float] = 0.0) -> "SimResult":
+                 tau_m: float | Callable[[float, float, float], float] = 0.0) -> SimResult:
         """Integrate the notes' equation (RK4 on the scalar ODE), motor torque ``tau_m``
         constant or ``(t, theta, theta') -> tau_m``. Returns a SimResult with n = 1 whose
         ``tau`` column is the link-side torque u = r tau_m.

@@ -105,7 +105,7 @@ def geared_link_1dof() -> Lagrange1DOF:
     """
     import sympy as sp
 
-    Jm, Jl, r, M, g, Lsym, Bm, Bl = sp.symbols("J_m J_l r M g L B_m B_l", positive=True)
+    Jm, Jl, r, M, g, Lsym = sp.symbols("J_m J_l r M g L", positive=True)
     J, B, u = sp.symbols("J B u", positive=True)
     th, thd, thdd = sp.symbols("theta_l theta_l' theta_l''", real=True)
     thm_d = r * thd                                    # theta_m' = r theta_l'
@@ -117,10 +117,10 @@ def geared_link_1dof() -> Lagrange1DOF:
     terms = (J * thdd, B * thd, M * g * Lsym / 2 * sp.sin(th))
     lhs = sum(terms)
     return Lagrange1DOF(K, P, L, lhs, u, (
-        "theta_m = r theta_l", f"K = {sp.expand(K)}", f"P = {P}", f"L = K - P",
+        "theta_m = r theta_l", f"K = {sp.expand(K)}", f"P = {P}", "L = K - P",
         f"d/dt dL/dtheta_l' - dL/dtheta_l = {el_J} = tau_l   (J = r**2*J_m + J_l)",
-        "non-conservative terms: damping B theta_l' with B = r**2*B_m + B_l "
-        "(the notes print r*B_m + B_l), input u = r*tau_m"), el, terms)
+        ("non-conservative terms: damping B theta_l' with B = r**2*B_m + B_l "
+         "(the notes print r*B_m + B_l), input u = r*tau_m")), el, terms)
 
 
 # ------------------------------------------------------------------------- robots
@@ -211,7 +211,7 @@ def _sym_or_num(name: str, value: float, numeric: bool, values: dict[Any, float]
     return s
 
 
-def lagrange(robot: "Robot", *, numeric: bool = False, simplify: bool = True) -> LagrangeEOM:
+def lagrange(robot: Robot, *, numeric: bool = False, simplify: bool = True) -> LagrangeEOM:
     """Derive tau = d/dt dL/dq' - dL/dq for a robot of at most three joints.
 
     The algebra runs on polynomials in c_i = cos(theta_i), s_i = sin(theta_i) reduced with
@@ -310,12 +310,13 @@ def lagrange(robot: "Robot", *, numeric: bool = False, simplify: bool = True) ->
         P += -m * gs * sum(gdir[k] * c[k] for k in range(3))
     K, P = red(K), red(P)
     L = K - P
-    tau, Bq = [], []
+    tau: list[Any] = []
+    Bq: list[Any] = []
     for i in range(n):
         p = sp.diff(L, qd[i])
         e = sum(D(p, j) * qd[j] + sp.diff(p, qd[j]) * qdd[j] for j in range(n)) - D(L, i)
-        b = robot.links[i].G ** 2 * robot.links[i].B
-        Bq.append(_sym_or_num(f"B{i + 1}G{i + 1}^2", b, numeric, values) * qd[i])
+        bv = robot.links[i].G ** 2 * robot.links[i].B
+        Bq.append(_sym_or_num(f"B{i + 1}G{i + 1}^2", bv, numeric, values) * qd[i])
         tau.append(red(e + Bq[i]))
     M = sp.Matrix(n, n, lambda i, j: red(sp.diff(K, qd[i], qd[j])))
     G = sp.Matrix([red(D(P, i)) for i in range(n)])

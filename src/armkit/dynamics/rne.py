@@ -26,7 +26,8 @@ array([[2.666667, 0.833333],
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Sequence
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -40,11 +41,16 @@ if TYPE_CHECKING:  # pragma: no cover
 #: exceptions that send a call from the compiled fast path to the checking slow path
 _SLOW = (TypeError, AttributeError, IndexError, ValueError)
 
-__all__ = ["inverse_dynamics", "mass_matrix", "gravity_torque", "coriolis",
-           "forward_dynamics"]
+__all__ = [
+    "coriolis",
+    "forward_dynamics",
+    "gravity_torque",
+    "inverse_dynamics",
+    "mass_matrix",
+]
 
 
-def _states(robot: "Robot", names: Sequence[str], values: Sequence[object]) -> list[np.ndarray]:
+def _states(robot: Robot, names: Sequence[str], values: Sequence[object]) -> list[np.ndarray]:
     """Validate joint-space arrays: each (n,) or (N, n), finite; broadcast to one shape."""
     n = robot.n
     arrs = []
@@ -73,7 +79,7 @@ def _states(robot: "Robot", names: Sequence[str], values: Sequence[object]) -> l
 _empty = np.empty
 
 
-def _P(robot: "Robot", friction: bool, motor_inertia: bool, payload: object,
+def _P(robot: Robot, friction: bool, motor_inertia: bool, payload: object,
        gravity: object) -> np.ndarray:
     """The kernels' parameter array; the common case is one dict lookup."""
     e = _CACHE.get(id(robot))
@@ -84,7 +90,7 @@ def _P(robot: "Robot", friction: bool, motor_inertia: bool, payload: object,
                   gravity=gravity)
 
 
-def inverse_dynamics(robot: "Robot", q: object, qd: object, qdd: object, *,
+def inverse_dynamics(robot: Robot, q: object, qd: object, qdd: object, *,
                      gravity: object = None, payload: object = None, friction: bool = True,
                      motor_inertia: bool = True) -> np.ndarray:
     """Joint torques/forces by recursive Newton-Euler (standard or modified DH).
@@ -134,7 +140,7 @@ def inverse_dynamics(robot: "Robot", q: object, qd: object, qdd: object, *,
     return K.rne_many(a, b, c, P)  # type: ignore[no-any-return]
 
 
-def gravity_torque(robot: "Robot", q: object, *, gravity: object = None,
+def gravity_torque(robot: Robot, q: object, *, gravity: object = None,
                    payload: object = None) -> np.ndarray:
     """The joint torques that hold the arm still at q: ``inverse_dynamics(q, 0, 0)``.
 
@@ -171,7 +177,7 @@ def gravity_torque(robot: "Robot", q: object, *, gravity: object = None,
     return K.grav_many(a, P)  # type: ignore[no-any-return]
 
 
-def mass_matrix(robot: "Robot", q: object, *, payload: object = None,
+def mass_matrix(robot: Robot, q: object, *, payload: object = None,
                 motor_inertia: bool = True) -> np.ndarray:
     """Joint-space mass (inertia) matrix M(q), symmetric positive definite.
 
@@ -212,7 +218,7 @@ def mass_matrix(robot: "Robot", q: object, *, payload: object = None,
     return K.mass_many(a, P)  # type: ignore[no-any-return]
 
 
-def coriolis(robot: "Robot", q: object, qd: object, *, payload: object = None) -> np.ndarray:
+def coriolis(robot: Robot, q: object, qd: object, *, payload: object = None) -> np.ndarray:
     """The Coriolis/centrifugal matrix C(q, qd) of the rigid bodies.
 
     ``C @ qd`` is the velocity-dependent torque ``inverse_dynamics(q, qd, 0, gravity=0,
@@ -249,7 +255,7 @@ def coriolis(robot: "Robot", q: object, qd: object, *, payload: object = None) -
     return K.cor_many(a, b, P)  # type: ignore[no-any-return]
 
 
-def forward_dynamics(robot: "Robot", q: object, qd: object, tau: object, *,
+def forward_dynamics(robot: Robot, q: object, qd: object, tau: object, *,
                      gravity: object = None, payload: object = None, friction: bool = True,
                      motor_inertia: bool = True) -> np.ndarray:
     """Joint accelerations qdd = M(q)^-1 (tau - h(q, qd)), h the Newton-Euler bias torques.
@@ -300,7 +306,7 @@ def forward_dynamics(robot: "Robot", q: object, qd: object, tau: object, *,
         raise
 
 
-def _not_spd(robot: "Robot") -> ParameterError:
+def _not_spd(robot: Robot) -> ParameterError:
     return ParameterError(f"{robot.name}: the mass matrix is not positive definite (a joint "
                           f"moves no mass and has no motor inertia); give the links mass "
                           f"and inertia, or Jm and G")

@@ -13,8 +13,9 @@ from __future__ import annotations
 
 import enum
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -71,7 +72,7 @@ class SimResult:
         """True when the run reached ``t_end``."""
         return self.status is SimStatus.COMPLETED
 
-    def raise_if_failed(self) -> "SimResult":
+    def raise_if_failed(self) -> SimResult:
         """Return self, or raise :class:`~armkit.errors.NoSolutionError` if not ok."""
         if not self.ok:
             raise NoSolutionError(f"simulation {self.status.value}: {self.message}", self)
@@ -88,13 +89,13 @@ def _grid(t_end: float, dt: float) -> np.ndarray:
         raise ParameterError(f"t_end: expected a positive time (s), got {t_end}")
     if not (math.isfinite(dt) and 0 < dt <= t_end):
         raise ParameterError(f"dt: expected a step in (0, t_end = {t_end}] s, got {dt}")
-    steps = int(math.ceil(t_end / dt - 1e-9))
+    steps = math.ceil(t_end / dt - 1e-9)
     t = np.arange(steps + 1) * dt
     t[-1] = t_end
     return t
 
 
-def _torque_fn(robot: "Robot", torque: object) -> tuple[Torque | None, np.ndarray | None]:
+def _torque_fn(robot: Robot, torque: object) -> tuple[Torque | None, np.ndarray | None]:
     """(callable, None) or (None, constant vector)."""
     if torque is None:
         return None, np.zeros(robot.n)
@@ -121,7 +122,7 @@ def _call(fn: Torque, t: float, q: np.ndarray, qd: np.ndarray, n: int) -> np.nda
     return tau
 
 
-def simulate(robot: "Robot", q0: object, qd0: object, *, t_end: float, dt: float,
+def simulate(robot: Robot, q0: object, qd0: object, *, t_end: float, dt: float,
              torque: object = None, method: str = "rk4", rtol: float = 1e-9,
              atol: float = 1e-11, max_step: float | None = None, gravity: object = None,
              payload: object = None, friction: bool = True,
@@ -180,8 +181,9 @@ def integrate_rk4(f: Callable[[float, np.ndarray], np.ndarray], y0: object,
     (0.36788, 0.367879)
     """
     ts = np.asarray(t, dtype=np.float64)
-    Y = np.empty((ts.shape[0],) + np.shape(y0))
-    Y[0] = y0
+    y_0 = np.asarray(y0, dtype=np.float64)
+    Y = np.empty((ts.shape[0],) + y_0.shape)
+    Y[0] = y_0
     for k in range(ts.shape[0] - 1):
         h = ts[k + 1] - ts[k]
         y = Y[k]
@@ -207,7 +209,7 @@ def _rk4_const(q0: np.ndarray, qd0: np.ndarray, tau: np.ndarray, P: np.ndarray,
                      "rk4", 4 * (k - 1))
 
 
-def _rk4_callable(robot: "Robot", q0: np.ndarray, qd0: np.ndarray, fn: Torque,
+def _rk4_callable(robot: Robot, q0: np.ndarray, qd0: np.ndarray, fn: Torque,
                   P: np.ndarray, t: np.ndarray) -> SimResult:
     n = robot.n
     Kt = t.shape[0]
@@ -255,7 +257,7 @@ def _rk4_callable(robot: "Robot", q0: np.ndarray, qd0: np.ndarray, fn: Torque,
     return SimResult(t[:K_], Q[:K_], QD[:K_], TAU[:K_], status, msg, "rk4", 4 * k)
 
 
-def _adaptive(robot: "Robot", q0: np.ndarray, qd0: np.ndarray, fn: Torque | None,
+def _adaptive(robot: Robot, q0: np.ndarray, qd0: np.ndarray, fn: Torque | None,
               tau_c: np.ndarray | None, P: np.ndarray, t: np.ndarray, rtol: float,
               atol: float, max_step: float | None) -> SimResult:
     from scipy.integrate import solve_ivp
@@ -272,7 +274,7 @@ def _adaptive(robot: "Robot", q0: np.ndarray, qd0: np.ndarray, fn: Torque | None
         q = np.ascontiguousarray(y[:n])
         qd = np.ascontiguousarray(y[n:])
         tau = tau_c if fn is None else _call(fn, tt, q, qd, n)
-        return np.concatenate((qd, fd(q, qd, tau, P)))
+        return np.concatenate((qd, fd(q, qd, tau, P)))  # type: ignore[arg-type]
 
     kw: dict[str, Any] = {}
     if max_step is not None:
@@ -289,7 +291,7 @@ def _adaptive(robot: "Robot", q0: np.ndarray, qd0: np.ndarray, fn: Torque | None
     k = Y.shape[0]
     Q, QD = np.ascontiguousarray(Y[:, :n]), np.ascontiguousarray(Y[:, n:])
     if fn is None:
-        TAU = np.broadcast_to(tau_c, (k, n)).copy()
+        TAU = np.broadcast_to(tau_c, (k, n)).copy()  # type: ignore[arg-type]
     else:
         TAU = np.array([_call(fn, float(ti), qi, vi, n) for ti, qi, vi in zip(sol.t, Q, QD)])
         TAU = TAU.reshape(k, n)

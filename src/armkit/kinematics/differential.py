@@ -29,8 +29,9 @@ them (at most |v| / (2 lambda_max) along a lost direction). Defaults: ``eps = 0.
 from __future__ import annotations
 
 import enum
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -69,11 +70,11 @@ def task_rows(task: object) -> tuple[int, ...]:
     return tuple(sorted(out))
 
 
-def _J(robot: "Robot", q: object, task: object, frame: str = "base") -> np.ndarray:
+def _J(robot: Robot, q: object, task: object, frame: str = "base") -> np.ndarray:
     return jacobian(robot, q, frame=frame)[..., list(task_rows(task)), :]
 
 
-def singular_values(robot: "Robot", q: object, *, task: object = "all",
+def singular_values(robot: Robot, q: object, *, task: object = "all",
                     frame: str = "base") -> np.ndarray:
     """Singular values of J (descending): shape (min(m, n),) or (N, min(m, n)).
 
@@ -84,7 +85,7 @@ def singular_values(robot: "Robot", q: object, *, task: object = "all",
     return np.linalg.svd(_J(robot, q, task, frame), compute_uv=False)
 
 
-def manipulability(robot: "Robot", q: object, *, task: object = "all") -> Any:
+def manipulability(robot: Robot, q: object, *, task: object = "all") -> Any:
     """Yoshikawa's manipulability w = sqrt(det(J J^T)) of the task rows (the product of the
     singular values; for n < m rows, sqrt(det(J^T J))). Zero at a singularity.
 
@@ -97,7 +98,7 @@ def manipulability(robot: "Robot", q: object, *, task: object = "all") -> Any:
     return np.prod(s, axis=-1)
 
 
-def condition_number(robot: "Robot", q: object, *, task: object = "all",
+def condition_number(robot: Robot, q: object, *, task: object = "all",
                      tol: float = 1e-12) -> Any:
     """sigma_max / sigma_min of the task rows; inf at a singularity, i.e. where
     sigma_min <= tol * sigma_max (rounding leaves sigma_min ~ 1e-17 there, not 0).
@@ -166,7 +167,7 @@ class SingularityReport:
         """True when J has full rank."""
         return self.status is Regularity.REGULAR
 
-    def raise_if_failed(self) -> "SingularityReport":
+    def raise_if_failed(self) -> SingularityReport:
         """Return self, or raise NoSolutionError at a singularity."""
         if not self.ok:
             raise NoSolutionError(str(self), self)
@@ -179,7 +180,7 @@ class SingularityReport:
         return f"singular: rank {self.rank} of {len(self.sigma)}; lost direction(s): {names}"
 
 
-def _name_direction(u: np.ndarray, rows: tuple[str, ...], robot: "Robot", q: np.ndarray,
+def _name_direction(u: np.ndarray, rows: tuple[str, ...], robot: Robot, q: np.ndarray,
                     rowidx: tuple[int, ...]) -> str:
     u = u * (1.0 if u[np.argmax(np.abs(u))] > 0 else -1.0)
     parts = [f"{abs(c):.2f} {rows[i]}" for i, c in enumerate(u) if abs(c) >= 0.05]
@@ -200,7 +201,7 @@ def _name_direction(u: np.ndarray, rows: tuple[str, ...], robot: "Robot", q: np.
     return text
 
 
-def singularity_report(robot: "Robot", q: object, *, task: object = "all",
+def singularity_report(robot: Robot, q: object, *, task: object = "all",
                        tol: float = 1e-6, frame: str = "base") -> SingularityReport:
     """Rank, singular values and the directions lost at q (one configuration).
 
@@ -292,7 +293,7 @@ class AnalyticJacobian:
         return self.J
 
 
-def analytic_jacobian(robot: "Robot", q: object, *, representation: str = "RPY",
+def analytic_jacobian(robot: Robot, q: object, *, representation: str = "RPY",
                       tol: float = 1e-9) -> AnalyticJacobian:
     """The analytic Jacobian J_a = diag(1, B(phi)^-1) J for RPY or ZYZ angle rates.
 
@@ -329,7 +330,7 @@ def analytic_jacobian(robot: "Robot", q: object, *, representation: str = "RPY",
 
 
 # ---------------------------------------------------------------------- velocities
-def twist(robot: "Robot", q: object, qd: object, *, frame: str = "base") -> np.ndarray:
+def twist(robot: Robot, q: object, qd: object, *, frame: str = "base") -> np.ndarray:
     """Tool twist (vx, vy, vz, wx, wy, wz) = J(q) qd; shape (6,) or (N, 6).
 
     >>> import numpy as np
@@ -372,7 +373,7 @@ def _dls(J: np.ndarray, v: np.ndarray, eps: float, lambda_max: float,
     return qd
 
 
-def joint_rates(robot: "Robot", q: object, v: object, *, task: object = "all",
+def joint_rates(robot: Robot, q: object, v: object, *, task: object = "all",
                 frame: str = "base", eps: float = 0.05, lambda_max: float = 0.05,
                 secondary: object = None) -> np.ndarray:
     """Joint rates for a wanted tool twist by the damped pseudo-inverse (module docstring).
@@ -411,7 +412,7 @@ def joint_rates(robot: "Robot", q: object, v: object, *, task: object = "all",
     return _dls(J, va, eps, lambda_max, z)
 
 
-def limit_avoidance(robot: "Robot", q: object, *, gain: float = 1.0) -> np.ndarray:
+def limit_avoidance(robot: Robot, q: object, *, gain: float = 1.0) -> np.ndarray:
     """A joint velocity away from the joint limits: -gain * grad H, with
     H(q) = 1/(2n) sum ((q_i - mid_i) / (hi_i - lo_i))^2 (Liegeois). Feed it to
     :func:`joint_rates` as ``secondary``; joints without finite limits get zero.

@@ -102,7 +102,7 @@ def _vec(x: object, k: int, name: str) -> np.ndarray:
     return a
 
 
-def resolved_rate(robot: "Robot", q0: object, *, twist: object = None, target: object = None,
+def resolved_rate(robot: Robot, q0: object, *, twist: object = None, target: object = None,
                   duration: float, dt: float = 0.01, task: object = "all",
                   frame: str = "base", gain: float | None = None, sigma_tol: float = 1e-3,
                   eps: float = 0.05, lambda_max: float = 0.05,

@@ -84,7 +84,7 @@ def _notes_order(expr: Any) -> Any:
     return sp.Symbol(text)
 
 
-def jacobian_symbolic(robot: "Robot", *, task: object = "all", numeric: bool = False,
+def jacobian_symbolic(robot: Robot, *, task: object = "all", numeric: bool = False,
                       lengths: str = "a") -> SymbolicJacobian:
     """Symbolic geometric Jacobian of the tool point (rows as ``task``, default all six).
 

@@ -52,7 +52,7 @@ def simulation(run: Any, *, joints: Sequence[int] | None = None, torque: bool = 
     panels = [(f"q ({unit})", run.q * k), (f"qd ({unit}/s)", run.qd * k)]
     if torque:
         panels.append(("tau (N m)", run.tau))
-    fig = figure(figsize=(7, 2.2 * len(panels) + 0.6))
+    fig: Any = figure(figsize=(7, 2.2 * len(panels) + 0.6))
     axes = fig.subplots(len(panels), 1, sharex=True)
     for ax, (label, data) in zip(np.atleast_1d(axes), panels):
         for j in idx:
@@ -82,7 +82,7 @@ def geared_link(link: Any, theta0: float = 1.0, *, t_end: float = 5.0, dt: float
     from armkit.plot import figure
 
     run = link.simulate(theta0, 0.0, t_end=t_end, dt=dt, tau_m=tau_m)
-    fig = figure(figsize=(7, 4.6))
+    fig: Any = figure(figsize=(7, 4.6))
     a1, a2 = fig.subplots(2, 1, sharex=True)
     a1.plot(run.t, run.q[:, 0])
     a1.set_ylabel("theta (rad)")

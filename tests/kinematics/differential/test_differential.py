@@ -12,8 +12,16 @@ from hypothesis import strategies as st
 
 from armkit.errors import NoSolutionError, ParameterError, ShapeError
 from armkit.kinematics.differential import (
-    analytic_jacobian, condition_number, damping_factor, joint_rates, limit_avoidance,
-    manipulability, singular_values, singularity_report, task_rows, twist,
+    analytic_jacobian,
+    condition_number,
+    damping_factor,
+    joint_rates,
+    limit_avoidance,
+    manipulability,
+    singular_values,
+    singularity_report,
+    task_rows,
+    twist,
 )
 from armkit.models import get, names
 from armkit.spatial import r2rpy, r2zyz
@@ -130,7 +138,7 @@ def test_null_space_motion_keeps_the_tool_still() -> None:
     # it moves the joints toward the middle of their ranges
     mid = r.qlim.mean(axis=1)
     span = r.qlim[:, 1] - r.qlim[:, 0]
-    H = lambda x: (((x - mid) / span) ** 2).sum()   # noqa: E731
+    H = lambda x: (((x - mid) / span) ** 2).sum()
     assert H(q + 0.01 * qd) < H(q)
 
 
