@@ -37,7 +37,7 @@ def test_init_show(capsys, db):
     assert code == 0 and "created cell" in out and "robot scara" in out
     code, out, _ = run(capsys, "cell", "show", "--cell", db, "--json")
     info = json.loads(out)
-    assert info["robot"] == "scara" and info["locations"] == 0 and info["schema"] == 2
+    assert info["robot"] == "scara" and info["locations"] == 0 and info["schema"] == 3
     code, _, err = run(capsys, "cell", "init", "--cell", db)
     assert code == 2 and "already an armkit cell" in err
 

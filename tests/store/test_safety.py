@@ -176,8 +176,10 @@ def test_migration_from_schema_1_keeps_data(cell_path):
     con.execute("COMMIT")
     con.close()
     with store.open(cell_path) as c:
-        assert c.schema_version == store.SCHEMA_VERSION
+        assert c.schema_version == store.SCHEMA_VERSION == 3
         assert c.location("OLD").trans[:3].tolist() == [0.001, 0.002, 0.003]
+        hist = c._db.query("SELECT version, applied_at IS NOT NULL FROM schema_history")
+        assert hist == [(1, 0), (2, 0), (3, 1)]
         c.save_recording("NEW", [0.0, 1.0], [[0.0], [1.0]])  # the v2 table is there
         assert c.recordings()[0].name == "NEW"
 

@@ -82,8 +82,19 @@ def _v2(con: sqlite3.Connection) -> None:
     """)
 
 
-#: MIGRATIONS[k] takes a file from schema k to k + 1 (0 is an empty file)
-MIGRATIONS: list[Callable[[sqlite3.Connection], None]] = [_v1, _v2]
+def _v3(con: sqlite3.Connection) -> None:
+    """Schema 3: a table of the schema versions the file went through (and when); the
+    versions before it are listed without a date."""
+    _script(con, """
+        CREATE TABLE schema_history (version INTEGER PRIMARY KEY, applied_at TEXT,
+                                     armkit TEXT);
+        INSERT INTO schema_history (version) VALUES (1), (2)
+    """)
+
+
+#: MIGRATIONS[k] takes a file from schema k to k + 1 (0 is an empty file). The version is
+#: also in the header (``PRAGMA user_version``), which is what ``open`` reads first.
+MIGRATIONS: list[Callable[[sqlite3.Connection], None]] = [_v1, _v2, _v3]
 SCHEMA_VERSION = len(MIGRATIONS)
 
 
@@ -186,6 +197,12 @@ class Database:
                 for k in range(version, SCHEMA_VERSION):
                     MIGRATIONS[k](con)
                     con.execute(f"PRAGMA user_version = {k + 1}")
+                    if k + 1 >= 3:
+                        import armkit
+
+                        con.execute("INSERT OR REPLACE INTO schema_history (version, "
+                                    "applied_at, armkit) VALUES (?, datetime('now'), ?)",
+                                    (k + 1, armkit.__version__))
             if con.execute("PRAGMA journal_mode").fetchone()[0].lower() != "wal":
                 con.execute("PRAGMA journal_mode = WAL")
             con.execute("PRAGMA synchronous = FULL")  # a commit survives a power cut too
