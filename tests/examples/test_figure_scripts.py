@@ -64,3 +64,16 @@ def test_script_writes_its_figures(script, tmp_path, capsys):
         for arm in ("LEFTY ABOVE", "LEFTY BELOW", "RIGHTY ABOVE", "RIGHTY BELOW"):
             line = next(ln for ln in printed.splitlines() if ln.startswith(arm))
             assert "(SOLVED)" in line and float(line.rsplit("= ", 1)[1]) < 1e-9
+
+
+def test_pick_and_place_animation_script(tmp_path, capsys):
+    from PIL import Image
+
+    main = runpy.run_path(str(EXAMPLES / "anim_pick_and_place.py"),
+                          run_name="armkit_example")["main"]
+    assert main(["--out", str(tmp_path), "--max-frames", "10"]) == 0
+    out = capsys.readouterr().out
+    assert "part widget: DROP" in out and "10 frames" in out
+    gif = tmp_path / "pick_and_place.gif"
+    with Image.open(gif) as im:
+        assert im.n_frames == 10 and im.size[0] >= 300

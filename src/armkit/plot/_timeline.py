@@ -103,13 +103,11 @@ class RunTimeline:
         return out
 
 
-def _robot_for(result: Any, robot: Any) -> Any:
-    from armkit.models import get
+def _robot_for(result: Any, robot: Any, cell: Any) -> Any:
+    from armkit.val.session import resolve_robot
 
-    if robot is None:
-        robot = getattr(result, "robot", None) or "puma560"
-    if isinstance(robot, str):
-        robot = get(robot)
+    robot = resolve_robot(robot if robot is not None else getattr(result, "robot", None),
+                          cell)
     n = np.asarray(result.q).shape[-1]
     if robot.n != n:
         raise ParameterError(f"the run has {n} joints but {robot.name} has {robot.n}: pass "
@@ -119,15 +117,23 @@ def _robot_for(result: Any, robot: Any) -> Any:
 
 def run_timeline(result: Any, *, robot: Any = None, cell: Any = None) -> RunTimeline:
     """Build the :class:`RunTimeline` of a run result (``robot``: the robot it ran on, a
-    Robot or zoo name, default PUMA 560; ``cell``: optional, for part sizes and arrivals).
+    Robot, zoo name or robot file, default the cell's robot, else the PUMA 560; ``cell``:
+    the cell it ran in, as ``armkit.val.run`` takes it, for part sizes and arrivals).
 
+    Examples
+    --------
     >>> import armkit.val
     >>> r = armkit.val.run("DMOVE (J1, 30)\\nDELAY 1")
     >>> tl = run_timeline(r)
     >>> tl.line_text(0.1), tl.line_text(tl.duration)
     ('line 1: DMOVE (J1, 30)', 'line 2: DELAY 1')
     """
-    robot = _robot_for(result, robot)
+    loaded = None
+    if cell is not None:
+        from armkit.val.session import resolve_cell
+
+        loaded = resolve_cell(cell)
+    robot = _robot_for(result, robot, loaded)
     tr = result.trajectory
     t = np.asarray(tr.t, dtype=np.float64)
     q = np.asarray(tr.q, dtype=np.float64).reshape(t.size, -1)
@@ -146,12 +152,7 @@ def run_timeline(result: Any, *, robot: Any = None, cell: Any = None) -> RunTime
             if m.startswith(head):
                 name = m[len(head):].split(" at ")[0].strip()
                 picks.setdefault(name, []).append((kind, e.time))
-    specs = {}
-    if cell is not None:
-        from armkit.controller import load_cell
-
-        c = load_cell(cell) if not hasattr(cell, "parts") else cell
-        specs = {p.name: p for p in c.parts}
+    specs = {p.name: p for p in loaded.parts} if loaded is not None else {}
     tl = RunTimeline(robot, t, q, events, tuple(grip))
     tracks = []
     t_end = float(t[-1])

@@ -9,6 +9,8 @@ duration / (frames - 1), at least 20 ms). The robot is drawn once and its artist
 The format follows the file name: ``.gif`` (Pillow) or ``.mp4`` (ffmpeg, raised as a
 :class:`~armkit.errors.ParameterError` naming the fix when ffmpeg is missing).
 
+Examples
+--------
 >>> import numpy as np, tempfile, os
 >>> from armkit.models import get
 >>> from armkit.trajectory import quintic
@@ -70,6 +72,8 @@ def frame_times(t0: float, t1: float, *, fps: float, max_frames: int) -> np.ndar
     """Evenly spaced frame instants from t0 to t1 (both included): ``fps`` per second of
     simulated time, at most ``max_frames`` (at least 2 unless t1 == t0).
 
+    Examples
+    --------
     >>> frame_times(0.0, 20.0, fps=15, max_frames=120).size
     120
     >>> frame_times(0.0, 1.0, fps=10, max_frames=120).tolist()[:3]
@@ -323,6 +327,8 @@ def animate_cartesian(robot: Any, plan: Any, path: object, *, fps: float = 15.0,
     ``cartesian_arc``) with its target path drawn dashed; a failed plan is animated up to
     its failure, which the caption names.
 
+    Examples
+    --------
     >>> import os, tempfile
     >>> import numpy as np
     >>> from armkit.models import get

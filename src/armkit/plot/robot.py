@@ -14,6 +14,8 @@ A :class:`RobotDrawing` (3D) or :class:`PlanarDrawing` (2D) keeps its matplotlib
 imported only when one of these functions runs (headless-safe through
 :func:`armkit.plot.figure`).
 
+Examples
+--------
 >>> from armkit.models import get
 >>> fig = plot_robot(get("puma560"), get("puma560").pose("ready"), frames=True, labels=True)
 >>> fig.axes[0].get_title()
@@ -41,6 +43,8 @@ def robot_bounds(robot: Any, *, samples: int = 64, seed: int = 0) -> np.ndarray:
 
     Used to fix the axes of a drawing (so an animation does not rescale).
 
+    Examples
+    --------
     >>> from armkit.models import get
     >>> b = robot_bounds(get("planar2"))
     >>> bool(b[1, 0] > 1.9 and b[0, 0] < -1.9)
@@ -62,6 +66,8 @@ def robot_scale(robot: Any) -> float:
     :func:`robot_bounds` (about the reach). Frame triads and joint bars are drawn as
     fractions of it.
 
+    Examples
+    --------
     >>> from armkit.models import get
     >>> round(robot_scale(get("planar2")), 2)
     2.0
@@ -78,6 +84,8 @@ def gripper_gap(gripper: Any, finger: float) -> float | None:
     :class:`armkit.controller.GripperState`. Open without a gap draws 0.7 of the finger
     length apart, closed 0.12 of it (so the fingers stay visible).
 
+    Examples
+    --------
     >>> gripper_gap("open", 0.1), gripper_gap(False, 0.1), gripper_gap(0.03, 0.1)
     (0.07, 0.012, 0.03)
     """
@@ -328,6 +336,8 @@ def plot_robot(robot: Any, q: Any, *, title: str | None = None, path: object = N
     """A figure of ``robot`` at q (see :func:`draw_robot` for the keywords); saved to
     ``path`` when given.
 
+    Examples
+    --------
     >>> from armkit.models import get
     >>> fig = plot_robot(get("cylindrical3"), [0.3, 0.5, 0.4], gripper="closed")
     >>> fig.axes[0].get_zlabel()
@@ -465,6 +475,8 @@ def plot_planar(robot: Any, q: Any, *, title: str | None = None, path: object = 
                 **kw: Any) -> Any:
     """A 2D figure of a planar arm at q (keywords of :func:`draw_planar`).
 
+    Examples
+    --------
     >>> from armkit.models import get
     >>> plot_planar(get("planar2"), [0.3, 0.9], angles=True).axes[0].get_title()
     'planar2'
@@ -484,6 +496,8 @@ def overlay_workspace(ax: Any, points: Any, *, max_points: int = 20_000, color: 
     array, m) into a 3D axes, or their x-y into a 2D one; at most ``max_points`` (a seeded
     subsample). Returns the scatter artist.
 
+    Examples
+    --------
     >>> from armkit.models import get
     >>> from armkit.metrics import workspace
     >>> r = get("planar2")

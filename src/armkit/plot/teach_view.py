@@ -8,6 +8,8 @@ VAL's O, A, T (ZYZ, degrees; ``TRANS(x, y, z, o, a, t)``), roll, pitch, yaw (deg
 configuration labels. The view also works headless: build it under Agg and move a slider
 with ``set_joint`` or ``view.sliders[i].set_val(...)``.
 
+Examples
+--------
 >>> from armkit.models import get
 >>> v = TeachView(get("planar2"), [0.0, 0.0])
 >>> v.set_joint(1, 90.0)
@@ -31,6 +33,8 @@ _ORDER = ("LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP")
 def pose_text(robot: Any, q: Any) -> str:
     """The teach view's pose lines for joints q (rad, m).
 
+    Examples
+    --------
     >>> from armkit.models import get
     >>> print(pose_text(get("puma560"), get("puma560").pose("ready")))
     x = 20.3  y = -150.0  z = 1535.4 mm
@@ -164,6 +168,8 @@ def teach_view(robot: Any, q: Any = None, *, show: bool = True, **kw: Any) -> Te
     """Open a :class:`TeachView` (``show``: call ``plt.show()`` when the backend is
     interactive). ``robot`` may be a zoo name.
 
+    Examples
+    --------
     >>> v = teach_view("scara", show=False)
     >>> len(v.sliders)
     4
