@@ -329,7 +329,7 @@ class Sensors:
         for m in monitors:
             if m.first_trip(r) is not None:
                 m.tripped, hit = True, True
-                self._note(m, {k: v[0] for k, v in r.items()})
+                self._note(m, {k: v[0] for k, v in r.items()}, 0)
         return hit
 
     def guard(self, monitors: Sequence[Monitor]) -> Any:
@@ -349,15 +349,21 @@ class Sensors:
                 k = m.first_trip(r)
                 if k is not None and k == best:
                     m.tripped = True
-                    self._note(m, {s: v[best] for s, v in r.items()})
+                    self._note(m, {s: v[best] for s, v in r.items()}, best + 1)
             return best + 1
 
         return g
 
-    def _note(self, m: Monitor, values: Mapping[int, Any]) -> None:
+    def _note(self, m: Monitor, values: Mapping[int, Any], ticks: int) -> None:
+        """Log a trip that happens ``ticks`` ticks from now."""
+        from armkit.controller.controller import Event
+
         m.reading = {_NAMES[s]: float(values[s]) for s in m.sensors}
         text = ", ".join(f"{k} {v:.3g} N" for k, v in m.reading.items())
-        self.ctl._log(f"monitor tripped: {m.describe()} ({text})")
+        ctl = self.ctl
+        ctl.log.append(Event(ctl.time + ticks * ctl.sample_dt, getattr(ctl, "_line", 0),
+                             getattr(ctl, "_instruction", ""),
+                             f"monitor tripped: {m.describe()} ({text})"))
 
     # ---------------------------------------------------------------- fingers
     def move_fingers(self, gap: float, monitors: Sequence[Monitor] = ()) -> bool:
@@ -402,7 +408,8 @@ class Sensors:
                 for m in monitors:
                     if m.first_trip(r) == stop:
                         m.tripped = True
-                        self._note(m, {s: v[stop] for s, v in r.items()})
+                        self._note(m, {s: v[stop] for s, v in r.items()},
+                                   0 if math.isinf(speed) else stop + 1)
         k = n - 1 if stop is None else stop
         seconds = 0.0 if math.isinf(speed) else (k + 1) * dt
         g_end, f_end = float(gaps[k]), float(force[k])

@@ -721,4 +721,9 @@ class Machine:
             v = self.ev.num(e)
             parts.append(i.strings[int(v) - 1] if k == "str" and 1 <= v <= len(i.strings)
                          else f"{v:g}")
-        self._print(i, " ".join(parts))
+        text = ""
+        for p in parts:                 # one space between items (unless one is there)
+            if text and p and not text[-1].isspace() and not p[0].isspace():
+                text += " "
+            text += p
+        self._print(i, text)
