@@ -254,3 +254,25 @@ def test_unreadable_target_is_a_shape_error(puma):
         ctl.move("PICK-UP")
     with pytest.raises(ShapeError):
         ctl.move(("joints", [[1, 2], [3]]))
+
+
+def test_follow_a_trajectory(puma):
+    from armkit.trajectory import via
+
+    ctl = Controller(puma)
+    q0 = ctl.q
+    q1 = q0 + np.array([0.3, -0.2, 0.1, 0, 0.2, 0])
+    slow = via([q0, q1], [0.0, 2.0])
+    ctl.follow(slow, what="playback")
+    assert np.allclose(ctl.q, q1) and ctl.time == pytest.approx(2.0)
+    assert "playback done" in ctl.log[-1].message
+    fast = via([q1, q0], [0.0, 0.05])                 # far beyond the rated speeds: slowed
+    ctl.follow(fast)
+    assert np.allclose(ctl.q, q0) and ctl.time > 2.2
+    assert np.all(np.abs(ctl.samples.qd) <= puma.qd_max * (1 + 1e-6))
+    with pytest.raises(ParameterError, match="move to its start"):
+        ctl.follow(fast)                              # starts at q1, the robot is at q0
+    bad = via([q0, q0 + np.array([3.5, 0, 0, 0, 0, 0])], [0.0, 5.0])
+    with pytest.raises(ControllerFault) as err:
+        ctl.follow(bad)
+    assert err.value.kind == "joint_limit" and np.allclose(ctl.q, q0)

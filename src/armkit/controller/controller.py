@@ -32,6 +32,7 @@ from armkit.controller.motion import (
 from armkit.controller.parts import Parts, PartState
 from armkit.errors import ControllerFault, NonFiniteError, ParameterError, ShapeError
 from armkit.spatial import check_transform, pose_error
+from armkit.trajectory import Trajectory
 
 NOMINAL_TOOL_SPEED = 0.5     # m/s: straight-line speed at SPEED 100 before SPEED v MMPS
 NOMINAL_TURN_SPEED = 1.0     # rad/s: reorientation rate at SPEED 100 (then joint-limited)
@@ -575,6 +576,42 @@ class Controller:
                          max_duration=self._left())
         check_limits(self.robot.qlim, m.q, "the straight line")
         self._run(m, "line")
+
+    @_logs_faults
+    def follow(self, traj: Trajectory, *, what: str = "trajectory") -> None:
+        """(+) Follow a joint-space trajectory (e.g. a recording played back), starting
+        where the robot is. It is slowed uniformly where a joint would exceed the program
+        speed's fraction of its rated speed or acceleration, then checked (joint limits,
+        floor, time budget) like any motion.
+
+        Parameters
+        ----------
+        traj : armkit.trajectory.Trajectory
+            Joint shape (n,); its start must be the current joints (within 1e-6).
+        what : str
+            Names the motion in the log and in faults.
+
+        >>> from armkit.models import get
+        >>> from armkit.trajectory import via
+        >>> ctl = Controller(get("puma560"))
+        >>> q0 = ctl.q; q1 = q0 + [0.3, 0, 0, 0, 0, 0]; q2 = q1 + [0, -0.2, 0, 0, 0, 0]
+        >>> ctl.follow(via([q0, q1, q2], [0.0, 1.0, 2.0])); ctl.q.round(3).tolist()
+        [0.3, 1.371, -1.571, 0.0, 0.0, 0.0]
+        >>> round(ctl.time, 2)
+        2.0
+        """
+        if not isinstance(traj, Trajectory) or traj.shape != (self.robot.n,):
+            raise ParameterError(f"follow: expected a Trajectory of {self.robot.n} joints, "
+                                 f"got {traj!r}")
+        gap = float(np.max(np.abs(traj.start - self._q)))
+        if gap > 1e-6:
+            raise ParameterError(f"follow: the trajectory starts {gap:.3g} away from the "
+                                 f"current joints; move to its start first")
+        vmax, amax = self._limits()
+        m = timed_motion(traj, vmax, amax, self._dt, "follow", self._q,
+                         max_duration=self._left())
+        check_limits(self.robot.qlim, m.q, f"the {what}")
+        self._run(m, what)
 
     @_logs_faults
     def move_joints_delta(self, dq: Mapping[int, float]) -> None:
