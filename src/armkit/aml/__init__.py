@@ -31,7 +31,7 @@ from armkit.errors import AmlError, ValError
 from armkit.val.interpreter import DEFAULT_MAX_INSTRUCTIONS
 from armkit.val.result import RunResult
 
-__all__ = ["AmlError", "RunResult", "check", "parse", "read_source", "run"]
+__all__ = ["AmlError", "RunResult", "check", "parse", "read_source", "run", "run_in"]
 
 
 def read_source(source: Any) -> str:
@@ -146,11 +146,23 @@ def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.
 
     s = Session(robot, cell, speed=speed, sample_dt=sample_dt, max_time=max_time,
                 max_instructions=max_instructions)
-    s.unit = _compile(s, read_source(source))
+    return run_in(s, source)
+
+
+def run_in(session: Any, source: Any) -> RunResult:
+    """Check and run an AML program in a :class:`armkit.val.Session` (its controller,
+    locations and variables), as :func:`run` does; ``armkit run`` uses it for ``.aml``.
+
+    >>> from armkit.val.session import Session
+    >>> s = Session()
+    >>> run_in(s, "DMOVE(J1, 5);").ok, run_in(s, "DMOVE(J1, 5);").instructions
+    (True, 1)
+    """
+    session.unit = _compile(session, read_source(source))
     try:
-        result = s.execute()
+        result = session.execute()
     finally:
-        s.ctl.guard = None
+        session.ctl.guard = None
     if result.error is not None:
         result = dataclasses.replace(result, error=_aml(result.error))
     return result

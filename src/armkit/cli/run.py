@@ -105,8 +105,13 @@ def cmd_run(args: argparse.Namespace) -> int:
     try:
         s = Session(args.robot, args.cell, speed=args.speed,
                     max_instructions=args.max_instructions)
-        s.load(args.program)
-        result = s.execute(args.name, args.cycles)
+        if str(args.program).lower().endswith(".aml"):      # AML: same engine, same result
+            from armkit.aml import run_in
+
+            result = run_in(s, args.program)
+        else:
+            s.load(args.program)
+            result = s.execute(args.name, args.cycles)
     except ValError as e:
         if args.json:
             print_json({"ok": False, "status": "error", "error": _error_json(e)})
@@ -132,7 +137,7 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser("run", help="run a VAL program on the simulated controller",
                               description=__doc__,
                               formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("program", help="VAL program file (.val)")
+    p.add_argument("program", help="VAL program file (.val) or AML program file (.aml)")
     p.add_argument("--robot", default=None, help="zoo name or robot file (default: the "
                    "cell's robot, else puma560)")
     p.add_argument("--cell", default=None, help="work-cell YAML file")
