@@ -147,3 +147,10 @@ def test_the_example_in_docs_cell_md_loads():
     assert cell.inputs[17].kind == "sensor"
     assert len(cell.parts) == 4 + 12
     assert np.allclose(cell.tool[:3, 3], [0, 0, 0.12])
+
+
+def test_a_file_without_a_yaml_suffix(tmp_path):
+    f = tmp_path / "cell.txt"
+    f.write_text("locations:\n  A: [500, 0, 300, 0, 180, 0]\n", encoding="utf-8")
+    assert "A" in load_cell(str(f)).locations
+    assert "A" in load_cell(f).locations

@@ -456,7 +456,8 @@ def load_cell(source: Any) -> Cell:
         return source
     name = "cell"
     if isinstance(source, Path) or (isinstance(source, str) and "\n" not in source
-                                    and source.endswith((".yaml", ".yml"))):
+                                    and (source.endswith((".yaml", ".yml"))
+                                         or Path(source).is_file())):
         path = Path(source)
         try:
             text = path.read_text(encoding="utf-8")
