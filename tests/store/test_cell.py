@@ -305,3 +305,23 @@ def test_many_locations_batch_read(cell):
     locs = cell.locations()
     assert len(locs) == 300
     np.testing.assert_allclose(locs[123].pose, cell.location("P123").pose, atol=0)
+
+
+def test_save_a_real_val_run(cell):
+    import armkit.val as val
+
+    src = "SPEED 50\nMOVE #A\nDMOVE (J1, 10)\n"
+    cell.save_location("#A", joints=Q1)
+    cell.save_program("JOB", src)
+    res = val.run(src, cell=cell, robot="puma560")
+    assert res.ok, res.error
+    rid = cell.save_run_result(res, program="JOB", source=src, robot="puma560")
+    run = cell.run(rid)
+    assert run.ok and run.program_version == 1 and run.error is None
+    assert run.result["time"] == pytest.approx(res.time)
+    np.testing.assert_allclose(run.result["q"], res.q)
+    assert [e["instruction"] for e in run.log][-1] == res.log[-1].instruction
+    np.testing.assert_array_equal(run.q, res.trajectory.q)
+    bad = val.run("DMOVE (J3, 500)\n", robot="puma560")
+    run2 = cell.run(cell.save_run_result(bad, program="BAD", source="DMOVE (J3, 500)\n"))
+    assert not run2.ok and "joint 3" in run2.error and run2.program_version is None

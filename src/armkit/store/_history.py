@@ -252,6 +252,63 @@ class HistoryMixin:
                  who(by), now()))
             return int(cur.lastrowid or 0)
 
+    def save_run_result(self, result: Any, *, program: str, source: str | None = None,
+                        robot: str | None = None, by: str | None = None) -> int:
+        """Store a VAL/AML run result (an ``armkit.val.RunResult``, read by its attributes:
+        ok, error, q, pose, time, gripper, outputs, parts, typed, instructions, log,
+        trajectory); returns the run id. When the cell holds program ``program`` with this
+        exact ``source``, the run records that version.
+
+        >>> import tempfile, os
+        >>> from types import SimpleNamespace as NS
+        >>> import numpy as np
+        >>> from armkit.store import open as open_cell
+        >>> cell = open_cell(os.path.join(tempfile.mkdtemp(), "c.db"))
+        >>> v = cell.save_program("P", "MOVE A\\n")
+        >>> res = NS(ok=True, error=None, q=np.zeros(2), pose=np.eye(4), time=1.0,
+        ...          log=[NS(time=1.0, line=1, instruction="MOVE A", message="done")],
+        ...          trajectory=NS(t=np.array([0.0, 1.0]), q=np.zeros((2, 2))))
+        >>> run = cell.run(cell.save_run_result(res, program="P", source="MOVE A\\n"))
+        >>> run.program_version, run.result["time"], run.log[0]["instruction"]
+        (1, 1.0, 'MOVE A')
+        """
+        def plain(x: Any) -> Any:
+            if x is None or isinstance(x, (bool, int, float, str)):
+                return x
+            if isinstance(x, np.ndarray):
+                return x.tolist()
+            if isinstance(x, (np.floating, np.integer, np.bool_)):
+                return x.item()
+            if isinstance(x, dict):
+                return {str(k): plain(v) for k, v in x.items()}
+            if isinstance(x, (list, tuple, set, frozenset)):
+                return [plain(v) for v in x]
+            if hasattr(x, "__dataclass_fields__"):
+                return {k: plain(getattr(x, k)) for k in x.__dataclass_fields__}
+            if hasattr(x, "value") and hasattr(x, "name"):  # an enum
+                return plain(x.value)
+            return str(x)
+
+        summary = {k: plain(getattr(result, k)) for k in (
+            "q", "pose", "time", "gripper", "outputs", "parts", "typed", "instructions",
+            "config", "status") if hasattr(result, k)}
+        log = [{"time": plain(getattr(e, "time", 0.0)), "line": plain(getattr(e, "line", 0)),
+                "instruction": plain(getattr(e, "instruction", "")),
+                "message": plain(getattr(e, "message", ""))} for e in getattr(result, "log", [])]
+        tr = getattr(result, "trajectory", None)
+        t = None if tr is None else np.asarray(tr.t, dtype=np.float64)
+        q = None if tr is None else np.asarray(tr.q, dtype=np.float64)
+        version = None
+        if source is not None:
+            for p in self._program_rows("WHERE name = ? AND source = ? ORDER BY version DESC "
+                                        "LIMIT 1", (program, source)):
+                version = p.version
+        err = getattr(result, "error", None)
+        return self.save_run(program=program, ok=bool(getattr(result, "ok", False)),
+                             result=summary, log=log, t=t, q=q, robot=robot,
+                             program_version=version, source=source,
+                             error=None if err is None else str(err), by=by)
+
     def run(self, run_id: int) -> Run:
         """A saved run with its log and trajectory."""
         rows = self._db.query(
