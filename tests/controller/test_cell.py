@@ -154,3 +154,4 @@ def test_a_file_without_a_yaml_suffix(tmp_path):
     f.write_text("locations:\n  A: [500, 0, 300, 0, 180, 0]\n", encoding="utf-8")
     assert "A" in load_cell(str(f)).locations
     assert "A" in load_cell(f).locations
+    assert load_cell("{locations: {B: [1, 2, 3]}" + " " * 5000 + "}").locations["B"]

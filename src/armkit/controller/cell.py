@@ -457,7 +457,7 @@ def load_cell(source: Any) -> Cell:
     name = "cell"
     if isinstance(source, Path) or (isinstance(source, str) and "\n" not in source
                                     and (source.endswith((".yaml", ".yml"))
-                                         or Path(source).is_file())):
+                                         or _is_file(source))):
         path = Path(source)
         try:
             text = path.read_text(encoding="utf-8")
@@ -474,6 +474,13 @@ def load_cell(source: Any) -> Cell:
     if not isinstance(raw, Mapping):
         raise CellError(f"{name}: expected a mapping at the top level, got {type(raw).__name__}")
     return _build(raw, name)
+
+
+def _is_file(text: str) -> bool:
+    try:
+        return Path(text).is_file()
+    except (OSError, ValueError):          # too long for a file name, NUL bytes, ...
+        return False
 
 
 def _yaml(text: str, where: str) -> Any:
