@@ -308,7 +308,7 @@ def test_many_locations_batch_read(cell):
 
 
 def test_save_a_real_val_run(cell):
-    import armkit.val as val
+    from armkit import val
 
     src = "SPEED 50\nMOVE #A\nDMOVE (J1, 10)\n"
     cell.save_location("#A", joints=Q1)
