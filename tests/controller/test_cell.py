@@ -155,3 +155,26 @@ def test_a_file_without_a_yaml_suffix(tmp_path):
     assert "A" in load_cell(str(f)).locations
     assert "A" in load_cell(f).locations
     assert load_cell("{locations: {B: [1, 2, 3]}" + " " * 5000 + "}").locations["B"]
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_len = st.floats(-2000, 2000, allow_nan=False)
+_ang = st.floats(-179, 179, allow_nan=False)
+_name = st.from_regex(r"[A-Z][A-Z0-9\-]{0,8}", fullmatch=True)
+
+
+@settings(derandomize=True, max_examples=40, deadline=None)
+@given(st.dictionaries(_name, st.tuples(_len, _len, _len, _ang, st.floats(1, 179), _ang),
+                       min_size=1, max_size=5),
+       st.sampled_from([("mm", "deg"), ("m", "rad"), ("in", "deg"), ("cm", "rad")]))
+def test_round_trip_random_locations(locs, units):
+    lu, au = units
+    raw = {"units": {"length": lu, "angle": au},
+           "locations": {k: list(v) for k, v in locs.items()}}
+    cell = load_cell(raw)
+    again = load_cell(yaml.safe_dump(cell.to_dict()))
+    assert again.units == units
+    for k in locs:
+        assert np.allclose(again.location(k).value, cell.location(k).value, atol=1e-9)

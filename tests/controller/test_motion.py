@@ -276,3 +276,18 @@ def test_follow_a_trajectory(puma):
     with pytest.raises(ControllerFault) as err:
         ctl.follow(bad)
     assert err.value.kind == "joint_limit" and np.allclose(ctl.q, q0)
+
+
+def test_floor_is_checked_along_the_motion_not_only_at_its_ends(puma):
+    qa = np.array([0.0, 0.0, np.radians(-100), 0, 0, 0])
+    qb = np.array([0.0, 0.0, np.radians(-220), 0, 0, 0])      # the forearm swings through down
+    probe = Controller(puma, {"floor_z": -10000}, q0=qa)
+    probe.move(("joints", qb))
+    z = puma.fk(probe.samples.q)[:, 2, 3]
+    z_ends, z_min = min(z[0], z[-1]), z.min()
+    assert z_min < z_ends - 0.1
+    floor_mm = (z_ends + z_min) / 2 * 1e3
+    ctl = Controller(puma, {"floor_z": floor_mm}, q0=qa)
+    with pytest.raises(ControllerFault) as err:
+        ctl.move(("joints", qb))
+    assert err.value.kind == "floor" and ctl.time == 0
