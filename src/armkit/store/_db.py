@@ -156,6 +156,7 @@ class Database:
         if kind not in ("missing", "empty", "armkit"):
             raise _refuse(self.path, kind)
         self._depth = 0
+        self._reading = False
         self.tx = 0  # counts outermost transactions (a cache key for values read inside one)
         try:
             self.con = sqlite3.connect(self.path, timeout=timeout, isolation_level=None,
@@ -226,6 +227,8 @@ class Database:
         """A write transaction (``BEGIN IMMEDIATE``); nested calls join the outer one.
         Any exception rolls the whole transaction back."""
         if self._depth:
+            if self._reading:  # a deferred snapshot cannot safely become a write
+                raise RuntimeError("Database.write() inside a read() snapshot")
             self._depth += 1
             try:
                 yield self.con
@@ -262,11 +265,13 @@ class Database:
             return
         self.con.execute("BEGIN")
         self._depth = 1
+        self._reading = True
         self.tx += 1
         try:
             yield self.con
         finally:
             self._depth = 0
+            self._reading = False
             with contextlib.suppress(sqlite3.Error):
                 self.con.execute("COMMIT")
 
