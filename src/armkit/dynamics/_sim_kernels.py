@@ -7,7 +7,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from armkit.dynamics._kernels import SC, _entry, _fd
+from armkit.dynamics._crba_kernel import _fd
+from armkit.dynamics._jit import SC
+from armkit.dynamics._jit import entry as _entry
 
 
 @_entry("int64(float64[::1], float64[::1], float64[::1], float64[:, ::1], float64[::1], "
