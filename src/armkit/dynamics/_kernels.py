@@ -20,6 +20,7 @@ from armkit.dynamics._jit import inner as _inner
 from armkit.dynamics._rne_kernel import _rne
 from armkit.errors import NonFiniteError, ShapeError
 
+
 # ----------------------------------------------------------------------------- one state
 # P is (n + 1, NCOL): the link rows, then gravity (base frame) in row n, columns 0..2.
 # Single-state kernels write into an output array the caller allocates: returning a
