@@ -120,3 +120,18 @@ def test_simulate_bad_input() -> None:
 def test_last_step_lands_on_t_end() -> None:
     run = armkit.simulate(get("planar2"), [0, 0], [0, 0], t_end=0.105, dt=0.01)
     assert run.t[-1] == 0.105 and run.t.shape == (12,)
+
+
+def test_controllers_track_an_armkit_trajectory() -> None:
+    from armkit.trajectory import quintic
+
+    r = get("puma560")
+    q0 = np.array(r.poses["nominal"])
+    q1 = q0 + 0.3
+    traj = quintic(q0, q1, 1.0)
+    ct = armkit.simulate(r, q0, np.zeros(6), t_end=1.2, dt=1e-3,
+                         torque=ComputedTorque(r, traj, kp=400, kd=40))
+    np.testing.assert_allclose(ct.q[-1], q1, atol=1e-9)
+    pd = armkit.simulate(r, q0, np.zeros(6), t_end=3.0, dt=1e-3,
+                         torque=PDGravity(r, traj, kp=400, kd=40))
+    np.testing.assert_allclose(pd.q[-1], q1, atol=1e-3)
