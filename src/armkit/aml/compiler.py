@@ -223,7 +223,7 @@ class Compiler:
             raise self.error(f"unknown statement {type(st).__name__}", st)
 
     def check_name(self, name: str, node: A.Node) -> None:
-        if name in self.subs or name in B.RESERVED_NAMES or B.designator_name(name):
+        if name in self.subs or name in B.RESERVED_NAMES:
             raise self.error(f"{name} names a {'subroutine' if name in self.subs else 'built-in'}"
                              "; a variable needs another name", node)
 

@@ -34,7 +34,8 @@ COMPARISONS = {"EQ", "NE", "LT", "LE", "GT", "GE"}
 RESERVED = {"IF", "THEN", "ELSE", "BEGIN", "END", "WHILE", "DO", "REPEAT", "UNTIL",
             "RETURN", "SUBR", "NEW", "STATIC", "AND", "OR", "NOT", "EULER", "ROT",
             *COMPARISONS}
-_MAX_DEPTH = 200
+_MAX_DEPTH = 40                 # statements / parentheses nested
+MAX_EXPR_DEPTH = 60             # levels of one expression tree (the evaluator recurses)
 
 
 def _show(t: Token) -> str:
@@ -50,6 +51,7 @@ class _Parser:
         self.toks = tokenize(source)
         self.i = 0
         self.depth = 0
+        self.level = 0
 
     # ------------------------------------------------------------------ helpers
     @property
@@ -252,6 +254,18 @@ class _Parser:
 
     def expr(self) -> A.Expr:
         t = self.tok
+        self.level += 1
+        try:
+            e = self._expr()
+        finally:
+            self.level -= 1
+        if self.level == 0 and _tree_depth(e) > MAX_EXPR_DEPTH:
+            raise AmlError(f"an expression nested more than {MAX_EXPR_DEPTH} deep: split it "
+                           "with variables", t.line, t.col)
+        return e
+
+    def _expr(self) -> A.Expr:
+        t = self.tok
         self.enter(t)
         try:
             if self.is_word("IF"):
@@ -397,6 +411,20 @@ class _Parser:
                 return A.Call(t.line, t.col, str(t.value), self.arguments())
             return A.Name(t.line, t.col, str(t.value))
         raise self.fail("a value")
+
+
+def _tree_depth(e: A.Node) -> int:
+    """Depth of an expression tree (iterative: the tree may be deep)."""
+    best, stack = 0, [(e, 1)]
+    while stack:
+        n, d = stack.pop()
+        best = max(best, d)
+        for f in getattr(n, "__dataclass_fields__", {}):
+            v = getattr(n, f)
+            for x in (v if isinstance(v, tuple) else (v,)):
+                if isinstance(x, A.Node):
+                    stack.append((x, d + 1))
+    return best
 
 
 def parse(source: str) -> A.Program:
