@@ -132,6 +132,11 @@ def test_controllers_track_an_armkit_trajectory() -> None:
     ct = armkit.simulate(r, q0, np.zeros(6), t_end=1.2, dt=1e-3,
                          torque=ComputedTorque(r, traj, kp=400, kd=40))
     np.testing.assert_allclose(ct.q[-1], q1, atol=1e-9)
-    pd = armkit.simulate(r, q0, np.zeros(6), t_end=3.0, dt=1e-3,
+    # PD + gravity settles on the set point without friction; with Coulomb friction
+    # (|G| Tc = 25 N m on joint 1) it stops short by about Tc / kp
+    pd = armkit.simulate(r, q0, np.zeros(6), t_end=3.0, dt=1e-3, friction=False,
                          torque=PDGravity(r, traj, kp=400, kd=40))
     np.testing.assert_allclose(pd.q[-1], q1, atol=1e-3)
+    pdf = armkit.simulate(r, q0, np.zeros(6), t_end=3.0, dt=1e-3,
+                          torque=PDGravity(r, traj, kp=400, kd=40))
+    assert 0.01 < abs(pdf.q[-1, 0] - q1[0]) < 25.0 / 400 + 1e-3
