@@ -10,14 +10,15 @@ as it was. See ``docs/cell.md`` and ``notes/controller_api.md``.
 """
 from __future__ import annotations
 
-import functools
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from armkit.controller._checks import (
+    MIN_PERCENT, _actuation, _logs_faults, _percent, _transform,
+)
 from armkit.controller.cell import Cell, load_cell
 from armkit.controller.gripper import Gripper, GripperAction, GripperState
 from armkit.controller.io import Signals
@@ -30,136 +31,16 @@ from armkit.controller.motion import (
     via_motion,
 )
 from armkit.controller.parts import Parts, PartState
+from armkit.controller.reactions import Reaction, Watches
+from armkit.controller.record import Event, Recorder, SampleRecord
 from armkit.errors import ControllerFault, NonFiniteError, ParameterError, ShapeError
 from armkit.spatial import check_transform, pose_error
 from armkit.trajectory import Trajectory
 
 NOMINAL_TOOL_SPEED = 0.5     # m/s: straight-line speed at SPEED 100 before SPEED v MMPS
 NOMINAL_TURN_SPEED = 1.0     # rad/s: reorientation rate at SPEED 100 (then joint-limited)
-MIN_PERCENT = 1e-3           # smallest speed / acceleration percentage accepted
 MIN_TOOL_SPEED = 1e-5        # m/s: smallest straight-line speed accepted
 CONFIG_PAIRS = (("LEFTY", "RIGHTY"), ("ABOVE", "BELOW"), ("FLIP", "NOFLIP"))
-
-
-@dataclass(frozen=True)
-class Event:
-    """One entry of the controller's log.
-
-    Attributes
-    ----------
-    time : float
-        Simulated time (s).
-    line : int
-        Program line given by :meth:`Controller.context` (0 when none).
-    instruction : str
-    message : str
-    """
-
-    time: float
-    line: int
-    instruction: str
-    message: str
-
-
-@dataclass(frozen=True)
-class Reaction:
-    """A watched input made its transition (see :meth:`Controller.watch`).
-
-    Attributes
-    ----------
-    port : int
-    on : bool
-        The state it went into.
-    time : float
-        When the controller noticed it (a tick time, s).
-    immediate : bool
-        True for a REACTI watch (the motion in progress was stopped).
-    """
-
-    port: int
-    on: bool
-    time: float
-    immediate: bool
-
-
-@dataclass(frozen=True)
-class SampleRecord:
-    """The sampled trajectory of a run: one row per controller tick.
-
-    Attributes
-    ----------
-    t : ndarray, shape (K,)
-    q, qd : ndarray, shape (K, n)
-    """
-
-    t: np.ndarray
-    q: np.ndarray
-    qd: np.ndarray
-
-    def __len__(self) -> int:
-        return int(self.t.size)
-
-
-class _Watch:
-    __slots__ = ("callback", "immediate", "last", "on")
-
-    def __init__(self, on: bool, immediate: bool, callback: Callable[[Reaction], Any] | None,
-                 last: bool) -> None:
-        self.on, self.immediate, self.callback, self.last = on, immediate, callback, last
-
-
-def _transform(T: object, name: str) -> np.ndarray:
-    """A (4, 4) rigid transform, checked cheaply (shape, finite, bottom row, R^T R = I)."""
-    a = np.asarray(T, dtype=np.float64)
-    if a.shape == (4, 4) and np.isfinite(a).all():
-        R = a[:3, :3]
-        if (abs(a[3, 0]) + abs(a[3, 1]) + abs(a[3, 2]) + abs(a[3, 3] - 1.0) < 1e-9
-                and np.abs(R.T @ R - _I3).max() < 1e-6 and np.linalg.det(R) > 0):
-            return a
-    return check_transform(a, name)           # raises with its detailed message
-
-
-_I3 = np.eye(3)
-
-
-def _logs_faults(fn: Callable[..., Any]) -> Callable[..., Any]:
-    """Log a ControllerFault raised by a public operation (once), then let it propagate."""
-
-    @functools.wraps(fn)
-    def wrapper(self: Controller, *args: Any, **kwargs: Any) -> Any:
-        try:
-            return fn(self, *args, **kwargs)
-        except ControllerFault as fault:
-            if not getattr(fault, "_armkit_logged", False):
-                self._log(f"fault ({fault.kind}): {fault.reason}")
-                fault._armkit_logged = True  # type: ignore[attr-defined]
-            raise
-
-    return wrapper
-
-
-def _actuation(default: float, seconds: float | None) -> float:
-    """The time (s) of an immediate gripper action: ``seconds`` if given (>= 0)."""
-    if seconds is None:
-        return default
-    s = float(seconds)
-    if not (math.isfinite(s) and s >= 0):
-        raise ParameterError(f"gripper: expected a time >= 0 (s), got {seconds!r}")
-    return s
-
-
-def _percent(value: object, name: str, *, upper: float | None = None) -> float:
-    try:
-        v = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise ParameterError(f"{name}: expected a number (percent), got {value!r}") from None
-    if 0 < v < MIN_PERCENT:
-        raise ParameterError(f"{name}: expected a percentage of at least {MIN_PERCENT:g}, "
-                             f"got {value!r}")
-    if not math.isfinite(v) or v <= 0 or (upper is not None and v > upper):
-        rng = f"in (0, {upper:g}]" if upper is not None else "> 0"
-        raise ParameterError(f"{name}: expected a percentage {rng}, got {value!r}")
-    return v
 
 
 class Controller:
@@ -242,12 +123,8 @@ class Controller:
         self._parts = Parts(self.cell.parts, poses, angle_tol=grasp_angle_tol)
         self._signals = Signals(self.cell.inputs, self._parts)
         self._gripper = Gripper(self.cell.gripper)
-        self._watches: dict[int, _Watch] = {}
-        self._reactions: list[Reaction] = []
-        self._callbacks: list[tuple[Callable[[Reaction], Any], Reaction]] = []
-        self._chunks: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = [
-            (np.zeros(1, dtype=np.int64), self._q[None].copy(), np.zeros((1, robot.n)))]
-        self._record: SampleRecord | None = None
+        self._watches = Watches(self._signals, self._dt, self._log)
+        self._recorder = Recorder(self._q, self._dt)
         #: (+) a motion guard (AML force monitors, :mod:`armkit.controller.force`): called
         #: with the tool poses (K, 4, 4) of a planned motion's ticks 1..K; a tick number
         #: k (1..K) it returns stops the motion there, at rest. None: no guard.
@@ -334,12 +211,7 @@ class Controller:
     @property
     def samples(self) -> SampleRecord:
         """The trajectory record so far (one sample per tick, from time 0)."""
-        if self._record is None:
-            ticks = np.concatenate([c[0] for c in self._chunks])
-            self._record = SampleRecord(ticks * self._dt,
-                                        np.concatenate([c[1] for c in self._chunks]),
-                                        np.concatenate([c[2] for c in self._chunks]))
-        return self._record
+        return self._recorder.record()
 
     def snapshot(self) -> dict[str, Any]:
         """The state as plain values: q, pose, time, gripper, outputs, parts, config.
@@ -681,10 +553,10 @@ class Controller:
             raise ParameterError(f"DELAY: expected a time >= 0 (s), got {seconds!r}")
         k = self._ticks(s)
         self._budget(k, "DELAY")
-        stop = self._first_trigger(k)
+        stop = self._watches.first_trigger(self._tick, k)
         self._hold(k if stop is None else stop)
         self._log(f"delay {s:g} s" + ("" if stop is None else " (interrupted)"))
-        self._deliver()
+        self._watches.deliver()
 
     # ================================================================== end effector
     @_logs_faults
@@ -779,8 +651,8 @@ class Controller:
         self._gripper.force = 0.0
         self._gripper.relaxed = True
         self._log("gripper relaxed")
-        self._scan_now()
-        self._deliver()
+        self._watches.scan_now(self.time)
+        self._watches.deliver()
 
     def operate_tool(self, rpm: float) -> None:
         """Run a powered tool at ``rpm`` (0 stops it).
@@ -813,8 +685,8 @@ class Controller:
             self._actuate(GripperAction(close=False), valves=False)
         elif on and port == g.close_signal:
             self._actuate(GripperAction(close=True), valves=False)
-        self._scan_now()
-        self._deliver()
+        self._watches.scan_now(self.time)
+        self._watches.deliver()
 
     def input(self, n: int) -> bool:
         """State of input ``n`` now (from the cell's script; off when not scripted).
@@ -859,16 +731,16 @@ class Controller:
         k_reach = None if when is None else min(self._tick_after(when - t0), k_limit)
         k = k_limit if k_reach is None else k_reach
         state = "on" if want else "off"
-        stop = self._first_trigger(k)
+        stop = self._watches.first_trigger(self._tick, k)
         if stop is not None and (k_reach is None or stop < k_reach):
             self._hold(stop)
             self._log(f"wait for input {port} {state}: interrupted by a reaction")
-            self._deliver()
+            self._watches.deliver()
             return False
         self._hold(k)
         if k_reach is not None:
             self._log(f"input {port} {state} after {k * self._dt:.2f} s of waiting")
-            self._deliver()
+            self._watches.deliver()
             return True
         if by_timeout:
             raise self._fault(f"WAIT: input {port} did not turn {state} within "
@@ -900,8 +772,8 @@ class Controller:
         Reaction(port=16, on=True, time=0.3, immediate=True)
         """
         port = self._port(n)
-        self._watches[port] = _Watch(bool(on), bool(immediate), callback,
-                                     self._signals.input(port, self.time))
+        self._watches.watch(port, callback, on=bool(on), immediate=bool(immediate),
+                            now=self.time)
 
     def unwatch(self, n: int) -> None:
         """Stop watching input ``n`` (IGNORE); no error when it was not watched.
@@ -911,7 +783,7 @@ class Controller:
         >>> ctl.watch(16); ctl.unwatch(16); ctl.delay(1.0); ctl.reactions
         []
         """
-        self._watches.pop(self._port(n), None)
+        self._watches.unwatch(self._port(n))
 
     def pop_reaction(self) -> Reaction | None:
         """The earliest reaction not yet taken, or None.
@@ -920,12 +792,12 @@ class Controller:
         >>> Controller(get("puma560")).pop_reaction() is None
         True
         """
-        return self._reactions.pop(0) if self._reactions else None
+        return self._watches.pop()
 
     @property
     def reactions(self) -> list[Reaction]:
         """Reactions noticed and not yet taken (earliest first)."""
-        return list(self._reactions)
+        return list(self._watches.reactions)
 
     # ================================================================== internals
     def _log(self, message: str) -> None:
@@ -1055,9 +927,9 @@ class Controller:
         if self._gripper.pending is not None:
             act, self._gripper.pending = self._gripper.pending, None
             self._actuate(act, valves=True)
-            self._scan_now()
+            self._watches.scan_now(self.time)
         planned = m.ticks
-        stop = self._first_trigger(m.ticks, immediate_only=True)
+        stop = self._watches.first_trigger(self._tick, m.ticks, immediate_only=True)
         if stop is not None and stop < m.ticks:
             m = (m.stopped(stop, self._brake(), self._dt, self.robot.qlim)
                  if self.reacti_stop == "brake" else m.halted(stop))
@@ -1071,103 +943,33 @@ class Controller:
         note = (" (stopped by a force monitor)" if guarded else
                 " (stopped by REACTI)" if m.ticks < planned else "")
         self._log(f"{what} done in {self.time - t0:.2f} s{note}")
-        self._deliver()
+        self._watches.deliver()
 
     def _append(self, m: Motion) -> None:
         if m.ticks == 0:
             return
-        ticks = np.arange(self._tick + 1, self._tick + m.ticks + 1, dtype=np.int64)
-        self._chunks.append((ticks, m.q, m.qd))
-        self._record = None
+        self._recorder.append(self._tick, m.q, m.qd)
         window0 = self._tick
         self._tick += m.ticks
         self._q = m.q_end.copy()
         self._pose = None
-        self._scan(window0, self._tick)
+        self._watches.scan(window0, self._tick)
 
     def _hold(self, k: int) -> None:
         if k <= 0:
             return
-        ticks = np.arange(self._tick + 1, self._tick + k + 1, dtype=np.int64)
-        self._chunks.append((ticks, np.broadcast_to(self._q, (k, self.robot.n)),
-                             np.zeros((k, self.robot.n))))
-        self._record = None
+        self._recorder.hold(self._tick, self._q, k)
         window0 = self._tick
         self._tick += k
-        self._scan(window0, self._tick)
-
-    def _first_trigger(self, k: int, *, immediate_only: bool = False) -> int | None:
-        """Ticks from now (within k) to the first transition of a watch, or None."""
-        if not self._watches or k <= 0:
-            return None
-        t0, t1 = self.time, self.time + k * self._dt
-        best: int | None = None
-        for port, w in self._watches.items():
-            if immediate_only and not w.immediate:
-                continue
-            last = w.last
-            for c in self._signals.changes(port, t0, t1):
-                st = self._signals.input(port, c)
-                if st != last:
-                    last = st
-                    if st == w.on:
-                        kk = max(1, self._tick_after(c - t0))
-                        best = kk if best is None else min(best, kk)
-                        break
-        return best
-
-    def _scan(self, tick0: int, tick1: int) -> None:
-        """Record transitions of watched inputs in (tick0, tick1] as reactions."""
-        if not self._watches:
-            return
-        t0, t1 = tick0 * self._dt, tick1 * self._dt
-        fired = []
-        for port, w in self._watches.items():
-            for c in self._signals.changes(port, t0, t1):
-                st = self._signals.input(port, c)
-                if st != w.last:
-                    w.last = st
-                    if st == w.on:
-                        when = (tick0 + max(1, self._tick_after(c - t0))) * self._dt
-                        fired.append(Reaction(port, w.on, min(when, t1), w.immediate))
-                        break
-            else:
-                w.last = self._signals.input(port, t1)
-        self._fire(fired)
-
-    def _scan_now(self) -> None:
-        """Transitions caused by something done at this instant (an output, a pick)."""
-        fired = []
-        for port, w in self._watches.items():
-            st = self._signals.input(port, self.time)
-            if st != w.last:
-                w.last = st
-                if st == w.on:
-                    fired.append(Reaction(port, w.on, self.time, w.immediate))
-        self._fire(fired)
-
-    def _fire(self, fired: list[Reaction]) -> None:
-        for r in fired:
-            w = self._watches.pop(r.port, None)
-            self._reactions.append(r)
-            if w is not None and w.callback is not None:
-                self._callbacks.append((w.callback, r))
-            self._log(f"reaction: input {r.port} {'on' if r.on else 'off'}")
-        self._reactions.sort(key=lambda r: r.time)
-
-    def _deliver(self) -> None:
-        """Call the callbacks of the reactions noticed by the operation now returning."""
-        while self._callbacks:
-            cb, r = self._callbacks.pop(0)
-            cb(r)
+        self._watches.scan(window0, self._tick)
 
     def _gripper_now(self, act: GripperAction, seconds: float, what: str) -> None:
         k = self._ticks(seconds)
         self._budget(k, what)
         self._actuate(act, valves=True)
-        self._scan_now()
+        self._watches.scan_now(self.time)
         self._hold(k)
-        self._deliver()
+        self._watches.deliver()
 
     def _actuate(self, act: GripperAction, *, valves: bool) -> None:
         """Open or close the fingers now, picking or releasing a part."""
