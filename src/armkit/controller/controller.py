@@ -17,7 +17,10 @@ from typing import Any
 import numpy as np
 
 from armkit.controller._checks import (
-    MIN_PERCENT, _actuation, _logs_faults, _percent, _transform,
+    _actuation,
+    _logs_faults,
+    _percent,
+    _transform,
 )
 from armkit.controller.cell import Cell, load_cell
 from armkit.controller.gripper import Gripper, GripperAction, GripperState

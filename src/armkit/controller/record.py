@@ -86,4 +86,4 @@ class Recorder:
         return self._record
 
 
-__all__ = ["Event", "SampleRecord", "Recorder"]
+__all__ = ["Event", "Recorder", "SampleRecord"]
