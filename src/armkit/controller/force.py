@@ -385,10 +385,9 @@ class Sensors:
         g0 = self.finger_gap()
         if target >= g0 - 1e-12:
             return self._open(g0, target, speed, monitors)
-        held_before = ctl.gripper.holding
-        if held_before is None:
-            ctl.close_gripper(True, gap=target, seconds=0.0)
         held = ctl.gripper.holding
+        if held is None:
+            held = self._would_pick(target)
         w = self._width(held) if held is not None else 0.0
         k_p = self.spec.pinch_stiffness
         f_max = spec.max_force
@@ -398,6 +397,7 @@ class Sensors:
         force = np.minimum(f_max, k_p * np.maximum(w - gaps, 0.0)) if held is not None \
             else np.zeros(n)
         stop = None
+        trips: list[tuple[Monitor, dict[int, Any]]] = []
         if monitors:
             r = self.readings(np.repeat(np.asarray(ctl.pose)[None], n, axis=0), force)
             for m in monitors:
@@ -408,19 +408,28 @@ class Sensors:
                 for m in monitors:
                     if m.first_trip(r) == stop:
                         m.tripped = True
-                        self._note(m, {s: v[stop] for s, v in r.items()},
-                                   0 if math.isinf(speed) else stop + 1)
+                        trips.append((m, {s: v[stop] for s, v in r.items()}))
         k = n - 1 if stop is None else stop
         seconds = 0.0 if math.isinf(speed) else (k + 1) * dt
         g_end, f_end = float(gaps[k]), float(force[k])
-        if held is None:
+        if held is None or g_end >= w:        # nothing, or stopped before meeting the part
             ctl.close_gripper(True, gap=g_end, seconds=seconds)
-        elif g_end >= w:            # stopped before the fingers met the part: let it go
-            ctl.open_gripper(True, seconds=0.0)
-            ctl.close_gripper(True, gap=g_end, seconds=seconds)
-        else:
+        elif ctl.gripper.holding is None:     # closes on the part: it is picked
+            ctl.close_gripper(True, gap=target, force=max(f_end, 1e-9), seconds=seconds)
+        else:                                 # squeezes the held part harder
             ctl.close_gripper(True, force=max(f_end, 1e-9), seconds=seconds)
+        for m, values in trips:               # logged at the trip, now that time has passed
+            self._note(m, values, 0)
         return stop is not None
+
+    def _would_pick(self, gap: float) -> str | None:
+        """The part that closing the fingers to ``gap`` now would grip (the controller's
+        own rule, :meth:`armkit.controller.parts.Parts.pick`, tried on a copy)."""
+        import copy
+
+        ctl = self.ctl
+        trial = copy.deepcopy(ctl._parts)
+        return trial.pick(ctl.pose, ctl.time, ctl.gripper.gap_m, gap)
 
     def _open(self, g0: float, target: float, speed: float, monitors: Sequence[Monitor]
               ) -> bool:
