@@ -80,10 +80,18 @@ def _batched(r, pin, m, d, N, rng, T):  # type: ignore[no-untyped-def]
         ("mass matrix", lambda: r.mass_matrix(Q), pin_crba_loop),
         ("forward dynamics", lambda: r.forward_dynamics(Q, QD, TAU), pin_aba_loop),
     ]
+    import numba
+
+    threads = numba.get_num_threads()
     for name, fa, fp in batch:
         ta = T(fa) / N
+        numba.set_num_threads(1)
+        try:
+            t1 = T(fa) / N
+        finally:
+            numba.set_num_threads(threads)
         tp = T(fp) / N if pin else None
-        rows.append((f"{name}, N = {N}", ta, tp, ratio(tp, ta)))
+        rows.append((f"{name}, N = {N}", ta, t1, tp, ratio(tp, ta), ratio(tp, t1)))
     return rows
 
 
@@ -143,7 +151,10 @@ def main(argv: list[str] | None = None) -> None:
     rows = []
     for N in ((1000,) if args.quick else (1000, 10000)):
         rows += _batched(r, pin, m if pin else None, d if pin else None, N, rng, T)
-    print_table(rows, ["batched (us per state)", "armkit batch", "pin loop", "pin/armkit"],
+    import numba
+
+    print_table(rows, ["batched (us per state)", f"armkit ({numba.get_num_threads()} threads)",
+                       "armkit (1 thread)", "pin loop", "pin/armkit", "pin/armkit 1 thread"],
                 title="batched calls (target: pin/armkit >= 10)")
 
     # one second at dt = 1 ms, RK4, free motion from the 'nominal' pose
