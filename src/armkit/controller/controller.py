@@ -30,6 +30,7 @@ from armkit.controller.motion import (
     check_floor,
     check_limits,
     joint_motion,
+    line_motion,
     timed_motion,
     via_motion,
 )
@@ -388,11 +389,6 @@ class Controller:
         >>> ctl.pose[:3, 3].round(6).tolist()
         [0.6, 0.1, 0.5]
         """
-        try:
-            from armkit.trajectory import cartesian_line
-        except ImportError:            # before the trajectory package exports it
-            from armkit.trajectory.cartesian import cartesian_line
-
         T1 = _transform(T, "MOVES target")
         T0 = self.pose
         if self._config_request:
@@ -408,48 +404,10 @@ class Controller:
              else NOMINAL_TOOL_SPEED * self._program_speed / 100.0) * self._monitor / 100.0
         # cartesian_line's LSPB profile cruises at 1.5 x the mean speed (blends of T/3)
         duration = 1.5 * max(dist / v, ang / (NOMINAL_TURN_SPEED * frac), 0.0)
-        if duration == 0.0:
-            self._run(joint_motion(self._q, self._q, *self._limits(), self._dt), "line")
-            return
-        duration = max(duration, self._dt)
-        if duration > self._left():
-            raise self._fault(f"the straight line would take {duration:.4g} s, more than the "
-                              f"{self._left():.4g} s left of the time budget", "time_budget")
-        # IK knots every plan_dt (the joint spline between them stays within
-        # line_tolerance of the line, else the knots are made denser), samples every tick
-        plan_dt = min(max(self._dt, self.plan_dt), duration)
-        for _ in range(6):
-            plan = cartesian_line(self._arm, T0, T1, duration=duration, dt=plan_dt,
-                                  q0=self._q, floor=None, self_collision=False,
-                                  max_deviation=self.line_tolerance)
-            status = getattr(plan.status, "name", "")
-            if plan.ok:
-                break
-            if status == "JOINT_STEP":
-                duration *= 2.0              # too fast for a joint: give it more time
-            elif status == "DEVIATION" and plan_dt > self._dt:
-                plan_dt = max(self._dt, plan_dt / 4)
-            else:
-                break
-        if not plan.ok:
-            failure = plan.failure
-            reason = getattr(failure, "reason", None) or str(failure)
-            kind = {"SINGULARITY": "singular", "JOINT_LIMITS": "joint_limit",
-                    "JOINT_STEP": "singular"}.get(status, "unreachable")
-            current = self.config
-            if kind != "singular":
-                other = self._arm.ik(T1, q0=self._q)
-                if other.ok and frozenset(other.config) != current:
-                    raise self._fault(
-                        f"the straight line to {self._where(T1)} would need a change of "
-                        f"configuration ({' '.join(sorted(current))} -> "
-                        f"{' '.join(sorted(other.config))}): {reason}", "config")
-            raise self._fault(f"straight line to {self._where(T1)}: {reason}", kind)
         vmax, amax = self._limits()
-        assert plan.trajectory is not None
-        m = timed_motion(plan.trajectory, vmax, amax, self._dt, "straight", self._q,
-                         max_duration=self._left())
-        check_limits(self.robot.qlim, m.q, "the straight line")
+        m = line_motion(self._arm, T0, T1, self._q, duration=duration, dt=self._dt,
+                        plan_dt=self.plan_dt, tolerance=self.line_tolerance, vmax=vmax,
+                        amax=amax, max_duration=self._left(), where=self._where(T1))
         self._run(m, "line")
 
     @_logs_faults

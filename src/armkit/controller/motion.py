@@ -207,6 +207,79 @@ def timed_motion(traj: Trajectory, vmax: np.ndarray, amax: np.ndarray, dt: float
     return sample(traj, K * dt * f, dt, kind, q0, max_duration)
 
 
+def line_motion(arm: Any, T0: np.ndarray, T1: np.ndarray, q0: np.ndarray, *, duration: float,
+                dt: float, plan_dt: float, tolerance: float, vmax: np.ndarray,
+                amax: np.ndarray, max_duration: float = math.inf, where: str = "the target"
+                ) -> Motion:
+    """A straight line of the tool from ``T0`` (at joints ``q0``) to ``T1`` in the world,
+    planned by ``trajectory.cartesian_line`` in the start's IK branch and sampled on the
+    clock, slowed where a joint would exceed ``vmax`` / ``amax``.
+
+    IK knots are placed every ``plan_dt`` (made denser when the joint spline between them
+    leaves the line by more than ``tolerance``); the duration is doubled when a joint
+    cannot keep up (up to 5 times). Faults: kind ``"config"`` when the end is reachable
+    only in another configuration, ``"singular"``, ``"joint_limit"``, ``"unreachable"``,
+    ``"time_budget"``.
+
+    Parameters
+    ----------
+    arm : Robot
+        With the controller's BASE and TOOL folded in.
+    duration : float
+        The planned duration (s) before any slowing.
+
+    >>> from armkit.models import get
+    >>> from armkit.spatial import transl
+    >>> puma = get("puma560"); q0 = np.array([0.1, 1.0, -1.2, 0.2, 0.5, -0.3])
+    >>> T0 = puma.fk(q0); T1 = transl([0, 0, -0.1]) @ T0
+    >>> m = line_motion(puma, T0, T1, q0, duration=0.5, dt=0.01, plan_dt=0.04,
+    ...                 tolerance=1e-4, vmax=puma.qd_max, amax=puma.qdd_max)
+    >>> m.ticks >= 50, bool(np.allclose(puma.fk(m.q_end), T1))   # >= 0.5 s: may be slowed
+    (True, True)
+    """
+    if duration <= 0.0:
+        return sample(trapezoid(q0, q0, vmax=vmax), 0.0, dt, "straight", q0)
+    try:
+        from armkit.trajectory import cartesian_line
+    except ImportError:            # before the trajectory package exports it
+        from armkit.trajectory.cartesian import cartesian_line
+
+    duration = max(duration, dt)
+    _too_long(duration, max_duration)
+    step = min(max(dt, plan_dt), duration)
+    status = ""
+    for _ in range(6):
+        plan = cartesian_line(arm, T0, T1, duration=duration, dt=step, q0=q0, floor=None,
+                              self_collision=False, max_deviation=tolerance)
+        status = getattr(plan.status, "name", "")
+        if plan.ok:
+            break
+        if status == "JOINT_STEP":
+            duration *= 2.0              # too fast for a joint: give it more time
+        elif status == "DEVIATION" and step > dt:
+            step = max(dt, step / 4)
+        else:
+            break
+    if not plan.ok or plan.trajectory is None:
+        failure = plan.failure
+        reason = getattr(failure, "reason", None) or str(failure)
+        kind = {"SINGULARITY": "singular", "JOINT_LIMITS": "joint_limit",
+                "JOINT_STEP": "singular"}.get(status, "unreachable")
+        if kind != "singular":
+            current = frozenset(arm.config_of(q0))
+            other = arm.ik(T1, q0=q0)
+            if other.ok and frozenset(other.config) != current:
+                raise ControllerFault(
+                    f"the straight line to {where} would need a change of configuration "
+                    f"({' '.join(sorted(current))} -> {' '.join(sorted(other.config))}): "
+                    f"{reason}", "config")
+        raise ControllerFault(f"straight line to {where}: {reason}", kind)
+    m = timed_motion(plan.trajectory, vmax, amax, dt, "straight", q0,
+                     max_duration=max_duration)
+    check_limits(arm.qlim, m.q, "the straight line")
+    return m
+
+
 # ------------------------------------------------------------------------------ checks
 def check_limits(qlim: np.ndarray, q: np.ndarray, what: str) -> None:
     """Raise ``ControllerFault(kind="joint_limit")`` if any row of q leaves ``qlim``.
@@ -311,6 +384,7 @@ __all__ = [
     "check_floor",
     "check_limits",
     "joint_motion",
+    "line_motion",
     "sample",
     "stretch_factor",
     "timed_motion",
