@@ -1,0 +1,77 @@
+site_name: armkit
+site_description: Robot manipulators from DH tables to VAL programs, built from the course notes
+repo_url: ""
+docs_dir: docs
+strict: true
+exclude_docs: |
+  _ext/
+theme:
+  name: material
+  features:
+    - navigation.sections
+    - content.code.copy
+markdown_extensions:
+  - admonition
+  - tables
+  - toc:
+      permalink: true
+  - pymdownx.superfences
+  - pymdownx.arithmatex:
+      generic: true
+extra_javascript:
+  - javascripts/mathjax.js
+  - https://unpkg.com/mathjax@3/es5/tex-mml-chtml.js
+plugins:
+  - search
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [src]
+          options:
+            extensions:
+              - docs/_ext/griffe_doctests.py:DoctestExamples
+            docstring_style: numpy
+            show_source: false
+            show_root_heading: true
+            heading_level: 2
+            members_order: source
+            show_signature_annotations: false
+            separate_signature: true
+            docstring_options:
+              warnings: false
+nav:
+  - Home: index.md
+  - Conventions: conventions.md
+  - Lectures:
+      - Forward kinematics: lectures/forward-kinematics.md
+      - Inverse kinematics (Lecture 11): lectures/inverse-kinematics.md
+      - Trajectories (Lecture 5): lectures/trajectories.md
+      - Robot features (Lecture 6): lectures/robot-features.md
+      - Robot programming (Lecture 7): lectures/programming.md
+      - Differential motion and dynamics (Lecture 8): lectures/differential-motion-and-dynamics.md
+  - Reference:
+      - Inverse kinematics: ik.md
+      - Trajectories: trajectory.md
+      - Dynamics: dynamics.md
+      - Performance metrics: metrics.md
+      - VAL language: val.md
+      - Work cell: cell.md
+      - Teaching: teach.md
+      - Work-cell store: store.md
+      - Drawings, animations, teach view: plotting.md
+  - Errors: errors.md
+  - Numerical contract: contract.md
+  - Benchmarks: benchmarks.md
+  - API reference:
+      - api/index.md
+      - Robots and the model zoo: api/model.md
+      - Spatial maths: api/spatial.md
+      - Kinematics: api/kinematics.md
+      - Dynamics: api/dynamics.md
+      - Trajectories: api/trajectory.md
+      - Performance metrics: api/metrics.md
+      - Simulated controller: api/controller.md
+      - VAL: api/val.md
+      - Work-cell store: api/store.md
+      - Plotting: api/plot.md
+      - Errors: api/errors.md
