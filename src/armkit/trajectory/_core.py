@@ -371,15 +371,17 @@ def _make(breaks: np.ndarray, coefficients: np.ndarray, shape: tuple[int, ...], 
 
 
 def _shift(c: np.ndarray, delta: np.ndarray) -> np.ndarray:
-    """Re-expand polynomials (N, P) about points shifted by ``delta`` (N,): c'(x) = c(x + delta)."""
+    """Re-expand polynomials (N, P) about points shifted by ``delta`` (N,): c'(x) = c(x + delta).
+
+    c'_m = sum_k C(m + k, m) c_{m+k} delta^k, summed over the offset k.
+    """
     N, P = c.shape
-    out = np.zeros_like(c)
-    powers = np.ones((N, P))
-    for p in range(1, P):
-        powers[:, p] = powers[:, p - 1] * delta
-    for m in range(P):
-        for p in range(m, P):
-            out[:, m] += math.comb(p, m) * c[:, p] * powers[:, p - m]
+    out = c.copy()
+    dk = np.ones(N)
+    for k in range(1, P):
+        dk = dk * delta
+        binom = np.array([math.comb(m + k, m) for m in range(P - k)], dtype=np.float64)
+        out[:, :P - k] += c[:, k:] * binom * dk[:, None]
     return out
 
 

@@ -181,26 +181,23 @@ def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
                   min(J[i] / D[i] for i in moving))
         knots, coef = _pieces(1.0, *limits)
         return _scaled(np.array(knots), np.array(coef), a, h, "scurve", clean=True)
-    n = a.size
-    per: list[tuple[list[float], list[list[float]]]] = [_pieces(d, v, ac, j) for d, v, ac, j in zip(D, V, A, J)]
-    total = max(k[-1] for k, _ in per)
     if sync == "time":                      # every joint lasts the slowest joint's time
+        total = max(4.0 * tj + 2.0 * ta + tv for tj, ta, tv in
+                    (_phase_times(d, v, ac, j) for d, v, ac, j in zip(D, V, A, J)))
         per = [_pieces(d, v, ac, j, total) for d, v, ac, j in zip(D, V, A, J)]
+    else:
+        per = [_pieces(d, v, ac, j) for d, v, ac, j in zip(D, V, A, J)]
+        total = max(k[-1] for k, _ in per)
     S = max(len(cf) for _, cf in per) + 1
-    kn = np.zeros((n, S + 1))
-    c = np.zeros((n, S, 4))
-    a_flat, h_flat = a.reshape(-1), h.reshape(-1)
-    sig = np.sign(h_flat)
-    for i, (k, cf) in enumerate(per):
-        m = len(cf)
-        pad = S - 1 - m                     # empty pieces at the start keep the shapes equal
-        kn[i, pad:pad + m + 1] = k
-        kn[i, S] = total
-        c[i, pad:pad + m] = np.asarray(cf) * sig[i]
-        c[i, :pad] = c[i, pad]
-        c[i, :S - 1, 0] += a_flat[i]
-        c[i, S - 1, 0] = a_flat[i] + h_flat[i]
-    return _from_joint_pieces(kn, c, a.shape, "scurve")
+    rows_k: list[list[float]] = []
+    rows_c: list[list[list[float]]] = []
+    for (k, cf), q_start, dq in zip(per, a.reshape(-1).tolist(), h.reshape(-1).tolist()):
+        sg = 1.0 if dq >= 0.0 else -1.0
+        pieces = [[q_start + sg * c0, sg * c1, sg * c2, sg * c3] for c0, c1, c2, c3 in cf]
+        pad = S - 1 - len(cf)               # empty pieces at the start keep the shapes equal
+        rows_k.append([0.0] * pad + k + [total])
+        rows_c.append([pieces[0]] * pad + pieces + [[q_start + dq, 0.0, 0.0, 0.0]])
+    return _from_joint_pieces(np.array(rows_k), np.array(rows_c), a.shape, "scurve")
 
 
 __all__ = ["scurve", "scurve_time"]
