@@ -153,3 +153,17 @@ def test_prismatic_mass_matrix() -> None:
     m = [lk.mass for lk in r.links]
     np.testing.assert_allclose(r.mass_matrix([0.2, 0.3, 0.4]),
                                np.diag([sum(m), m[1] + m[2], m[2]]), atol=1e-12)
+
+
+def test_base_transform_rotates_gravity_only() -> None:
+    """Mounting the arm on its side: the same as keeping it upright with gravity turned."""
+    from armkit.spatial import rotx, transl
+
+    r = get("puma560")
+    T = transl([0.3, -0.2, 1.0]) @ rotx(np.pi / 2, homogeneous=True)
+    side = r.replace(base=T)
+    q, qd, qdd = rand_state(r, 8)
+    g_local = T[:3, :3].T @ r.gravity
+    np.testing.assert_allclose(side.inverse_dynamics(q, qd, qdd),
+                               r.inverse_dynamics(q, qd, qdd, gravity=g_local), atol=1e-11)
+    np.testing.assert_allclose(side.mass_matrix(q), r.mass_matrix(q), atol=1e-12)
