@@ -2,20 +2,23 @@
 tests/data/make_reference.py with ruckig; see tests/data/README.md)."""
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from armkit.trajectory import scurve, scurve_time
 
-from ..conftest import DATA, load_data
+REF = Path(__file__).resolve().parents[1] / "data" / "scurve_ruckig.json"
 
-pytestmark = pytest.mark.skipif(not (DATA / "scurve_ruckig.json").exists(),
+pytestmark = pytest.mark.skipif(not REF.exists(),
                                 reason="tests/data/scurve_ruckig.json has not been generated")
 
 
 @pytest.fixture(scope="module")
 def ref():
-    return load_data("scurve_ruckig.json")
+    return json.loads(REF.read_text())
 
 
 def test_single_dof_durations_and_samples(ref):
