@@ -207,7 +207,8 @@ class Trajectory:
         # sorted times (the usual case) are checked once: NaN makes the check fail, and
         # times already inside [0, duration] need no clamping
         srt = S > 1 and S <= 16 and (K < 2 or bool((flat[1:] >= flat[:-1]).all()))
-        if srt and K and flat[0] >= 0.0 and flat[-1] <= dur:
+        if K and ((srt and flat[0] >= 0.0 and flat[-1] <= dur) or
+                  (S == 1 and flat.min() >= 0.0 and flat.max() <= dur)):
             np.copyto(x, flat)
         else:
             np.maximum(flat, 0.0, out=x)
