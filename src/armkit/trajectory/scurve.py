@@ -174,12 +174,14 @@ def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
         raise ParameterError(f"sync must be one of {SYNC_MODES}; got {sync!r}")
     D = np.abs(h).reshape(-1).tolist()
     if sync == "normalized" or a.size == 1:
-        moving = [i for i, d in enumerate(D) if d > 0.0]
-        if not moving:
+        # the normalised move s: 0 -> 1 has limits min over moving joints of limit / |dq|
+        vs = as_ = js = math.inf
+        for d, v, ac, j in zip(D, V, A, J):
+            if d > 0.0:
+                vs, as_, js = min(vs, v / d), min(as_, ac / d), min(js, j / d)
+        if vs == math.inf:
             return _scaled(np.array([0.0, 0.0]), np.zeros((1, 1)), a, h, "scurve")
-        limits = (min(V[i] / D[i] for i in moving), min(A[i] / D[i] for i in moving),
-                  min(J[i] / D[i] for i in moving))
-        knots, coef = _pieces(1.0, *limits)
+        knots, coef = _pieces(1.0, vs, as_, js)
         return _scaled(np.array(knots), np.array(coef), a, h, "scurve", clean=True)
     if sync == "time":                      # every joint lasts the slowest joint's time
         total = max(4.0 * tj + 2.0 * ta + tv for tj, ta, tv in
