@@ -164,8 +164,8 @@ def _motion(c: Compiler, call: A.Call, relative: bool) -> None:
     mons: A.Expr | None = None
     if axes is None:
         if relative or not args or len(args) > 2:
-            form = ("DMOVE(axes, increments[, monitors])" if relative else
-                    "MOVE(axes, values[, monitors]) or MOVE(frame[, monitors])")
+            form = ("(axes, increments[, monitors])" if relative else
+                    "(axes, values[, monitors]) or (frame[, monitors])")
             raise c.error(f"{verb} takes {form}", call)
         target = _as_frame(c, c.expr(args[0]), verb, args[0])
         body: isa.Instr = isa.MoveTo(line, col, text, target)

@@ -397,8 +397,8 @@ class Compiler:
         if e.name in self.cell_locations:
             return V(FRAME, isa.Loc(e.line, e.col, e.name))
         if B.designator_name(e.name):
-            raise self.error(f"{e.name} names an axis: it goes in the first argument of "
-                             "MOVE, DMOVE or QPOSITION", e)
+            raise self.error(f"{e.name} is not a variable: it names an axis (in the first "
+                             "argument of MOVE, DMOVE or QPOSITION)", e)
         raise self.error(f"undefined variable {e.name}", e)
 
     def unary(self, e: A.Unary) -> V:
@@ -466,8 +466,9 @@ class Compiler:
                 acc = isa.Op(e.line, e.col, "AND", (acc, p.expr))  # type: ignore[arg-type]
             assert acc is not None
             return V(NUM, acc if op == "==" else isa.Op(e.line, e.col, "NOT", (acc,)))
-        raise self.error(f"{e.op} cannot compare {type_name(a.type)}s" if a.type in (
-            STR, FRAME, MON) else f"{e.op} cannot compare {type_name(a.type)}", e)
+        plural = {STR: "strings (only EQ and NE can)", FRAME: "frames", MON: "monitors"}
+        raise self.error(f"{e.op} cannot compare " + (plural[a.type] if a.type in plural
+                                                       else "empty aggregates"), e)
 
     def if_expr(self, e: A.IfExpr) -> V:
         c = self.cond(e.cond, "IF")

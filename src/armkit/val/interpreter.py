@@ -710,8 +710,8 @@ class Machine:
                 store[slot] = v
         if call.results:
             if len(vals) != len(call.results):
-                raise ValError(f"{call.routine} ended without RETURN(value), but line "
-                               f"{call.line} uses its value", i.line, i.col)
+                raise ValError(f"{call.routine} ended without returning a value, and this "
+                               "line uses its value", call.line, call.col)
             for slot, kind, v in zip(call.results, call.rkinds, vals):
                 self._store(kind)[slot] = v
 
