@@ -7,7 +7,7 @@ and its elemental sweep.
 * fig_6_04b_cylindrical_sweep.png: the addressable points of theta1 and d3 (a few bits):
   the grid elements are sectors, larger at the outer reach (R dphi) than at the inner (r dphi);
 * fig_6_04c_cylindrical_robot.png: the robot drawn in 3D with its frames inside the
-  sampled envelope.
+  sampled envelope and the closed-form shell (dashed wireframe).
 
 Run:  python examples/fig_cylindrical_envelope.py [--out out/figures]
 """
@@ -37,7 +37,7 @@ def main(argv: list[str] | None = None) -> int:
                                 workspace)
     from armkit.models import get
     from armkit.plot.metrics import plot_addressable_grid, plot_envelope
-    from armkit.plot.robot import draw_robot, overlay_workspace
+    from armkit.plot.robot import draw_robot, overlay_envelope, overlay_workspace
 
     arm = get("cylindrical3")
     ws = workspace(arm, samples=args.samples, seed=0)
@@ -75,9 +75,10 @@ def main(argv: list[str] | None = None) -> int:
     d = draw_robot(arm, [math.radians(-60.0), 0.6, 0.6], frames=True, labels=True,
                    gripper="open")
     overlay_workspace(d.ax, ws, max_points=6000, color="tab:blue", alpha=0.08, size=1.0)
+    overlay_envelope(d.ax, env, base=arm.base)
     d.ax.view_init(elev=20, azim=-55)
     d.ax.set_title("Fig. 6.4: the cylindrical robot (Table 11.4) at theta1 = -60 deg, "
-                   "d2 = 0.6 m, d3 = 0.6 m,\nits DH frames, inside its sampled envelope",
+                   "d2 = 0.6 m, d3 = 0.6 m,\nits DH frames, inside its sampled and closed-form envelope",
                    fontsize=10)
     written.append(("fig_6_04c_cylindrical_robot.png", d.fig))
 

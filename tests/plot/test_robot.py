@@ -159,3 +159,30 @@ def test_every_zoo_robot_draws(name):
     d = draw_robot(r, r.pose("ready"), frames=True, gripper=True)
     assert np.isfinite(_line(d)).all()
     assert len(d.frame_lines) == r.n + 1
+
+
+@pytest.mark.parametrize("name", ["cartesian3", "cylindrical3", "spherical3"])
+def test_envelope_wireframe_lies_on_the_closed_form_envelope(name):
+    from armkit.metrics import analytic_envelope
+    from armkit.plot.robot import overlay_envelope
+
+    r = get(name)
+    env = analytic_envelope(r)
+    d = draw_robot(r, r.pose("ready"))
+    lines = overlay_envelope(d.ax, env, base=r.base)
+    P = np.vstack([np.column_stack(ln.get_data_3d()) for ln in lines])
+    assert len(lines) >= 12
+    assert env.distance_outside(P).max() < 1e-9          # on or inside ...
+    # ... and on the boundary: a 1 mm step along some axis leaves the envelope
+    steps = 1e-3 * np.vstack([np.eye(3), -np.eye(3)])
+    out = np.stack([env.distance_outside(P + s) for s in steps])
+    assert (out.max(axis=0) > 1e-4).all()
+
+
+def test_envelope_overlay_needs_a_3d_axes():
+    from armkit.metrics import analytic_envelope
+    from armkit.plot.robot import overlay_envelope
+
+    d = draw_planar(get("planar2"), [0.1, 0.2])
+    with pytest.raises(ParameterError, match="3D"):
+        overlay_envelope(d.ax, analytic_envelope(get("cylindrical3")))

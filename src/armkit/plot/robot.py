@@ -31,7 +31,8 @@ import numpy as np
 from armkit.errors import ParameterError
 
 __all__ = ["RobotDrawing", "PlanarDrawing", "draw_robot", "plot_robot", "draw_planar",
-           "plot_planar", "overlay_workspace", "robot_scale", "robot_bounds", "gripper_gap"]
+           "plot_planar", "overlay_workspace", "overlay_envelope", "robot_scale", "robot_bounds",
+           "gripper_gap"]
 
 _AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")
 
@@ -517,3 +518,73 @@ def overlay_workspace(ax: Any, points: Any, *, max_points: int = 20_000, color: 
                           label=label, depthshade=False, rasterized=True)
     return ax.scatter(P[:, 0], P[:, 1], s=size, color=color, alpha=alpha, label=label,
                       zorder=1, rasterized=True)
+
+
+def _envelope_lines(env: Any, n: int) -> list[np.ndarray]:
+    """Wireframe polylines (each (k, 3), base frame) of a closed-form envelope."""
+    P = env.params
+    t = np.linspace(0.0, 1.0, n)
+    lines: list[np.ndarray] = []
+    if env.kind == "box":
+        p0, U = np.asarray(P["p0"], dtype=float), np.asarray(P["U"], dtype=float)
+        for i in range(3):
+            j, k = [a for a in range(3) if a != i]
+            for a in (0.0, 1.0):
+                for b in (0.0, 1.0):
+                    s = p0 + a * U[j] + b * U[k]
+                    lines.append(np.stack([s, s + U[i]]))
+        return lines
+    az = float(P.get("azimuth", 2 * math.pi))
+    phi = np.linspace(-az / 2, az / 2, n) if az < 2 * math.pi - 1e-9 else 2 * math.pi * t
+    spokes = np.linspace(phi[0], phi[-1], 9 if az >= 2 * math.pi - 1e-9 else 5)
+    if env.kind == "cylinder shell":
+        for r in (P["r_lo"], P["r_hi"]):
+            for z in (P["z_lo"], P["z_hi"]):
+                lines.append(np.column_stack([r * np.cos(phi), r * np.sin(phi),
+                                              np.full(n, z)]))
+            for f in spokes[:-1] if az >= 2 * math.pi - 1e-9 else spokes:
+                lines.append(np.array([[r * math.cos(f), r * math.sin(f), P["z_lo"]],
+                                       [r * math.cos(f), r * math.sin(f), P["z_hi"]]]))
+        return lines
+    if env.kind == "sphere shell":
+        zc = float(P["centre_z"])
+        for a, b in P["polar"]:
+            th = np.linspace(a, b, n)
+            for rho in (P["rho_lo"], P["rho_hi"]):
+                for f in spokes[:-1] if az >= 2 * math.pi - 1e-9 else spokes:
+                    lines.append(np.column_stack([rho * np.sin(th) * math.cos(f),
+                                                  rho * np.sin(th) * math.sin(f),
+                                                  zc + rho * np.cos(th)]))
+                for e in (a, b):
+                    if 1e-9 < e < math.pi - 1e-9:
+                        lines.append(np.column_stack([rho * math.sin(e) * np.cos(phi),
+                                                      rho * math.sin(e) * np.sin(phi),
+                                                      np.full(n, zc + rho * math.cos(e))]))
+        return lines
+    raise ParameterError(f"overlay_envelope: unknown envelope kind {env.kind!r}")
+
+
+def overlay_envelope(ax: Any, envelope: Any, *, base: Any = None, color: str = "0.25",
+                     lw: float = 0.7, alpha: float = 0.6, n: int = 61) -> list[Any]:
+    """Draw a closed-form envelope (:func:`armkit.metrics.analytic_envelope`: box, cylinder
+    shell or sphere shell) as a dashed wireframe in a 3D axes. ``base`` (4, 4) places it
+    (the robot's base transform; default identity). Returns the line artists.
+
+    Examples
+    --------
+    >>> from armkit.models import get
+    >>> from armkit.metrics import analytic_envelope
+    >>> r = get("cylindrical3")
+    >>> d = draw_robot(r, [0.0, 0.5, 0.5])
+    >>> len(overlay_envelope(d.ax, analytic_envelope(r), base=r.base))
+    20
+    """
+    if not hasattr(ax, "zaxis"):
+        raise ParameterError("overlay_envelope: expected a 3D axes (see draw_robot)")
+    B = np.eye(4) if base is None else np.asarray(base, dtype=np.float64)
+    out = []
+    for L in _envelope_lines(envelope, int(n)):
+        W = L @ B[:3, :3].T + B[:3, 3]
+        out.append(ax.plot(W[:, 0], W[:, 1], W[:, 2], "--", color=color, lw=lw,
+                           alpha=alpha)[0])
+    return out
