@@ -53,17 +53,17 @@ _FACTORS: dict[tuple[int, int], np.ndarray] = {}
 
 
 def _stack_matrix(orders: tuple[int, ...], P: int) -> np.ndarray:
-    """M (P * len(orders), P) with (M @ c)[m * len(orders) + i] = m-th coefficient of the
+    """M (len(orders) * P, P) with (M @ c)[i * P + m] = m-th coefficient of the
     orders[i]-th derivative of the polynomial c."""
     key = (orders, P)
     M = _STACKS.get(key)
     if M is None:
         n = len(orders)
-        M = np.zeros((P, n, P))
+        M = np.zeros((n, P, P))
         for i, k in enumerate(orders):
             for m in range(P - k):
-                M[m, i, m + k] = math.perm(m + k, k)
-        M = _STACKS[key] = M.reshape(P * n, P)
+                M[i, m, m + k] = math.perm(m + k, k)
+        M = _STACKS[key] = M.reshape(n * P, P)
     return M
 
 
@@ -229,29 +229,26 @@ class Trajectory:
         for p in range(2, P):
             np.multiply(V[p - 1], x, out=V[p])
         V = V[:P]
-        d = self._stack(orders)                   # (S, P, len(orders) * J)
+        d = self._stack(orders)                   # (S, len(orders), P, J)
         if S == 1:
-            r = V.T @ d[0]
+            r = np.matmul(V.T, d[0])              # (len(orders), K, J), each contiguous
         elif cl is not None:
-            r = np.empty((K, d.shape[2]))
+            r = np.empty((len(orders), K, J))
             for s in range(S):
                 lo, hi = cl[s], cl[s + 1]
                 if hi > lo:
-                    np.matmul(V[:, lo:hi].T, d[s], out=r[lo:hi])
+                    np.matmul(V[:, lo:hi].T, d[s], out=r[:, lo:hi])
         else:
-            r = np.einsum("pk,kpj->kj", V, d.take(idx, axis=0))
+            r = np.einsum("pk,knpj->nkj", V, d.take(idx, axis=0))
         oshape = tshape + self._shape
-        return [r[:, i * J:(i + 1) * J].reshape(oshape) for i in range(len(orders))]
+        return [np.ascontiguousarray(r[i]).reshape(oshape) for i in range(len(orders))]
 
     def _stack(self, orders: tuple[int, ...]) -> np.ndarray:
-        """Coefficients of the requested derivatives side by side: (S, P, len(orders) * J)."""
+        """Coefficients of the requested derivatives: (S, len(orders), P, J)."""
         d = self._d.get(orders)
         if d is None:
             S, P, J = self._c.shape
-            if orders == (0,):
-                d = self._c
-            else:
-                d = (_stack_matrix(orders, P) @ self._c).reshape(S, P, len(orders) * J)
+            d = (_stack_matrix(orders, P) @ self._c).reshape(S, len(orders), P, J)
             self._d[orders] = d
         return d
 
