@@ -178,3 +178,26 @@ def test_round_trip_random_locations(locs, units):
     assert again.units == units
     for k in locs:
         assert np.allclose(again.location(k).value, cell.location(k).value, atol=1e-9)
+
+
+_junk = st.recursive(
+    st.none() | st.booleans() | st.integers(-5, 20) | st.floats(allow_nan=True)
+    | st.text(max_size=8),
+    lambda inner: st.lists(inner, max_size=7) | st.dictionaries(
+        st.sampled_from(["at", "on", "name", "size", "follows", "delay", "sensor", "events",
+                         "joints", "trans", "arrive", "after", "input", "count", "x", 12, 3]),
+        inner, max_size=4),
+    max_leaves=20)
+
+
+@settings(derandomize=True, max_examples=200, deadline=None)
+@given(st.dictionaries(st.sampled_from(["units", "locations", "inputs", "gripper", "parts",
+                                        "feeders", "floor_z", "wait_timeout", "tool", "base",
+                                        "robot", "name"]), _junk, max_size=5))
+def test_malformed_cells_raise_only_cell_error(raw):
+    from armkit.errors import CellError
+
+    try:
+        load_cell(raw)
+    except CellError:
+        pass

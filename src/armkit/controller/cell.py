@@ -501,6 +501,24 @@ def _force(r: _Reader, raw: Any, locations: dict[str, Location]) -> Any:
     return parse_force(r, raw, locations)
 
 
+def _mapping(r: _Reader, raw: Mapping[str, Any], key: str) -> Mapping[Any, Any]:
+    v = raw.get(key)
+    if v is None:
+        return {}
+    if not isinstance(v, Mapping):
+        r.fail(key, f"expected a mapping, got {v!r}")
+    return v
+
+
+def _sequence(r: _Reader, raw: Mapping[str, Any], key: str) -> list[Any]:
+    v = raw.get(key)
+    if v is None:
+        return []
+    if not isinstance(v, (list, tuple)):
+        r.fail(key, f"expected a list, got {v!r}")
+    return list(v)
+
+
 def _build(raw: Mapping[str, Any], source: str) -> Cell:
     version = raw.get("armkit_cell", FORMAT_VERSION)
     if version != FORMAT_VERSION:
@@ -514,17 +532,15 @@ def _build(raw: Mapping[str, Any], source: str) -> Cell:
                         f"{sorted(known)}")
     r = _Reader(raw, source)
     locations: dict[str, Location] = {}
-    for k, v in (raw.get("locations") or {}).items():
+    for k, v in _mapping(r, raw, "locations").items():
         key = str(k).upper()
         if key in locations:
             r.fail(f"locations.{k}", "defined twice (names are case-insensitive)")
         locations[key] = r.location(key, v)
     inputs: dict[int, InputSpec] = {}
-    for k, v in (raw.get("inputs") or {}).items():
+    for k, v in _mapping(r, raw, "inputs").items():
         inputs[r.port(f"inputs.{k}", k)] = _input(r, f"inputs.{k}", v)
-    g = raw.get("gripper") or {}
-    if not isinstance(g, Mapping):
-        r.fail("gripper", f"expected a mapping, got {g!r}")
+    g = _mapping(r, raw, "gripper")
     sig = {}
     for s, default in (("open_signal", 5), ("close_signal", 6)):
         val = g.get(s, default)
@@ -535,9 +551,9 @@ def _build(raw: Mapping[str, Any], source: str) -> Cell:
         r.number("gripper.speed_s", g.get("speed_s", 0.2), nonneg=True),
         r.number("gripper.max_force", g.get("max_force", 100.0), positive=True))
     parts: list[PartSpec] = []
-    for i, p in enumerate(raw.get("parts") or []):
+    for i, p in enumerate(_sequence(r, raw, "parts")):
         parts.append(_part(r, f"parts[{i}]", p, locations, inputs))
-    for i, f in enumerate(raw.get("feeders") or []):
+    for i, f in enumerate(_sequence(r, raw, "feeders")):
         parts.extend(_feeder(r, f"feeders[{i}]", f, locations, inputs))
     names = [p.name for p in parts]
     dup = sorted({n for n in names if names.count(n) > 1})
