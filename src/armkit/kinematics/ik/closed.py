@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 import weakref
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
@@ -62,6 +62,9 @@ class ClosedForm:
         subtracted from the kernel's DH values to give q.
     bare : bool
         The kernel works on base^-1 T tool^-1 (False: on T itself).
+    arrays : dict
+        Per-robot arrays the solver passes to the compiled kernels (limits, revolute mask,
+        fk's packed parameters, base and tool inverses), made once.
     """
 
     family: str
@@ -72,6 +75,7 @@ class ClosedForm:
     rotmode: int
     const: np.ndarray
     bare: bool = True
+    arrays: dict[str, Any] = field(default_factory=dict, repr=False)
 
     @property
     def solver(self) -> str:
@@ -239,6 +243,18 @@ BUILDERS: dict[str, Callable[["Robot"], ClosedForm]] = {
 _CACHE: dict[int, tuple[Any, ClosedForm | NoClosedFormError]] = {}
 
 
+def _arrays(robot: "Robot") -> dict[str, Any]:
+    from armkit.kinematics._fk_kernels import pack
+    from armkit.spatial import trinv
+
+    p = robot._p
+    return {"lo": np.ascontiguousarray(robot.qlim[:, 0]),
+            "hi": np.ascontiguousarray(robot.qlim[:, 1]),
+            "rev": np.ascontiguousarray(p.prismatic < 0.5), "PF": pack(p),
+            "use_base": not p.base_is_identity, "use_tool": not p.tool_is_identity,
+            "binv": trinv(robot.base), "tinv": trinv(robot.tool)}
+
+
 def closed_form_or_none(robot: "Robot") -> ClosedForm | None:
     """The checked closed-form solver of ``robot``, or None (no exception, cached)."""
     hit = _CACHE.get(id(robot))
@@ -279,6 +295,7 @@ def closed_form(robot: "Robot") -> ClosedForm:
         else:
             try:
                 out = BUILDERS[fam](robot)
+                out.arrays.update(_arrays(robot))
             except NoClosedFormError as e:
                 out = e
         _CACHE[id(robot)] = (weakref.ref(robot), out)

@@ -62,6 +62,18 @@ def targets(T: object) -> tuple[np.ndarray, bool]:
     return A, single
 
 
+def _tols(tol: object, rot_tol: object, limit_tol: object,
+          singular_tol: object) -> tuple[float, float, float, float]:
+    """The four tolerances as floats >= 0 (fast path for plain floats)."""
+    if (type(tol) is float and type(rot_tol) is float and type(limit_tol) is float
+            and type(singular_tol) is float and 0.0 <= tol < math.inf
+            and 0.0 <= rot_tol < math.inf and 0.0 <= limit_tol < math.inf
+            and 0.0 <= singular_tol < math.inf):
+        return tol, rot_tol, limit_tol, singular_tol
+    return (_tol("tol", tol), _tol("rot_tol", rot_tol), _tol("limit_tol", limit_tol),
+            _tol("singular_tol", singular_tol))
+
+
 def _tol(name: str, v: object) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float, np.floating)) or \
             not math.isfinite(float(v)) or float(v) < 0:  # type: ignore[arg-type]
@@ -81,25 +93,19 @@ def _q0(robot: "Robot", q0: object) -> np.ndarray:
 # ----------------------------------------------------------------------------- closed form
 def _run_closed(robot: "Robot", cf: ClosedForm, A: np.ndarray, qref: np.ndarray, tol: float,
                 rot_tol: float, limit_tol: float, singular_tol: float) -> tuple[Any, ...]:
-    p = robot._p
+    ar = cf.arrays
     N, B, n = A.shape[0], len(cf.labels), robot.n
-    if cf.bare and not (p.base_is_identity and p.tool_is_identity):
-        from armkit.spatial import trinv
-
-        Tb = V.bare(A, trinv(robot.base), trinv(robot.tool), not p.base_is_identity,
-                    not p.tool_is_identity)
+    if cf.bare and (ar["use_base"] or ar["use_tool"]):
+        Tb = V.bare(A, ar["binv"], ar["tinv"], ar["use_base"], ar["use_tool"])
     else:
         Tb = A
     cand = np.empty((N, B, n))
     code = np.zeros((N, B), dtype=np.int8)
     why = np.zeros(N, dtype=np.int8)
     amount = np.zeros(N)
-    hold = qref + cf.const
-    cf.kernel(Tb, cf.geom, hold, tol, singular_tol, cand, code, why, amount)
-    rev = p.prismatic < 0.5
-    q, rp, rr, st, bad = V.finish(cand, code, why, cf.const, rev, robot.qlim[:, 0],
-                             robot.qlim[:, 1], qref, limit_tol, NUM.pack(robot)[2], A,
-                             cf.rotmode, tol, rot_tol)
+    cf.kernel(Tb, cf.geom, qref + cf.const, tol, singular_tol, cand, code, why, amount)
+    q, rp, rr, st, bad = V.finish(cand, code, why, cf.const, ar["rev"], ar["lo"], ar["hi"],
+                                  qref, limit_tol, ar["PF"], A, cf.rotmode, tol, rot_tol)
     return q, rp, rr, st, why, amount, bad
 
 
@@ -165,8 +171,8 @@ def _result(robot: "Robot", cf: ClosedForm, b: int, qk: np.ndarray, rp: float, r
     qv = None if st == 2 and qk[0] != qk[0] else qk
     msg = "" if st == 0 else _message(robot, st, why, amount, qv, rp, rr, tol, rot_tol,
                                       bad=bad)
-    return IKResult(st <= 1, qv, _STATUS[st], (rp, rr), cf.task, cf.labels[b], 0, msg,
-                    cf.solver)
+    return IKResult._make(st <= 1, qv, _STATUS[st], (rp, rr), cf.task, cf.labels[b], 0, msg,
+                          cf.solver)
 
 
 def ik_all(robot: "Robot", T: object, *, q0: object = None, tol: float = 1e-9,
@@ -204,18 +210,30 @@ def ik_all(robot: "Robot", T: object, *, q0: object = None, tol: float = 1e-9,
     """
     cf = closed_form(robot)
     A, single = targets(T)
-    tol, rot_tol = _tol("tol", tol), _tol("rot_tol", rot_tol)
-    limit_tol, singular_tol = _tol("limit_tol", limit_tol), _tol("singular_tol", singular_tol)
+    tol, rot_tol, limit_tol, singular_tol = _tols(tol, rot_tol, limit_tol, singular_tol)
     qref = _q0(robot, q0)
     q, rp, rr, st, why, amount, bad = _run_closed(robot, cf, A, qref, tol, rot_tol, limit_tol,
                                                   singular_tol)
     B = len(cf.labels)
     if single:
-        keep = V.keep_mask(q[0], st[0], 1e-9 if unique else -1.0)
+        keep = V.keep_mask(q[0], st[0], 1e-9 if unique else -1.0).tolist()
         w0, a0 = int(why[0]), float(amount[0])
         rpl, rrl, stl, bl = rp[0].tolist(), rr[0].tolist(), st[0].tolist(), bad[0].tolist()
-        return [_result(robot, cf, b, q[0, b], rpl[b], rrl[b], stl[b], w0, a0, tol, rot_tol,
-                        bl[b]) for b in range(B) if keep[b]]
+        make, task, labels, solver, stat = IKResult._make, cf.task, cf.labels, cf.solver, _STATUS
+        out = []
+        for b, qb in enumerate(q[0]):
+            if not keep[b]:
+                continue
+            s = stl[b]
+            if s == 0:
+                msg = ""
+            elif s == V.JOINT_LIMITS:
+                msg = _limits_text(robot, bl[b])
+            else:
+                msg = _message(robot, s, w0, a0, qb, rpl[b], rrl[b], tol, rot_tol)
+            out.append(make(s <= 1, qb, stat[s], (rpl[b], rrl[b]), task, labels[b], 0, msg,
+                            solver))
+        return out
     return [_batch(robot, cf.task, cf.solver, q[:, b], rp[:, b], rr[:, b],
                    st[:, b], why, amount, [cf.labels[b]] * A.shape[0],
                    np.zeros(A.shape[0], dtype=np.int64), tol, rot_tol, bad[:, b])
@@ -308,8 +326,7 @@ def ik(robot: "Robot", T: object, *, q0: object = None, config: object = None,
         raise ParameterError(f"method must be None, 'closed' or 'numeric', got {method!r}")
     wanted = parse_config(config)
     A, single = targets(T)
-    tol, rot_tol = _tol("tol", tol), _tol("rot_tol", rot_tol)
-    limit_tol, singular_tol = _tol("limit_tol", limit_tol), _tol("singular_tol", singular_tol)
+    tol, rot_tol, limit_tol, singular_tol = _tols(tol, rot_tol, limit_tol, singular_tol)
     qs = _q0(robot, q0)
     cf: ClosedForm | None = None
     if method != "numeric" and not (numeric and (numeric.get("weights") is not None
