@@ -239,10 +239,7 @@ def line_motion(arm: Any, T0: np.ndarray, T1: np.ndarray, q0: np.ndarray, *, dur
     """
     if duration <= 0.0:
         return sample(trapezoid(q0, q0, vmax=vmax), 0.0, dt, "straight", q0)
-    try:
-        from armkit.trajectory import cartesian_line
-    except ImportError:            # before the trajectory package exports it
-        from armkit.trajectory.cartesian import cartesian_line
+    from armkit.trajectory import cartesian_line
 
     duration = max(duration, dt)
     _too_long(duration, max_duration)
