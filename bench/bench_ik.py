@@ -19,11 +19,11 @@ Times are medians of the per-target wall times, in microseconds.
 """
 from __future__ import annotations
 
-import math
 import sys
 import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -31,8 +31,16 @@ BENCH = Path(__file__).resolve().parent
 if str(BENCH) not in sys.path:
     sys.path.insert(0, str(BENCH))
 
-from peers import (bench_args, ikpy_chain, load_peer_model, load_peers,  # noqa: E402
-                   print_table, ratio, tracik_solve, tracik_solver)
+from peers import (
+    bench_args,
+    ikpy_chain,
+    load_peer_model,
+    load_peers,
+    print_table,
+    ratio,
+    tracik_solve,
+    tracik_solver,
+)
 
 TOL = 1e-6
 
@@ -152,19 +160,19 @@ def numeric(n: int, n_ikpy: int, peers: dict[str, Any]) -> list[list[Any]]:
         for start, S in starts.items():
             res: dict[str, tuple[float, float, float, int]] = {}
 
-            def ours(k: int) -> Any:
+            def ours(k: int, robot: Any = robot, T: Any = T, S: Any = S) -> Any:
                 return robot.ik(T[k], q0=S[k], method="numeric").q
 
             solvers: list[tuple[str, Callable[[int], Any], Sequence[int]]] = [
                 ("armkit LM (numba)", ours, idx)]
             if ets is not None:
-                solvers.append(("rtb ik_LM (C++)", lambda k: ets.ik_LM(
+                solvers.append(("rtb ik_LM (C++)", lambda k, ets=ets, T=T, S=S: ets.ik_LM(
                     T[k], q0=S[k], tol=1e-13, joint_limits=True).q, idx))
             if tr is not None:
-                solvers.append(("pytracik (TRAC-IK)", lambda k: tracik_solve(tr, T[k], S[k])[1],
-                                idx))
+                solvers.append(("pytracik (TRAC-IK)",
+                                lambda k, tr=tr, T=T, S=S: tracik_solve(tr, T[k], S[k])[1], idx))
             if chain is not None:
-                solvers.append((f"ikpy ({len(sub)} targets)", lambda k: chain.
+                solvers.append((f"ikpy ({len(sub)} targets)", lambda k, c=chain, T=T, S=S: c.
                                 inverse_kinematics_frame(T[k], initial_position=np.r_[0, S[k], 0],
                                                          orientation_mode="all")[1:-1], sub))
             for label, fn, ids in solvers:

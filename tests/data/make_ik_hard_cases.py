@@ -70,9 +70,10 @@ def main() -> None:
         move=np.array([1e-7, 0.0, -1e-7]))
     out = {"meta": {"generator": "tests/data/make_ik_hard_cases.py", "made_with": "armkit fk",
                     "units": "SI: m, rad"},
-           "notes": ["q: the joint vector whose pose T is (for tiny_move T is moved slightly, "
-                     "and q0 is the start)", "closed-form robots: ik_all(T, q0=q) must "
-                     "contain q and mark it ok; the Panda: ik(T, q0=q0) must be ok"],
+           "notes": [("q: the joint vector whose pose T is (for tiny_move T is moved "
+                      "slightly, and q0 is the start)"),
+                     ("closed-form robots: ik_all(T, q0=q) must contain q and mark it ok; "
+                      "the Panda: ik(T, q0=q0) must be ok")],
            "cases": cases}
     path = Path(__file__).with_name("ik_hard_cases.json")
     path.write_text(json.dumps(out, indent=1) + "\n")

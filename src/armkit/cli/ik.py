@@ -12,8 +12,7 @@ import argparse
 import math
 from typing import Any
 
-from armkit.cli._common import add_unit_flags, get_robot, joints_in, joints_out, numbers, \
-    print_json
+from armkit.cli._common import add_unit_flags, get_robot, joints_in, joints_out, numbers, print_json
 
 
 def _target(args: argparse.Namespace) -> tuple[Any, bool]:
@@ -82,7 +81,7 @@ def _ik(args: argparse.Namespace) -> int:
     unit_l = "mm" if args.mm else "m"
     for r in results:
         cfg = " ".join(sorted(r.config)) or "-"
-        print(f"{r.status.name:<13} ok={str(r.ok):<5} config={cfg}")
+        print(f"{r.status.name:<13} ok={r.ok!s:<5} config={cfg}")
         if r.q is not None:
             vals = joints_out(robot, r.q, args)
             print("  q = [" + ", ".join(f"{x:.6f}" for x in vals)

@@ -2,10 +2,8 @@
 from __future__ import annotations
 
 import json
-import math
 
 import numpy as np
-import pytest
 
 from armkit.cli import main
 from armkit.models import get
@@ -27,7 +25,7 @@ def test_puma_all_json_deg(capsys):
             "--all", "--json"]
     rc, out = _json(capsys, argv)
     assert rc == 0 and out["robot"] == "puma560" and len(out["results"]) == 8
-    hit = [r for r in out["results"] if r["config"] == ["ABOVE", "NOFLIP", "RIGHTY"]][0]
+    hit = next(r for r in out["results"] if r["config"] == ["ABOVE", "NOFLIP", "RIGHTY"])
     np.testing.assert_allclose(hit["q"], np.degrees(q), atol=1e-7)
     assert hit["ok"] and hit["status"] == "SOLVED"
 

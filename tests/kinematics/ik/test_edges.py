@@ -7,8 +7,14 @@ import numpy as np
 import pytest
 
 from armkit import Robot
-from armkit.errors import (IKFailedError, NoClosedFormError, NonFiniteError, ParameterError,
-                           ShapeError, UnknownNameError)
+from armkit.errors import (
+    IKFailedError,
+    NoClosedFormError,
+    NonFiniteError,
+    ParameterError,
+    ShapeError,
+    UnknownNameError,
+)
 from armkit.kinematics.ik import IKBatchResult, IKStatus, config_of, ik, ik_all, parse_config
 from armkit.models import get
 from armkit.spatial import rotx, transl

@@ -3,10 +3,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from tests.conftest import load_data
 
 from armkit.kinematics.ik import IKStatus, ik, ik_all
 from armkit.models import get
-from tests.conftest import load_data
 
 CASES = load_data("ik_hard_cases.json")["cases"]
 

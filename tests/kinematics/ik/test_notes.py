@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from armkit.kinematics.ik import config_of, ik, ik_all
+from armkit.kinematics.ik import config_of, ik_all
 from armkit.models import get
 from armkit.spatial import notes_atan2, transl
 

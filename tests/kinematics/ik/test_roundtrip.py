@@ -1,11 +1,10 @@
 """Round trips q -> fk -> ik_all (every closed-form zoo robot) and q -> fk -> ik (Panda)."""
 from __future__ import annotations
 
-import json
-
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from armkit.kinematics.ik import IKStatus, config_of, ik, ik_all
 from armkit.models import get

@@ -19,5 +19,13 @@ from armkit.kinematics.ik.labels import LABELS, parse_config
 from armkit.kinematics.ik.result import IKBatchResult, IKResult, IKStatus
 from armkit.kinematics.ik.solve import ik, ik_all
 
-__all__ = ["ik", "ik_all", "config_of", "IKResult", "IKBatchResult", "IKStatus", "LABELS",
-           "parse_config"]
+__all__ = [
+           "LABELS",
+           "IKBatchResult",
+           "IKResult",
+           "IKStatus",
+           "config_of",
+           "ik",
+           "ik_all",
+           "parse_config",
+]

@@ -15,8 +15,9 @@ from __future__ import annotations
 
 import math
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -87,18 +88,18 @@ def _close(x: float, y: float) -> bool:
     return abs(x - y) < 1e-9
 
 
-def _const(robot: "Robot") -> np.ndarray:
+def _const(robot: Robot) -> np.ndarray:
     return np.array([(lk.theta if lk.revolute else lk.d) + lk.offset for lk in robot.links])
 
 
-def _need(cond: bool, robot: "Robot", what: str) -> None:
+def _need(cond: bool, robot: Robot, what: str) -> None:
     if not cond:
         raise NoClosedFormError(
             f"{robot.name} is marked family {robot.family!r} but its DH table does not have "
             f"the structure that closed form assumes ({what}); use robot.ik (numeric) instead")
 
 
-def _common(robot: "Robot", joints: str, *, tool_free: bool) -> None:
+def _common(robot: Robot, joints: str, *, tool_free: bool) -> None:
     _need(robot.convention == "standard", robot, "standard DH convention")
     _need(robot.joint_types == joints, robot, f"joints {joints}, got {robot.joint_types}")
     if tool_free:
@@ -106,7 +107,7 @@ def _common(robot: "Robot", joints: str, *, tool_free: bool) -> None:
               "a tool without translation, since the arm controls position only")
 
 
-def _planar2(robot: "Robot") -> ClosedForm:
+def _planar2(robot: Robot) -> ClosedForm:
     _common(robot, "RR", tool_free=True)
     l1, l2 = robot.links
     _need(_close(l1.alpha, 0) and _close(l2.alpha, 0), robot, "alpha1 = alpha2 = 0")
@@ -115,7 +116,7 @@ def _planar2(robot: "Robot") -> ClosedForm:
     return ClosedForm("planar2", K.planar2, g, (_fs(A), _fs(B)), XY, 0, _const(robot))
 
 
-def _elbow_geom(robot: "Robot", forearm_a: float, forearm_d: float,
+def _elbow_geom(robot: Robot, forearm_a: float, forearm_d: float,
                 alpha3: float) -> np.ndarray:
     l1, l2, l3 = robot.links[:3]
     _need(_close(l1.a, 0.0), robot, "a1 = 0")
@@ -131,7 +132,7 @@ def _elbow_geom(robot: "Robot", forearm_a: float, forearm_d: float,
     return np.array([l1.d, l2.a, Lf, beta, delta, sa1])
 
 
-def _elbow3(robot: "Robot") -> ClosedForm:
+def _elbow3(robot: Robot) -> ClosedForm:
     _common(robot, "RRR", tool_free=True)
     l3 = robot.links[2]
     g = _elbow_geom(robot, l3.a, 0.0, 0.0)
@@ -139,7 +140,7 @@ def _elbow3(robot: "Robot") -> ClosedForm:
     return ClosedForm(fam, K.elbow3, g, ELBOW_LABELS, XYZ, 0, _const(robot))
 
 
-def _wrist(robot: "Robot", first: str) -> tuple[float, float]:
+def _wrist(robot: Robot, first: str) -> tuple[float, float]:
     l4, l5, l6 = robot.links[3:]
     _need(_close(abs(l4.alpha), math.pi / 2) and _close(l5.alpha, -l4.alpha), robot,
           "alpha4 = +-90 deg, alpha5 = -alpha4 (spherical wrist)")
@@ -149,7 +150,7 @@ def _wrist(robot: "Robot", first: str) -> tuple[float, float]:
     return l6.d, -math.copysign(1.0, math.sin(l4.alpha))
 
 
-def _arm3(robot: "Robot") -> np.ndarray:
+def _arm3(robot: Robot) -> np.ndarray:
     """The DH constants of joints 1-3, then those three links packed for the fk chain."""
     from armkit.kinematics._fk_kernels import pack
     from armkit.model.params import KinematicParams
@@ -159,7 +160,7 @@ def _arm3(robot: "Robot") -> np.ndarray:
     return np.concatenate([_const(robot)[:3], pack(KinematicParams.of(sub))])
 
 
-def _puma(robot: "Robot") -> ClosedForm:
+def _puma(robot: Robot) -> ClosedForm:
     _common(robot, "RRRRRR", tool_free=False)
     l3, l4 = robot.links[2], robot.links[3]
     _need(_close(abs(l3.alpha), math.pi / 2), robot, "alpha3 = +-90 deg")
@@ -169,7 +170,7 @@ def _puma(robot: "Robot") -> ClosedForm:
     return ClosedForm("puma", K.puma, g, WRIST_LABELS, POSE, 1, _const(robot))
 
 
-def _stanford(robot: "Robot") -> ClosedForm:
+def _stanford(robot: Robot) -> ClosedForm:
     _common(robot, "RRPRRR", tool_free=False)
     l1, l2, l3 = robot.links[:3]
     _need(_close(l1.a, 0) and _close(l2.a, 0), robot, "a1 = a2 = 0")
@@ -186,7 +187,7 @@ def _stanford(robot: "Robot") -> ClosedForm:
     return ClosedForm("stanford", K.stanford, g, labels, POSE, 1, _const(robot))
 
 
-def _scara(robot: "Robot") -> ClosedForm:
+def _scara(robot: Robot) -> ClosedForm:
     _common(robot, "RRPR", tool_free=False)
     l1, l2, l3, l4 = robot.links
     _need(_close(l1.alpha, 0) and _close(abs(l2.alpha), math.pi) and _close(l3.alpha, 0)
@@ -199,7 +200,7 @@ def _scara(robot: "Robot") -> ClosedForm:
     return ClosedForm("scara", K.scara, g, (_fs(R), _fs(L)), ("x", "y", "z", "rz"), 1, const)
 
 
-def _cylindrical3(robot: "Robot") -> ClosedForm:
+def _cylindrical3(robot: Robot) -> ClosedForm:
     _common(robot, "RPP", tool_free=True)
     l1, l2, l3 = robot.links
     _need(_close(l1.a, 0) and _close(l2.a, 0) and _close(l3.a, 0), robot, "a = 0")
@@ -210,7 +211,7 @@ def _cylindrical3(robot: "Robot") -> ClosedForm:
     return ClosedForm("cylindrical3", K.cylindrical3, g, (frozenset(),), XYZ, 0, _const(robot))
 
 
-def _spherical3(robot: "Robot") -> ClosedForm:
+def _spherical3(robot: Robot) -> ClosedForm:
     _common(robot, "RRP", tool_free=True)
     l1, l2, l3 = robot.links
     _need(_close(l1.a, 0) and _close(l2.a, 0) and _close(l3.a, 0) and _close(l2.d, 0), robot,
@@ -223,7 +224,7 @@ def _spherical3(robot: "Robot") -> ClosedForm:
     return ClosedForm("spherical3", K.spherical3, g, (_fs(R), _fs(L)), XYZ, 0, _const(robot))
 
 
-def _cartesian3(robot: "Robot") -> ClosedForm:
+def _cartesian3(robot: Robot) -> ClosedForm:
     _need(robot.joint_types == "PPP", robot, f"joints PPP, got {robot.joint_types}")
     q0 = np.zeros(3)
     p0 = robot.fk(q0)[:3, 3]
@@ -234,7 +235,7 @@ def _cartesian3(robot: "Robot") -> ClosedForm:
                       bare=False)
 
 
-BUILDERS: dict[str, Callable[["Robot"], ClosedForm]] = {
+BUILDERS: dict[str, Callable[[Robot], ClosedForm]] = {
     "planar2": _planar2, "elbow3": _elbow3, "elbow3_offset": _elbow3, "puma": _puma,
     "puma560": _puma, "stanford": _stanford, "scara": _scara, "cylindrical3": _cylindrical3,
     "spherical3": _spherical3, "cartesian3": _cartesian3,
@@ -243,7 +244,7 @@ BUILDERS: dict[str, Callable[["Robot"], ClosedForm]] = {
 _CACHE: dict[int, tuple[Any, ClosedForm | NoClosedFormError]] = {}
 
 
-def _arrays(robot: "Robot") -> dict[str, Any]:
+def _arrays(robot: Robot) -> dict[str, Any]:
     from armkit.kinematics._fk_kernels import pack
     from armkit.spatial import trinv
 
@@ -255,7 +256,7 @@ def _arrays(robot: "Robot") -> dict[str, Any]:
             "binv": trinv(robot.base), "tinv": trinv(robot.tool)}
 
 
-def closed_form_or_none(robot: "Robot") -> ClosedForm | None:
+def closed_form_or_none(robot: Robot) -> ClosedForm | None:
     """The checked closed-form solver of ``robot``, or None (no exception, cached)."""
     hit = _CACHE.get(id(robot))
     if hit is not None and hit[0]() is robot:
@@ -267,7 +268,7 @@ def closed_form_or_none(robot: "Robot") -> ClosedForm | None:
         return None
 
 
-def closed_form(robot: "Robot") -> ClosedForm:
+def closed_form(robot: Robot) -> ClosedForm:
     """The checked closed-form solver of ``robot`` (cached per robot object).
 
     Raises
@@ -304,4 +305,4 @@ def closed_form(robot: "Robot") -> ClosedForm:
     return out
 
 
-__all__ = ["ClosedForm", "closed_form", "closed_form_or_none", "BUILDERS"]
+__all__ = ["BUILDERS", "ClosedForm", "closed_form", "closed_form_or_none"]

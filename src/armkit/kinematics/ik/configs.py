@@ -73,7 +73,7 @@ def labels_of(cf: ClosedForm, th: np.ndarray) -> list[frozenset[str]]:
     return out
 
 
-def config_of(robot: "Robot", q: object) -> frozenset[str] | list[frozenset[str]]:
+def config_of(robot: Robot, q: object) -> frozenset[str] | list[frozenset[str]]:
     """The configuration labels of q (n,) (a frozenset), or of each row of q (N, n) (a list).
 
     A robot without a closed form has no named configurations: the empty set.
@@ -86,6 +86,7 @@ def config_of(robot: "Robot", q: object) -> frozenset[str] | list[frozenset[str]
     """
     qa = check_q(robot, q)
     rows = qa.reshape(-1, robot.n)
+    out: list[frozenset[str]]
     try:
         cf = closed_form(robot)
     except NoClosedFormError:

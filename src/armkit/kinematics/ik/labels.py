@@ -22,7 +22,7 @@ frozenset()
 from __future__ import annotations
 
 import re
-from typing import Iterable
+from collections.abc import Iterable
 
 from armkit.errors import ParameterError, UnknownNameError
 

@@ -38,10 +38,10 @@ if TYPE_CHECKING:  # pragma: no cover
 
 _PACKS: dict[int, tuple[Any, np.ndarray, np.ndarray, np.ndarray]] = {}
 
-DEFAULTS = dict(max_iter=20, restarts=100, seed=0, lam=0.1, mu=1e-10)
+DEFAULTS = {"max_iter": 20, "restarts": 100, "seed": 0, "lam": 0.1, "mu": 1e-10}
 
 
-def pack(robot: "Robot") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def pack(robot: Robot) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The LM kernel's parameter pack P (10, n), base/tool BT (2, 4, 4) and fk's packed
     vector PF, cached per robot."""
     hit = _PACKS.get(id(robot))
@@ -100,7 +100,7 @@ def check_caps(max_iter: object, restarts: object, seed: object, lam: object,
     return int(max_iter), int(restarts), int(seed), float(lam), float(mu)  # type: ignore
 
 
-def solve_one(robot: "Robot", T: np.ndarray, q0: np.ndarray, w: np.ndarray, tol: float,
+def solve_one(robot: Robot, T: np.ndarray, q0: np.ndarray, w: np.ndarray, tol: float,
               rot_tol: float, *, max_iter: int = DEFAULTS["max_iter"],  # type: ignore
               restarts: int = DEFAULTS["restarts"],  # type: ignore[assignment]
               seed: int = 0, lam: float = 0.1, mu: float = 1e-10) -> tuple[Any, ...]:
@@ -113,7 +113,7 @@ def solve_one(robot: "Robot", T: np.ndarray, q0: np.ndarray, w: np.ndarray, tol:
                       restarts, seed, lam, mu)
 
 
-def solve_numeric(robot: "Robot", T: np.ndarray, q0: np.ndarray, *, weights: object = None,
+def solve_numeric(robot: Robot, T: np.ndarray, q0: np.ndarray, *, weights: object = None,
                   position_only: bool = False, tol: float = 1e-9, rot_tol: float = 1e-9,
                   max_iter: int = DEFAULTS["max_iter"],  # type: ignore[assignment]
                   restarts: int = DEFAULTS["restarts"],  # type: ignore[assignment]
@@ -136,4 +136,4 @@ def solve_numeric(robot: "Robot", T: np.ndarray, q0: np.ndarray, *, weights: obj
                      restarts, seed, lam, mu, bool(warm_start))
 
 
-__all__ = ["solve_numeric", "solve_one", "weights_of", "task_of", "pack", "DEFAULTS"]
+__all__ = ["DEFAULTS", "pack", "solve_numeric", "solve_one", "task_of", "weights_of"]

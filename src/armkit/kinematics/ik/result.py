@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import enum
 import functools
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from typing import Callable, Iterator
 
 import numpy as np
 
@@ -89,7 +89,7 @@ class IKResult:
     @classmethod
     def _make(cls, ok: bool, q: np.ndarray | None, status: IKStatus,
               residual: tuple[float, float], task: tuple[str, ...], config: frozenset[str],
-              iterations: int, message: str, solver: str) -> "IKResult":
+              iterations: int, message: str, solver: str) -> IKResult:
         """The same record as ``IKResult(...)``, built about 3x faster (the solvers make
         many): fills the instance dict directly instead of the frozen __init__."""
         obj = object.__new__(cls)
@@ -207,4 +207,4 @@ class IKBatchResult:
                 f"solver={self.solver!r})")
 
 
-__all__ = ["IKStatus", "IKResult", "IKBatchResult"]
+__all__ = ["IKBatchResult", "IKResult", "IKStatus"]

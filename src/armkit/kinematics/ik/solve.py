@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from armkit.errors import NoClosedFormError, ParameterError, ShapeError
+from armkit.errors import ParameterError, ShapeError
 from armkit.kinematics.check import check_q
 from armkit.kinematics.ik import _verify as V
 from armkit.kinematics.ik import numeric as NUM
@@ -81,7 +81,7 @@ def _tol(name: str, v: object) -> float:
     return float(v)  # type: ignore[arg-type]
 
 
-def _q0(robot: "Robot", q0: object) -> np.ndarray:
+def _q0(robot: Robot, q0: object) -> np.ndarray:
     if q0 is None:
         return np.asarray(robot.poses["ready"], dtype=np.float64)
     a = check_q(robot, q0, "q0")
@@ -91,7 +91,7 @@ def _q0(robot: "Robot", q0: object) -> np.ndarray:
 
 
 # ----------------------------------------------------------------------------- closed form
-def _run_closed(robot: "Robot", cf: ClosedForm, A: np.ndarray, qref: np.ndarray, tol: float,
+def _run_closed(robot: Robot, cf: ClosedForm, A: np.ndarray, qref: np.ndarray, tol: float,
                 rot_tol: float, limit_tol: float, singular_tol: float) -> tuple[Any, ...]:
     ar = cf.arrays
     N, B, n = A.shape[0], len(cf.labels), robot.n
@@ -116,7 +116,7 @@ def _fmt(x: float) -> str:
 _LIMIT_TEXT: dict[tuple[int, int], str] = {}
 
 
-def _limits_text(robot: "Robot", mask: int) -> str:
+def _limits_text(robot: Robot, mask: int) -> str:
     """"joint 3 is outside its limits [lo, hi] rad; ..." for the joints in the bit mask."""
     key = (id(robot), mask)
     txt = _LIMIT_TEXT.get(key)
@@ -134,7 +134,7 @@ def _limits_text(robot: "Robot", mask: int) -> str:
     return txt
 
 
-def _message(robot: "Robot", status: int, why: int, amount: float, q: np.ndarray | None,
+def _message(robot: Robot, status: int, why: int, amount: float, q: np.ndarray | None,
              rp: float, rr: float, tol: float, rot_tol: float, extra: str = "",
              bad: int = -1) -> str:
     name = robot.name or "the robot"
@@ -165,7 +165,7 @@ def _message(robot: "Robot", status: int, why: int, amount: float, q: np.ndarray
             f"rad; tol {tol:g} m, {rot_tol:g} rad){extra}")
 
 
-def _result(robot: "Robot", cf: ClosedForm, b: int, qk: np.ndarray, rp: float, rr: float,
+def _result(robot: Robot, cf: ClosedForm, b: int, qk: np.ndarray, rp: float, rr: float,
             st: int, why: int, amount: float, tol: float, rot_tol: float,
             bad: int) -> IKResult:
     qv = None if st == 2 and qk[0] != qk[0] else qk
@@ -175,7 +175,7 @@ def _result(robot: "Robot", cf: ClosedForm, b: int, qk: np.ndarray, rp: float, r
                           cf.solver)
 
 
-def ik_all(robot: "Robot", T: object, *, q0: object = None, tol: float = 1e-9,
+def ik_all(robot: Robot, T: object, *, q0: object = None, tol: float = 1e-9,
            rot_tol: float = 1e-9, limit_tol: float = 1e-9, singular_tol: float = 1e-9,
            unique: bool = True) -> Any:
     """Every closed-form branch for T, each verified by fk.
@@ -240,7 +240,7 @@ def ik_all(robot: "Robot", T: object, *, q0: object = None, tol: float = 1e-9,
             for b in range(B)]
 
 
-def _batch(robot: "Robot", task: tuple[str, ...], solver: str, q: np.ndarray, rp: np.ndarray,
+def _batch(robot: Robot, task: tuple[str, ...], solver: str, q: np.ndarray, rp: np.ndarray,
            rr: np.ndarray, st: np.ndarray, why: np.ndarray, amount: np.ndarray,
            config: list[frozenset[str]], iters: np.ndarray, tol: float,
            rot_tol: float, bad: np.ndarray | None = None) -> IKBatchResult:
@@ -279,7 +279,7 @@ def _match(cf: ClosedForm, wanted: frozenset[str]) -> np.ndarray:
     return m
 
 
-def ik(robot: "Robot", T: object, *, q0: object = None, config: object = None,
+def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
        tol: float = 1e-9, rot_tol: float = 1e-9, limit_tol: float = 1e-9,
        singular_tol: float = 1e-9, method: str | None = None, **numeric: Any) -> Any:
     """Inverse kinematics: the closed form where the robot has one, numeric otherwise.
@@ -352,7 +352,7 @@ def ik(robot: "Robot", T: object, *, q0: object = None, config: object = None,
                   rot_tol, bad[idx, pick])
 
 
-def _ik_numeric(robot: "Robot", A: np.ndarray, single: bool, q0: np.ndarray, tol: float,
+def _ik_numeric(robot: Robot, A: np.ndarray, single: bool, q0: np.ndarray, tol: float,
                 rot_tol: float, kw: dict[str, Any]) -> Any:
     N = A.shape[0]
     opts = {k: kw[k] for k in _NUMERIC_KW if k in kw}
@@ -367,7 +367,7 @@ def _ik_numeric(robot: "Robot", A: np.ndarray, single: bool, q0: np.ndarray, tol
                                       f"target may be out of reach)")
         return IKResult(bool(okk), qk, _STATUS[st1], (epk, erk), task, frozenset(), itk, msg,
                         "numeric:lm")
-    q, ok, it, att, ep, er = NUM.solve_numeric(robot, A, np.ascontiguousarray(
+    q, ok, it, _att, ep, er = NUM.solve_numeric(robot, A, np.ascontiguousarray(
         np.broadcast_to(q0, (N, robot.n))), weights=w, tol=tol, rot_tol=rot_tol, **opts)
     st = np.where(ok, V.SOLVED, V.NOT_CONVERGED).astype(np.int8)
     why = np.zeros(N, dtype=np.int8)
