@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-import armkit.aml as aml
+from armkit import aml
 from armkit.errors import AmlError, RunFailedError, ValError
 
 CHECK = [
@@ -71,10 +71,10 @@ def test_errors_before_motion(src: str, line: int, col: int, text: str) -> None:
 RUNTIME = [
     ("DMOVE(J2, 1000);", {}, 1, 1, "joint_limit", "DMOVE: joint 2 would reach"),
     ("X: NEW 0;\nY: NEW 1 / X;", {}, 2, 10, "error", "division by zero"),
-    ("MOVE(GRIPPER, 100);", {}, 1, 15, "error", "the fingers open from 0 to 80 mm, asked "
-                                              "for 100 mm"),
-    ("M: NEW MONITOR(<9>, 1, 0, 1);", {}, 1, 17, "error", "expected a force sensor "
-                                                        "(SLP, SRP, SLT, SRT), got 9"),
+    ("MOVE(GRIPPER, 100);", {}, 1, 15, "error",
+     "the fingers open from 0 to 80 mm, asked for 100 mm"),
+    ("M: NEW MONITOR(<9>, 1, 0, 1);", {}, 1, 17, "error",
+     "expected a force sensor (SLP, SRP, SLT, SRT), got 9"),
     ("M: NEW MONITOR(<SLP>, 3, 0, 1);", {}, 1, 23, "error", "the test is 1"),
     ("M: NEW MONITOR(<SLP>, 1, 5, 1);", {}, 1, 26, "error", "the low limit 5 N is above"),
     ("X = QFORCE(7);", {}, 1, 12, "error", "expected a force sensor"),

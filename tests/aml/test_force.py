@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import yaml
 
-import armkit.aml as aml
+from armkit import aml
 from armkit.controller import Controller, load_cell
 from armkit.controller.force import SENSORS, ForceSpec, Monitor, Sensors
 from armkit.errors import CellError
@@ -179,10 +179,10 @@ def test_cell_force_section_round_trip() -> None:
     ({"stiff": 1}, "force: unknown key(s) ['stiff']"),
     ({"tip_stiffness": -1}, "force.tip_stiffness: expected a number > 0"),
     ({"surfaces": [{"at": [0, 0, 0]}]}, "force.surfaces[0]: expected {name, at"),
-    ({"surfaces": [{"at": [0, 0, 0], "size": [1, 0, 1]}]}, "force.surfaces[0].size: "
-                                                           "expected three sizes > 0"),
-    ({"holes": [{"at": "NOWHERE", "diameter": 5}]}, "force.holes[0].at: expected [x, y, z] "
-                                                    "or a transformation location"),
+    ({"surfaces": [{"at": [0, 0, 0], "size": [1, 0, 1]}]},
+     "force.surfaces[0].size: expected three sizes > 0"),
+    ({"holes": [{"at": "NOWHERE", "diameter": 5}]},
+     "force.holes[0].at: expected [x, y, z] or a transformation location"),
     ({"holes": [{"at": [0, 0], "diameter": 5}]}, "force.holes[0].at: expected [x, y, z]"),
     ({"holes": [{"at": [0, 0, 0]}]}, "force.holes[0]: expected {name, at"),
     ({"holes": "x"}, "force.holes: expected a list of mappings"),

@@ -7,7 +7,7 @@ from pathlib import Path
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-import armkit.aml as aml
+from armkit import aml
 from armkit.errors import AmlError
 from armkit.val.result import RunResult
 

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import armkit.aml as aml
+from armkit import aml
 
 ARMKIT = [sys.executable, "-c",
           "import sys; from armkit.cli import main; sys.exit(main(sys.argv[1:]))"]
@@ -74,7 +74,7 @@ def test_cli_runs_aml(examples: Path, prog: str, cell: str, code: int, text: str
     out = subprocess.run([*ARMKIT, "run",
                           str(examples / "aml" / f"{prog}.aml"), "--cell",
                           str(examples / "cells" / f"{cell}.yaml"), "--json"],
-                         capture_output=True, text=True, timeout=120)
+                         capture_output=True, text=True, timeout=120, check=False)
     assert out.returncode == code, out.stderr
     d = json.loads(out.stdout)
     assert d["ok"] and [t["text"] for t in d["typed"]] == [text]
@@ -84,10 +84,30 @@ def test_cli_exit_codes_for_aml_errors(tmp_path: Path) -> None:
     bad = tmp_path / "bad.aml"
     bad.write_text("X = 1;\nMOVE(J9, 10);\n")
     out = subprocess.run([*ARMKIT, "run", str(bad)],
-                         capture_output=True, text=True, timeout=120)
+                         capture_output=True, text=True, timeout=120, check=False)
     assert out.returncode == 2 and "line 2, col 6: MOVE: joint 9 does not exist" in out.stderr
     fault = tmp_path / "fault.aml"
     fault.write_text("DMOVE(J2, 1000);\n")
     out = subprocess.run([*ARMKIT, "run", str(fault)],
-                         capture_output=True, text=True, timeout=120)
+                         capture_output=True, text=True, timeout=120, check=False)
     assert out.returncode == 1 and "line 1" in out.stderr
+
+
+def test_docs_show_the_runs_and_every_built_in(examples: Path) -> None:
+    from armkit.aml.builtins import FUNCTIONS, STATEMENTS
+    from armkit.val.locations import describe
+
+    doc = (examples.parent / "docs" / "aml.md").read_text()
+    for prog, cell in (("peg_in_hole", "peg_in_hole"),
+                       ("peg_in_hole_no_hole", "peg_in_hole_no_hole")):
+        r = _run(examples, prog, cell)
+        t, line, text = r.typed[-1]
+        assert f"{t:8.2f} s  line {line}: {text}" in doc
+        assert r.summary().splitlines()[0] in doc
+        assert "tool at " + describe(r.pose, "R") in doc
+    for name in sorted(STATEMENTS | FUNCTIONS):
+        assert f"`{name}" in doc, name
+    for row in ("| language base | LISP, Pascal | BASIC |",
+                "| sensing control | Position | Position, Force |",
+                "| robot application | IBM arm | PUMA |"):
+        assert row in doc

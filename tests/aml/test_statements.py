@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-import armkit.aml as aml
+from armkit import aml
 from armkit.models import get
 from armkit.spatial import rpy2r
 from armkit.val import isa

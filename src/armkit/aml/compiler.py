@@ -467,8 +467,8 @@ class Compiler:
             assert acc is not None
             return V(NUM, acc if op == "==" else isa.Op(e.line, e.col, "NOT", (acc,)))
         plural = {STR: "strings (only EQ and NE can)", FRAME: "frames", MON: "monitors"}
-        raise self.error(f"{e.op} cannot compare " + (plural[a.type] if a.type in plural
-                                                       else "empty aggregates"), e)
+        raise self.error(f"{e.op} cannot compare " + plural.get(a.type, "empty aggregates"),
+                         e)
 
     def if_expr(self, e: A.IfExpr) -> V:
         c = self.cond(e.cond, "IF")

@@ -130,7 +130,7 @@ class _Parser:
             return A.Block(t.line, t.col, ())
         if t.kind != "NAME":
             raise self.fail("a statement")
-        w = t.value
+        w = str(t.value)
         if w == "IF":
             self.next()
             cond = self.expr()

@@ -144,6 +144,7 @@ def parse_force(r: Any, raw: Any, locations: Mapping[str, Any]) -> ForceSpec:
             if loc is None or loc.kind != "pose":
                 r.fail(key, f"expected [x, y, z] or a transformation location of the cell, "
                             f"got {v!r}")
+            assert loc is not None                # r.fail raised otherwise
             return np.array(loc.value[:3, 3], dtype=float)
         vals = r.numbers(key, v)
         if vals.size not in (3, 6):
