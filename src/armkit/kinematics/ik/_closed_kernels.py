@@ -14,6 +14,18 @@ fills
 
 Angles: numpy's ``atan2(y, x)``; the notes' ``Atan2(x, y)`` is written with the arguments
 the other way round (see :mod:`armkit.spatial.atan2`).
+
+Where Lecture 11's printed formulas slip, these kernels follow the derivations (each slip
+is tested in ``tests/kinematics/ik/test_notes.py`` and listed in ``docs/ik.md``):
+
+* the planar theta1 uses atan2(y, x), not tan^-1(y / x) (wrong by pi when x < 0);
+* the shoulder offset is d = d2 + d3 ("d2 = d, and d3 = d" reads "or");
+* theta1 = phi - alpha with alpha = Atan2(+-sqrt(r^2 - d^2), -d) (notes' order) for an
+  offset along +z1; the printed right-arm formula's minus sign contradicts its own
+  derivation theta1 = alpha + beta;
+* r is sqrt(x^2 + y^2) in theta1 but sqrt(x^2 + y^2 - d^2) in D and theta2, and theta2 on
+  the theta1 = pi + phi branches needs -r;
+* the PUMA's forearm is sqrt(a3^2 + d4^2) at atan2(d4, a3) to x3, not a3.
 """
 from __future__ import annotations
 
@@ -30,8 +42,9 @@ TWO_PI = 2.0 * math.pi
 @njit
 def two_link(x, y, a1, a2, D, sign):  # type: ignore
     """Planar two-link arm (Fig. 11.2): theta2 = atan2(sign sqrt(1 - D^2), D) and
-    theta1 = atan2(y, x) - atan2(a2 s2, a1 + a2 c2). D is cos(theta2), already clipped.
-    sign = -1 is the notes' elbow up, +1 elbow down. Returns (theta1, theta2, s2)."""
+    theta1 = atan2(y, x) - atan2(a2 s2, a1 + a2 c2) (atan2, where the notes print
+    tan^-1(y / x)). D is cos(theta2), already clipped. sign = -1 is the notes' elbow up,
+    +1 elbow down. Returns (theta1, theta2, s2)."""
     s2 = sign * math.sqrt(max(0.0, 1.0 - D * D))
     t2 = math.atan2(s2, D)
     t1 = math.atan2(y, x) - math.atan2(a2 * s2, a1 + a2 * D)
