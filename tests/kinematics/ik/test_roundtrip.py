@@ -139,3 +139,21 @@ def test_weights_scale_the_task():
     r = ik(panda, T, weights=[1, 1, 1, 0, 0, 0.5])
     assert r.ok and r.task == ("x", "y", "z", "rz")
     assert np.linalg.norm(panda.fk(r.q)[:3, 3] - T[:3, 3]) <= 1e-9
+
+
+@pytest.mark.parametrize("name", CLOSED)
+def test_base_and_tool_are_removed(name):
+    """A base transform (and a tool, where the closed form allows one) is taken out
+    before solving."""
+    from armkit.spatial import rotx, rotz, transl
+
+    robot = get(name)
+    base = transl([0.1, -0.2, 0.3])
+    base[:3, :3] = rotz(0.4) @ rotx(0.2)
+    tool = transl([0.01, 0.02, 0.1]) if robot.n > 3 or name == "cartesian3" else np.eye(4)
+    moved = robot.replace(base=base, tool=tool)
+    rng = np.random.default_rng(4)
+    for _ in range(10):
+        q = _q(robot, rng.random(robot.n))
+        sols = ik_all(moved, moved.fk(q), q0=q)
+        assert any(s.ok and np.allclose(s.q, q, atol=1e-7) for s in sols)
