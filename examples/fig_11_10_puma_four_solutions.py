@@ -46,7 +46,7 @@ def main(argv: list[str] | None = None) -> int:
         cands = [b for b in branches if arm in b.config and elbow in b.config and b.ok]
         if not cands:
             raise SystemExit(f"no {arm} {elbow} solution within the limits")
-        sol = sorted(cands, key=lambda b: "FLIP" in b.config)[0]
+        sol = min(cands, key=lambda b: "FLIP" in b.config)      # NOFLIP first
         ax = fig.add_subplot(1, 4, k + 1, projection="3d")
         d = draw_robot(puma, sol.q, ax=ax, color=colour, gripper="open")
         ax.plot(*T[:3, 3], "*", color="tab:red", ms=12)

@@ -32,7 +32,7 @@ def main(argv: list[str] | None = None) -> int:
     arm = get("cartesian3")
     g = addressable_grid(arm, args.bits, joints=(1, 2))
     nj = int(g.counts[:, 1].max()) + 1
-    node = lambda i, j: g.points[i * nj + j]              # noqa: E731 (grid node (i, j))
+    node = lambda i, j: g.points[i * nj + j]
     target = node(1, 1) + 0.5 * (node(2, 1) - node(1, 1))  # half-way between two nodes
     stroke = float(np.ptp(arm.qlim[0]))
     rt = control_resolution(stroke, args.bits)

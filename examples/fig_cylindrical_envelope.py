@@ -32,9 +32,15 @@ def main(argv: list[str] | None = None) -> int:
     import matplotlib
 
     matplotlib.use("Agg")
-    from armkit.metrics import (addressable_grid, analytic_envelope, angular_resolution,
-                                compare_envelope, control_resolution, cylindrical_resolution,
-                                workspace)
+    from armkit.metrics import (
+        addressable_grid,
+        analytic_envelope,
+        angular_resolution,
+        compare_envelope,
+        control_resolution,
+        cylindrical_resolution,
+        workspace,
+    )
     from armkit.models import get
     from armkit.plot.metrics import plot_addressable_grid, plot_envelope
     from armkit.plot.robot import draw_robot, overlay_envelope, overlay_workspace

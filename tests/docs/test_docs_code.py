@@ -9,7 +9,7 @@ import pytest
 DOCS = Path(__file__).resolve().parents[2] / "docs"
 PAGES = ["index.md", "conventions.md", "errors.md", "plotting.md",
          *sorted(p.relative_to(DOCS).as_posix() for p in (DOCS / "lectures").glob("*.md"))]
-BLOCK = re.compile(r"^```python\n(.*?)^```", re.S | re.M)
+BLOCK = re.compile(r"^```python\n(.*?)^```", re.DOTALL | re.MULTILINE)
 
 
 def test_the_pages_exist():
@@ -30,6 +30,6 @@ def test_page_code_runs(page, tmp_path, monkeypatch):
     ns: dict = {"__name__": "docs_page"}
     for k, code in enumerate(blocks):
         try:
-            exec(compile(code, f"{page}[block {k + 1}]", "exec"), ns)
+            exec(compile(code, f"{page}[block {k + 1}]", "exec"), ns)  # noqa: S102 (the docs)
         finally:
             plt.close("all")

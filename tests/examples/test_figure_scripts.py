@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "plot"))
-from _images import assert_picture  # noqa: E402
+from _images import assert_picture
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 

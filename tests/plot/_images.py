@@ -13,7 +13,7 @@ def distinct_colours(path: Path, frame: int = 0) -> int:
     with Image.open(path) as im:
         im.seek(frame)
         a = np.asarray(im.convert("RGB")).reshape(-1, 3)
-    return int(len(np.unique(a, axis=0)))
+    return len(np.unique(a, axis=0))
 
 
 def assert_picture(path: Path, *, min_bytes: int = 5_000, min_colours: int = 16,

@@ -32,7 +32,7 @@ def test_frame_times_are_bounded_and_span_the_motion():
     assert t.size == 120 and t[0] == 0.0 and t[-1] == 20.0
     assert an.frame_times(0.0, 1.0, fps=10, max_frames=500).size == 11
     assert an.frame_times(2.0, 2.0, fps=10, max_frames=5).tolist() == [2.0]
-    for bad in (dict(fps=0, max_frames=10), dict(fps=10, max_frames=1)):
+    for bad in ({"fps": 0, "max_frames": 10}, {"fps": 10, "max_frames": 1}):
         with pytest.raises(ParameterError):
             an.frame_times(0.0, 1.0, **bad)
 

@@ -8,8 +8,16 @@ from _images import assert_picture
 from armkit.errors import ParameterError, ShapeError
 from armkit.metrics import workspace
 from armkit.models import get
-from armkit.plot.robot import (draw_planar, draw_robot, gripper_gap, overlay_workspace,
-                               plot_planar, plot_robot, robot_bounds, robot_scale)
+from armkit.plot.robot import (
+    draw_planar,
+    draw_robot,
+    gripper_gap,
+    overlay_workspace,
+    plot_planar,
+    plot_robot,
+    robot_bounds,
+    robot_scale,
+)
 
 Q_PUMA = np.radians([20.0, 45.0, -160.0, 10.0, 40.0, 30.0])
 

@@ -27,15 +27,23 @@ import math
 import os
 import shutil
 import subprocess
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any, cast
 
 import numpy as np
 
 from armkit.errors import ParameterError
 
-__all__ = ["Animation", "animate_joints", "animate_trajectory", "animate_cartesian",
-           "animate_run", "frame_times", "ffmpeg_available"]
+__all__ = [
+    "Animation",
+    "animate_cartesian",
+    "animate_joints",
+    "animate_run",
+    "animate_trajectory",
+    "ffmpeg_available",
+    "frame_times",
+]
 
 
 @dataclass(frozen=True)
@@ -104,7 +112,7 @@ def _write(frames: list[np.ndarray], path: str, frame_s: float, duration: float)
     if ext == ".gif":
         from PIL import Image
 
-        ms = max(20, int(round(frame_s * 1000 / 10.0)) * 10)
+        ms = max(20, round(frame_s * 1000 / 10.0) * 10)
         imgs = [Image.fromarray(f).quantize(colors=128, method=Image.Quantize.FASTOCTREE)
                 for f in frames]
         imgs[0].save(path, save_all=True, append_images=imgs[1:], duration=ms, loop=0,
@@ -150,7 +158,7 @@ class _Scene:
         from armkit.plot import figure
         from armkit.plot.robot import draw_planar, draw_robot
 
-        self.fig: Any = figure(figsize=size, dpi=dpi)
+        self.fig: Any = cast(Any, figure(figsize=size, dpi=dpi))
         self.view = view
         if view == "2d":
             ax = self.fig.add_subplot(1, 1, 1)

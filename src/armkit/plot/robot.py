@@ -30,9 +30,19 @@ import numpy as np
 
 from armkit.errors import ParameterError
 
-__all__ = ["RobotDrawing", "PlanarDrawing", "draw_robot", "plot_robot", "draw_planar",
-           "plot_planar", "overlay_workspace", "overlay_envelope", "robot_scale", "robot_bounds",
-           "gripper_gap"]
+__all__ = [
+    "PlanarDrawing",
+    "RobotDrawing",
+    "draw_planar",
+    "draw_robot",
+    "gripper_gap",
+    "overlay_envelope",
+    "overlay_workspace",
+    "plot_planar",
+    "plot_robot",
+    "robot_bounds",
+    "robot_scale",
+]
 
 _AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")
 
@@ -182,8 +192,8 @@ class RobotDrawing:
         self.axes_lines: list[Any] = []
         if joint_axes:
             for j in robot.joint_types:
-                style = dict(color="tab:red", lw=5, alpha=0.55 * alpha) if j == "R" else \
-                    dict(color="tab:green", lw=5, alpha=0.55 * alpha, marker="s", ms=4)
+                style = {"color": "tab:red", "lw": 5, "alpha": 0.55 * alpha} if j == "R" else \
+                    {"color": "tab:green", "lw": 5, "alpha": 0.55 * alpha, "marker": "s", "ms": 4}
                 self.axes_lines.append(ax.plot([], [], [], "-", **style)[0])
         self.frame_lines: list[list[Any]] = []
         self.frame_labels: list[list[Any]] = []
@@ -196,13 +206,13 @@ class RobotDrawing:
                                                       fontsize=8)
                                               for a, c in zip("xyz", _AXIS_COLOURS)])
         self.tool_lines: list[Any] = []
-        self.tool_label = None
+        self.tool_label: Any = None
         if tool_frame:
             self.tool_lines = [ax.plot([], [], [], "-", color=c, lw=2.2, alpha=alpha)[0]
                                for c in _AXIS_COLOURS]
             if labels:
                 self.tool_label = ax.text(0, 0, 0, "tool", fontsize=8, color="0.2")
-        self.gripper_line = None
+        self.gripper_line: Any = None
         if gap is not None:
             (self.gripper_line,) = ax.plot([], [], [], "-", color="0.15", lw=2.5,
                                            alpha=alpha)

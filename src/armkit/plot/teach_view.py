@@ -19,13 +19,14 @@ Examples
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any, cast
 
 import numpy as np
 
 from armkit.errors import ParameterError
 
-__all__ = ["TeachView", "teach_view", "pose_text"]
+__all__ = ["TeachView", "pose_text", "teach_view"]
 
 _ORDER = ("LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP")
 
@@ -109,7 +110,7 @@ class TeachView:
         self.q = q0.copy()
         self._on_change = on_change
         self._k = np.array([180.0 / math.pi if j == "R" else 1e3 for j in robot.joint_types])
-        self.fig: Any = figure(figsize=(7.0, 6.0 + 0.3 * robot.n))
+        self.fig: Any = cast(Any, figure(figsize=(7.0, 6.0 + 0.3 * robot.n)))
         bottom = 0.06 + 0.045 * robot.n
         rect = (0.05, bottom, 0.9, 0.85 - bottom)
         if view == "2d":
