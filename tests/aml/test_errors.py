@@ -111,3 +111,15 @@ def test_bad_source_types() -> None:
         aml.run(42)
     with pytest.raises(AmlError, match="cannot read program file"):
         aml.run("/nonexistent/prog.aml")
+
+
+def test_big_values_and_deep_programs_do_not_crash() -> None:
+    r = aml.run("A: NEW <" + ", ".join(["1"] * 400) + ">;\nB: NEW A;\nC: NEW A EQ B;\n"
+                "M: NEW MONITOR(<SLP>, 1, 0, 1);\nD: NEW QMONITOR(<" + ", ".join(["M"] * 300)
+                + ">);")
+    assert r.ok and r.variables["C"] == 1.0 and r.variables["D"] == 0.0
+    chain = "".join(f"S{i}: SUBR(X); RETURN(S{i + 1}(X) + 1); END;\n" for i in range(300))
+    with pytest.raises(AmlError, match="nests too deeply to compile"):
+        aml.run(chain + "S300: SUBR(X); RETURN(X); END;\nY: NEW S0(1);")
+    ok = "".join(f"S{i}: SUBR(X); RETURN(S{i + 1}(X) + 1); END;\n" for i in range(20))
+    assert aml.run(ok + "S20: SUBR(X); RETURN(X); END;\nY: NEW S0(1);").variables["Y"] == 21.0

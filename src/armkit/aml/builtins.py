@@ -339,15 +339,16 @@ def function(c: Compiler, n: str, args: list[V], call: A.Call, want: bool) -> V:
         leaves = args[0].leaves()
         if not leaves or any(x.type != MON for x in leaves):
             raise c.error(f"QMONITOR needs a monitor, got {type_name(args[0].type)}", call)
-        acc: isa.Expr | None = None
+        flags: list[isa.Expr] = []
         for x in leaves:
             t = c.temp(NUM)
             c.emit(isa.Query(*c.at(), t.slots[0][0], "MONITOR", x.slot))
             r = t.value(ln, cl).expr
             assert r is not None
-            acc = r if acc is None else isa.Op(ln, cl, "OR", (acc, r))
-        assert acc is not None
-        return V(NUM, acc)
+            flags.append(r)
+        from armkit.aml.compiler import balanced
+
+        return V(NUM, balanced(ln, cl, "OR", flags))
     if n == "QFORCE":
         _count(c, n, args, 1, 1, call)
         out = []

@@ -460,11 +460,8 @@ class Compiler:
             assert a.expr is not None and b.expr is not None
             return V(NUM, isa.Op(e.line, e.col, op, (a.expr, b.expr)))
         if isinstance(a.type, tuple) and op in ("==", "<>") and a.items:
-            parts = [self.compare(e, "==", x, y) for x, y in zip(a.items, b.items)]
-            acc = parts[0].expr
-            for p in parts[1:]:
-                acc = isa.Op(e.line, e.col, "AND", (acc, p.expr))  # type: ignore[arg-type]
-            assert acc is not None
+            parts = [self.compare(e, "==", x, y).expr for x, y in zip(a.items, b.items)]
+            acc = balanced(e.line, e.col, "AND", parts)  # type: ignore[arg-type]
             return V(NUM, acc if op == "==" else isa.Op(e.line, e.col, "NOT", (acc,)))
         plural = {STR: "strings (only EQ and NE can)", FRAME: "frames", MON: "monitors"}
         raise self.error(f"{e.op} cannot compare " + plural.get(a.type, "empty aggregates"),
@@ -485,6 +482,17 @@ class Compiler:
         self.store(tmp, b, e)
         self.code[k] = isa.Jump(e.line, e.col, "IF", self.here())
         return tmp.value(e.line, e.col)
+
+
+def balanced(line: int, col: int, op: str, items: list[isa.Expr]) -> isa.Expr:
+    """``a op b op c ...`` as a balanced tree (the evaluator recurses on depth)."""
+    while len(items) > 1:
+        nxt = [isa.Op(line, col, op, (items[i], items[i + 1]))
+               for i in range(0, len(items) - 1, 2)]
+        if len(items) % 2:
+            nxt.append(items[-1])
+        items = nxt
+    return items[0]
 
 
 def _uses(v: V, slots: set[str]) -> bool:
@@ -514,8 +522,12 @@ def compile_program(prog: A.Program, *, n_joints: int | None = None, robot_name:
     ...
     armkit.errors.AmlError: line 1, col 15: '+' cannot take an aggregate <number, number> and a number
     """
-    return Compiler(n_joints=n_joints, robot_name=robot_name,
-                    locations=locations).program(prog)
+    try:
+        return Compiler(n_joints=n_joints, robot_name=robot_name,
+                        locations=locations).program(prog)
+    except RecursionError:
+        raise AmlError("the program nests too deeply to compile (subroutines calling "
+                       "subroutines, or values within values): flatten it") from None
 
 
 def assigned(unit: isa.Unit) -> tuple[set[str], set[str]]:
