@@ -487,8 +487,8 @@ class Compiler:
 def balanced(line: int, col: int, op: str, items: list[isa.Expr]) -> isa.Expr:
     """``a op b op c ...`` as a balanced tree (the evaluator recurses on depth)."""
     while len(items) > 1:
-        nxt = [isa.Op(line, col, op, (items[i], items[i + 1]))
-               for i in range(0, len(items) - 1, 2)]
+        nxt: list[isa.Expr] = [isa.Op(line, col, op, (items[i], items[i + 1]))
+                               for i in range(0, len(items) - 1, 2)]
         if len(items) % 2:
             nxt.append(items[-1])
         items = nxt
