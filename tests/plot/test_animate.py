@@ -136,3 +136,21 @@ def test_run_on_another_robot_needs_that_robot(tmp_path):
     with pytest.raises(ParameterError, match="robot"):
         an.animate_run(r, tmp_path / "x.gif")
     assert an.animate_run(r, tmp_path / "x.gif", robot="scara", max_frames=4).frames == 4
+
+
+def test_a_faulted_run_is_animated_up_to_the_fault(tmp_path, monkeypatch):
+    r = armkit.val.run("DMOVE (J1, 30)\nSET FAR = TRANS(3000, 0, 0)\nMOVE FAR")
+    assert not r.ok
+    captions = []
+    original = an._Scene.show
+
+    def spy(self, t, q, *, line="", state="", gripper="keep"):
+        captions.append((line, state))
+        return original(self, t, q, line=line, state=state, gripper=gripper)
+
+    monkeypatch.setattr(an._Scene, "show", spy)
+    a = an.animate_run(r, tmp_path / "fault.gif", max_frames=5)
+    assert a.duration == pytest.approx(r.time)
+    assert captions[-1][0] == "line 3: FAULT"
+    assert "beyond the reach" in captions[-1][1].replace("\n", " ")
+    assert captions[1][0] == "line 1: DMOVE (J1, 30)"

@@ -27,6 +27,7 @@ import math
 import os
 import shutil
 import subprocess
+import textwrap
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, cast
@@ -366,7 +367,8 @@ def animate_run(result: Any, path: object, *, fps: float = 15.0, max_frames: int
                 dpi: int = 80, elev: float = 25.0, azim: float = -60.0) -> Animation:
     """Animate a whole VAL run (:func:`armkit.val.run` result): the arm, the gripper
     opening and closing, the parts (carried while held), the named locations, and on each
-    frame the simulated time, the program line in progress and the gripper state.
+    frame the simulated time, the program line in progress and the gripper state. After a
+    run-time fault the last frame names it.
 
     Parameters
     ----------
@@ -422,14 +424,19 @@ def animate_run(result: Any, path: object, *, fps: float = 15.0, max_frames: int
         scene.extra += list(marks[p.name])
 
     few = len(tl.parts) <= 3           # name every part; else only the one held
+    fault = None if result.ok else result.error
+    t_end = float(tl.t[-1])
 
     def step(ti: float) -> None:
         is_open = tl.gripper_open(ti)
         held = tl.holding(ti)
         state = "gripper " + ("open" if is_open else "closed") + \
             (f", holding {held}" if held else "")
-        scene.show(ti - t0, tl.q_at(ti), line=tl.line_text(ti), state=state,
-                   gripper=is_open)
+        line = tl.line_text(ti)
+        if fault is not None and ti >= t_end - 1e-9:       # the last frame names the fault
+            line = f"line {fault.line}: FAULT" if fault.line else "FAULT"
+            state = "\n".join(textwrap.wrap(fault.reason, 72)[:3])
+        scene.show(ti - t0, tl.q_at(ti), line=line, state=state, gripper=is_open)
         for name, pose in tl.part_poses(ti).items():
             m, txt = marks[name]
             if pose is None:
