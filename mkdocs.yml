@@ -55,6 +55,7 @@ nav:
       - Dynamics: dynamics.md
       - Performance metrics: metrics.md
       - VAL language: val.md
+      - AML language: aml.md
       - Work cell: cell.md
       - Teaching: teach.md
       - Work-cell store: store.md
