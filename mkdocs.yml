@@ -73,6 +73,7 @@ nav:
       - Performance metrics: api/metrics.md
       - Simulated controller: api/controller.md
       - VAL: api/val.md
+      - AML: api/aml.md
       - Work-cell store: api/store.md
       - Plotting: api/plot.md
       - Errors: api/errors.md
