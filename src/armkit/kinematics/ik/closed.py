@@ -79,6 +79,13 @@ class ClosedForm:
     arrays: dict[str, Any] = field(default_factory=dict, repr=False)
 
     @property
+    def fid(self) -> int:
+        """The kernel's index in :data:`armkit.kinematics.ik._driver.KERNELS`."""
+        from armkit.kinematics.ik._driver import KERNELS
+
+        return KERNELS.index(self.kernel)
+
+    @property
     def solver(self) -> str:
         """The name results carry: ``"closed-form:<family>"``."""
         return "closed-form:" + self.family
@@ -297,6 +304,7 @@ def closed_form(robot: Robot) -> ClosedForm:
             try:
                 out = BUILDERS[fam](robot)
                 out.arrays.update(_arrays(robot))
+                out.arrays["fid"] = out.fid
             except NoClosedFormError as e:
                 out = e
         _CACHE[id(robot)] = (weakref.ref(robot), out)

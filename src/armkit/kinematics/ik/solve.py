@@ -20,6 +20,7 @@ import numpy as np
 
 from armkit.errors import ParameterError, ShapeError
 from armkit.kinematics.check import check_q
+from armkit.kinematics.ik import _driver as D
 from armkit.kinematics.ik import _verify as V
 from armkit.kinematics.ik import numeric as NUM
 from armkit.kinematics.ik.closed import ClosedForm, closed_form, closed_form_or_none
@@ -92,21 +93,17 @@ def _q0(robot: Robot, q0: object) -> np.ndarray:
 
 # ----------------------------------------------------------------------------- closed form
 def _run_closed(robot: Robot, cf: ClosedForm, A: np.ndarray, qref: np.ndarray, tol: float,
-                rot_tol: float, limit_tol: float, singular_tol: float) -> tuple[Any, ...]:
+                rot_tol: float, limit_tol: float, singular_tol: float,
+                dup_tol: float = -1.0) -> tuple[Any, ...]:
+    """(q, rp, rr, st, why, amount, bad, keep) for targets A (N, 4, 4): one compiled call."""
     ar = cf.arrays
-    N, B, n = A.shape[0], len(cf.labels), robot.n
     if cf.bare and (ar["use_base"] or ar["use_tool"]):
         Tb = V.bare(A, ar["binv"], ar["tinv"], ar["use_base"], ar["use_tool"])
     else:
         Tb = A
-    cand = np.empty((N, B, n))
-    code = np.zeros((N, B), dtype=np.int8)
-    why = np.zeros(N, dtype=np.int8)
-    amount = np.zeros(N)
-    cf.kernel(Tb, cf.geom, qref + cf.const, tol, singular_tol, cand, code, why, amount)
-    q, rp, rr, st, bad = V.finish(cand, code, why, cf.const, ar["rev"], ar["lo"], ar["hi"],
-                                  qref, limit_tol, ar["PF"], A, cf.rotmode, tol, rot_tol)
-    return q, rp, rr, st, why, amount, bad
+    return D.solve(ar["fid"], Tb, cf.geom, qref + cf.const, tol, singular_tol, len(cf.labels),
+                   cf.const, ar["rev"], ar["lo"], ar["hi"], qref, limit_tol, ar["PF"], A,
+                   cf.rotmode, rot_tol, dup_tol)
 
 
 def _fmt(x: float) -> str:
@@ -212,11 +209,12 @@ def ik_all(robot: Robot, T: object, *, q0: object = None, tol: float = 1e-9,
     A, single = targets(T)
     tol, rot_tol, limit_tol, singular_tol = _tols(tol, rot_tol, limit_tol, singular_tol)
     qref = _q0(robot, q0)
-    q, rp, rr, st, why, amount, bad = _run_closed(robot, cf, A, qref, tol, rot_tol, limit_tol,
-                                                  singular_tol)
+    q, rp, rr, st, why, amount, bad, keep = _run_closed(robot, cf, A, qref, tol, rot_tol,
+                                                        limit_tol, singular_tol,
+                                                        1e-9 if unique else -1.0)
     B = len(cf.labels)
     if single:
-        keep = V.keep_mask(q[0], st[0], 1e-9 if unique else -1.0).tolist()
+        keep = keep[0].tolist()
         w0, a0 = int(why[0]), float(amount[0])
         rpl, rrl, stl, bl = rp[0].tolist(), rr[0].tolist(), st[0].tolist(), bad[0].tolist()
         make, task, labels, solver, stat = IKResult._make, cf.task, cf.labels, cf.solver, _STATUS
@@ -337,8 +335,8 @@ def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
             raise ParameterError(f"config {' '.join(sorted(wanted))}: the numeric solver "
                                  f"does not choose configurations; give q0 instead")
         return _ik_numeric(robot, A, single, qs, tol, rot_tol, numeric)
-    q, rp, rr, st, why, amount, bad = _run_closed(robot, cf, A, qs, tol, rot_tol, limit_tol,
-                                                  singular_tol)
+    q, rp, rr, st, why, amount, bad, _ = _run_closed(robot, cf, A, qs, tol, rot_tol, limit_tol,
+                                                     singular_tol)
     pick = V.pick(q, st, qs, _match(cf, wanted))
     N = A.shape[0]
     if single:
