@@ -211,11 +211,18 @@ def test_play_recording_ends_where_it_ended(cell, pendant):
     pendant.record_stop()
     rec = cell.recording("R1")
     pendant.move_to(store.Location("x", "precision", None, None, Q0))
+    k0 = len(pendant.ctl.samples)
     r100 = pendant.play_recording("R1", speed=100)
     assert r100.ok
     np.testing.assert_allclose(pendant.q, rec.q[-1], atol=1e-6)
+    assert r100.time == pytest.approx(rec.duration, abs=0.011)  # the recorded pace
+    played = pendant.ctl.samples
+    for j in range(6):  # the same path, sample for sample
+        np.testing.assert_allclose(np.interp(rec.t, played.t[k0 - 1:] - played.t[k0 - 1],
+                                             played.q[k0 - 1:, j]), rec.q[:, j], atol=1e-3)
+    pendant.move_to(store.Location("x", "precision", None, None, Q0))
     r50 = pendant.play_recording("R1", speed=50)
-    assert r50.ok and r50.time > r100.time
+    assert r50.ok and r50.time == pytest.approx(2 * rec.duration, abs=0.011)
     with pytest.raises(ParameterError, match="percentage"):
         pendant.play_recording("R1", speed=0)
 

@@ -24,7 +24,6 @@ True
 """
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Callable
 from typing import Any
@@ -470,29 +469,9 @@ class Pendant:
         t = (rec.t - rec.t[0]) * (100.0 / sp)
         keep = np.concatenate([[True], np.diff(t) > 1e-9])
         traj = via(rec.q[keep], t[keep])
-        follow = getattr(self.ctl, "follow", None)
-        if follow is not None:
-            return self._motion(f"play recording {rec.name} at {sp:g}%",
-                                lambda: follow(traj, what=f"playback of {rec.name}"),
-                                monitor=100.0)
-        # until the controller can follow a trajectory: a joint move through each knot of
-        # the simplified path (it stops at the knots; see notes in docs/teach.md)
-        from armkit.pendant.program import simplify
-
-        knots = simplify(rec.t, rec.q, tol=math.radians(0.5))
-
-        def run() -> None:
-            for a, b in itertools.pairwise(knots):
-                self.ctl.set_speed(self._segment_speed(rec.q[a], rec.q[b],
-                                                       (rec.t[b] - rec.t[a]) * 100.0 / sp))
-                self.ctl.move(("joints", rec.q[b]))
-
-        return self._motion(f"play recording {rec.name} at {sp:g}%", run, monitor=100.0)
-
-    def _segment_speed(self, q0: np.ndarray, q1: np.ndarray, duration: float) -> float:
-        from armkit.pendant.program import segment_speed
-
-        return segment_speed(self.robot, q0, q1, duration)
+        return self._motion(f"play recording {rec.name} at {sp:g}%",
+                            lambda: self.ctl.follow(traj, what=f"playback of {rec.name}"),
+                            monitor=100.0)
 
     @staticmethod
     def _play_speed(speed: float) -> float:
