@@ -230,3 +230,18 @@ def test_warm_start_follows_a_path():
     assert path.all_ok
     steps = np.abs(np.diff(np.vstack([q0, path.q]), axis=0)).max(axis=1)
     assert steps.max() < 0.1     # no jump to another branch along the path
+
+
+@pytest.mark.parametrize("name", ["puma560", "panda", "planar2"])
+def test_bad_targets_raise_for_every_solver(name):
+    robot = get(name)
+    T = np.repeat(np.eye(4)[None], 3, axis=0)
+    T[2, 0, 0] = np.nan
+    with pytest.raises(NonFiniteError):
+        ik(robot, T)
+    T[2] = np.diag([1.0, 1.0, -1.0, 1.0])      # a reflection
+    with pytest.raises(ParameterError, match=r"T\[2\]"):
+        ik(robot, T)
+    if name != "panda":
+        with pytest.raises(ParameterError):
+            ik_all(robot, T)

@@ -10,7 +10,7 @@ import numpy as np
 
 from armkit._accel import njit
 from armkit.kinematics.ik import _closed_kernels as K
-from armkit.kinematics.ik._verify import finish, keep_mask
+from armkit.kinematics.ik._verify import finish, first_bad_transform, keep_mask
 
 #: family id -> kernel, in the order ``closed.KERNEL_IDS`` uses
 KERNELS = (K.planar2, K.elbow3, K.puma, K.stanford, K.scara, K.cylindrical3, K.spherical3,
@@ -18,16 +18,32 @@ KERNELS = (K.planar2, K.elbow3, K.puma, K.stanford, K.scara, K.cylindrical3, K.s
 
 
 @njit
-def solve(fid, Tb, g, hold, tol, sing, B, const, rev, lo, hi, qref, limit_tol, PF, T,  # type: ignore
-          rotmode, tol_r, dup_tol):
-    """Run family ``fid``'s kernel on Tb, then finish (and keep_mask for N == 1)."""
+def solve(fid, Tb, g, qref, tol, sing, B, R4, limit_tol, PF, T, rotmode, tol_r,  # type: ignore
+          dup_tol):
+    """Check T, run family ``fid``'s kernel on Tb, then finish (and keep_mask for N = 1).
+
+    R4 (4, n): the DH constants, the revolute flags (1.0/0.0), the lower and the upper
+    limits. Returns (q, rp, rr, st, why, amount, bad, keep, bad_T) with bad_T the index of
+    the first T that is not a rigid transform (then nothing else is computed), or -1."""
     N = Tb.shape[0]
-    n = const.shape[0]
-    cand = np.empty((N, B, n))
-    code = np.zeros((N, B), dtype=np.int8)
+    n = R4.shape[1]
+    B0 = B
+    badT = first_bad_transform(T, 1e-6)
+    if badT >= 0:
+        N = 0
+        B0 = 0
+    const = R4[0]
+    rev = R4[1] > 0.5
+    lo = R4[2]
+    hi = R4[3]
+    hold = qref + const
+    cand = np.empty((N, B0, n))
+    code = np.zeros((N, B0), dtype=np.int8)
     why = np.zeros(N, dtype=np.int8)
     amount = np.zeros(N)
-    if fid == 0:
+    if N == 0:
+        pass
+    elif fid == 0:
         K.planar2(Tb, g, hold, tol, sing, cand, code, why, amount)
     elif fid == 1:
         K.elbow3(Tb, g, hold, tol, sing, cand, code, why, amount)
@@ -45,7 +61,7 @@ def solve(fid, Tb, g, hold, tol, sing, B, const, rev, lo, hi, qref, limit_tol, P
         K.linear3(Tb, g, hold, tol, sing, cand, code, why, amount)
     q, rp, rr, st, bad = finish(cand, code, why, const, rev, lo, hi, qref, limit_tol, PF, T,
                                 rotmode, tol, tol_r)
-    keep = np.ones((N, B), dtype=np.bool_)
+    keep = np.ones((N, B0), dtype=np.bool_)
     if N == 1:
         keep[0] = keep_mask(q[0], st[0], dup_tol)
-    return q, rp, rr, st, why, amount, bad, keep
+    return q, rp, rr, st, why, amount, bad, keep, badT

@@ -305,6 +305,9 @@ def closed_form(robot: Robot) -> ClosedForm:
                 out = BUILDERS[fam](robot)
                 out.arrays.update(_arrays(robot))
                 out.arrays["fid"] = out.fid
+                out.arrays["R4"] = np.ascontiguousarray(np.stack(
+                    [out.const, out.arrays["rev"].astype(float), out.arrays["lo"],
+                     out.arrays["hi"]]))
             except NoClosedFormError as e:
                 out = e
         _CACHE[id(robot)] = (weakref.ref(robot), out)

@@ -37,9 +37,11 @@ _NUMERIC_KW = ("weights", "position_only", "max_iter", "restarts", "seed", "lam"
 
 
 # ----------------------------------------------------------------------------- inputs
-def targets(T: object) -> tuple[np.ndarray, bool]:
+def targets(T: object, check: bool = True) -> tuple[np.ndarray, bool]:
     """T as a C-contiguous float64 (N, 4, 4) and whether it was a single (4, 4) pose;
-    raises ShapeError / NonFiniteError / ParameterError for anything else."""
+    raises ShapeError / NonFiniteError / ParameterError for anything else (with
+    ``check=False`` only for a wrong shape: the caller checks the values, see
+    :func:`bad_transform`)."""
     if type(T) is not np.ndarray or T.dtype != _F64:
         try:
             T = np.asarray(T, dtype=np.float64)
@@ -53,14 +55,20 @@ def targets(T: object) -> tuple[np.ndarray, bool]:
     else:
         raise ShapeError(f"T: expected a 4x4 pose or an (N, 4, 4) array, got shape {T.shape}")
     A = np.ascontiguousarray(A)
-    bad = V.first_bad_transform(A, 1e-6)
-    if bad >= 0:
-        from armkit.spatial import check_transform
-
-        check_transform(A[bad], "T" if single else f"T[{bad}]")
-        raise ParameterError(f"T{'' if single else f'[{bad}]'}: expected a rigid transform "
-                             f"(a rotation with determinant +1), got a reflection")
+    if check:
+        bad = V.first_bad_transform(A, 1e-6)
+        if bad >= 0:
+            bad_transform(A, bad, single)
     return A, single
+
+
+def bad_transform(A: np.ndarray, bad: int, single: bool) -> None:
+    """Raise the error for A[bad], which is not a finite rigid transform."""
+    from armkit.spatial import check_transform
+
+    check_transform(A[bad], "T" if single else f"T[{bad}]")
+    raise ParameterError(f"T{'' if single else f'[{bad}]'}: expected a rigid transform "
+                         f"(a rotation with determinant +1), got a reflection")
 
 
 def _tols(tol: object, rot_tol: object, limit_tol: object,
@@ -101,9 +109,11 @@ def _run_closed(robot: Robot, cf: ClosedForm, A: np.ndarray, qref: np.ndarray, t
         Tb = V.bare(A, ar["binv"], ar["tinv"], ar["use_base"], ar["use_tool"])
     else:
         Tb = A
-    return D.solve(ar["fid"], Tb, cf.geom, qref + cf.const, tol, singular_tol, len(cf.labels),
-                   cf.const, ar["rev"], ar["lo"], ar["hi"], qref, limit_tol, ar["PF"], A,
-                   cf.rotmode, rot_tol, dup_tol)
+    out = D.solve(ar["fid"], Tb, cf.geom, qref, tol, singular_tol, len(cf.labels), ar["R4"],
+                  limit_tol, ar["PF"], A, cf.rotmode, rot_tol, dup_tol)
+    if out[8] >= 0:
+        bad_transform(A, out[8], A.shape[0] == 1)
+    return out[:8]
 
 
 def _fmt(x: float) -> str:
@@ -206,7 +216,7 @@ def ik_all(robot: Robot, T: object, *, q0: object = None, tol: float = 1e-9,
         When the robot has no closed form.
     """
     cf = closed_form(robot)
-    A, single = targets(T)
+    A, single = targets(T, check=False)    # values checked in the compiled solve
     tol, rot_tol, limit_tol, singular_tol = _tols(tol, rot_tol, limit_tol, singular_tol)
     qref = _q0(robot, q0)
     q, rp, rr, st, why, amount, bad, keep = _run_closed(robot, cf, A, qref, tol, rot_tol,
@@ -323,7 +333,7 @@ def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
     if method not in (None, "closed", "numeric"):
         raise ParameterError(f"method must be None, 'closed' or 'numeric', got {method!r}")
     wanted = parse_config(config)
-    A, single = targets(T)
+    A, single = targets(T, check=False)
     tol, rot_tol, limit_tol, singular_tol = _tols(tol, rot_tol, limit_tol, singular_tol)
     qs = _q0(robot, q0)
     cf: ClosedForm | None = None
@@ -334,6 +344,9 @@ def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
         if wanted:
             raise ParameterError(f"config {' '.join(sorted(wanted))}: the numeric solver "
                                  f"does not choose configurations; give q0 instead")
+        bad = V.first_bad_transform(A, 1e-6)
+        if bad >= 0:
+            bad_transform(A, bad, single)
         return _ik_numeric(robot, A, single, qs, tol, rot_tol, numeric)
     q, rp, rr, st, why, amount, bad, _ = _run_closed(robot, cf, A, qs, tol, rot_tol, limit_tol,
                                                      singular_tol)
