@@ -14,7 +14,7 @@ the store; only the CLI imports it.
 >>> cell.path("TAUGHT").locations
 ('P1',)
 """
-from armkit.pendant.commands import execute, run_script
+from armkit.pendant.commands import COMMANDS, execute, run_script
 from armkit.pendant.engine import AXES, JOG_SPEED, MODES, Pendant
 from armkit.pendant.program import path_program, recording_program, segment_speed, simplify
 from armkit.pendant.result import PendantResult, PendantStatus
