@@ -21,6 +21,7 @@ from armkit.pendant.result import PendantResult, PendantStatus
 
 __all__ = [
            "AXES",
+           "COMMANDS",
            "JOG_SPEED",
            "MODES",
            "Pendant",
