@@ -213,3 +213,18 @@ def test_empty_file_becomes_a_cell(tmp_path):
     with store.open(p) as c:
         assert c.locations() == []
     assert store.is_cell_file(p)
+
+
+def test_processes_creating_one_new_cell_at_once(tmp_path):
+    path = os.fspath(tmp_path / "new.db")
+    code = ("import sys, armkit.store as s; c = s.open(sys.argv[1]); "
+            "[c.save_location(f'#{sys.argv[2]}{i}', joints=[0.1 * i]) for i in range(10)]")
+    procs = [subprocess.Popen([sys.executable, "-c", code, path, f"W{k}"],
+                              stderr=subprocess.PIPE, text=True) for k in range(4)]
+    for p in procs:
+        _, err = p.communicate(timeout=120)
+        assert p.returncode == 0, err
+    _check_ok(path)
+    with store.open(path) as c:
+        assert len(c.locations()) == 40
+        assert c._db.query("PRAGMA journal_mode")[0][0] == "wal"
