@@ -65,3 +65,27 @@ def solve(fid, Tb, g, qref, tol, sing, B, R4, limit_tol, PF, T, rotmode, tol_r, 
     if N == 1:
         keep[0] = keep_mask(q[0], st[0], dup_tol)
     return q, rp, rr, st, why, amount, bad, keep, badT
+
+
+@njit
+def solve_one(fid, Tb, g, qref, tol, sing, B, R4, limit_tol, PF, T, rotmode, tol_r,  # type: ignore
+              dup_tol):
+    """solve() for one target, packed for a cheap return: F (B, n + 2) holds q, rp, rr;
+    I (B, 3) holds status, the limit mask and keep; then why, amount and bad_T."""
+    q, rp, rr, st, why, amount, bad, keep, badT = solve(fid, Tb, g, qref, tol, sing, B, R4,
+                                                        limit_tol, PF, T, rotmode, tol_r,
+                                                        dup_tol)
+    n = R4.shape[1]
+    if badT >= 0:
+        return np.empty((0, n + 2)), np.empty((0, 3), dtype=np.int64), 0, 0.0, badT
+    F = np.empty((B, n + 2))
+    I = np.empty((B, 3), dtype=np.int64)
+    for b in range(B):
+        for j in range(n):
+            F[b, j] = q[0, b, j]
+        F[b, n] = rp[0, b]
+        F[b, n + 1] = rr[0, b]
+        I[b, 0] = st[0, b]
+        I[b, 1] = bad[0, b]
+        I[b, 2] = 1 if keep[0, b] else 0
+    return F, I, why[0], amount[0], badT

@@ -219,33 +219,49 @@ def ik_all(robot: Robot, T: object, *, q0: object = None, tol: float = 1e-9,
     A, single = targets(T, check=False)    # values checked in the compiled solve
     tol, rot_tol, limit_tol, singular_tol = _tols(tol, rot_tol, limit_tol, singular_tol)
     qref = _q0(robot, q0)
-    q, rp, rr, st, why, amount, bad, keep = _run_closed(robot, cf, A, qref, tol, rot_tol,
-                                                        limit_tol, singular_tol,
-                                                        1e-9 if unique else -1.0)
     B = len(cf.labels)
     if single:
-        keep = keep[0].tolist()
-        w0, a0 = int(why[0]), float(amount[0])
-        rpl, rrl, stl, bl = rp[0].tolist(), rr[0].tolist(), st[0].tolist(), bad[0].tolist()
-        make, task, labels, solver, stat = IKResult._make, cf.task, cf.labels, cf.solver, _STATUS
-        out = []
-        for b, qb in enumerate(q[0]):
-            if not keep[b]:
-                continue
-            s = stl[b]
-            if s == 0:
-                msg = ""
-            elif s == V.JOINT_LIMITS:
-                msg = _limits_text(robot, bl[b])
-            else:
-                msg = _message(robot, s, w0, a0, qb, rpl[b], rrl[b], tol, rot_tol)
-            out.append(make(s <= 1, qb, stat[s], (rpl[b], rrl[b]), task, labels[b], 0, msg,
-                            solver))
-        return out
+        return _all_one(robot, cf, A, qref, tol, rot_tol, limit_tol, singular_tol,
+                        1e-9 if unique else -1.0)
+    q, rp, rr, st, why, amount, bad, _keep = _run_closed(robot, cf, A, qref, tol, rot_tol,
+                                                        limit_tol, singular_tol)
     return [_batch(robot, cf.task, cf.solver, q[:, b], rp[:, b], rr[:, b],
                    st[:, b], why, amount, [cf.labels[b]] * A.shape[0],
                    np.zeros(A.shape[0], dtype=np.int64), tol, rot_tol, bad[:, b])
             for b in range(B)]
+
+
+def _all_one(robot: Robot, cf: ClosedForm, A: np.ndarray, qref: np.ndarray, tol: float,
+             rot_tol: float, limit_tol: float, singular_tol: float,
+             dup_tol: float) -> list[IKResult]:
+    """ik_all for one pose: the compiled solve, then one record per kept branch."""
+    ar = cf.arrays
+    if cf.bare and (ar["use_base"] or ar["use_tool"]):
+        Tb = V.bare(A, ar["binv"], ar["tinv"], ar["use_base"], ar["use_tool"])
+    else:
+        Tb = A
+    F, I, w0, a0, badT = D.solve_one(ar["fid"], Tb, cf.geom, qref, tol, singular_tol,
+                                     len(cf.labels), ar["R4"], limit_tol, ar["PF"], A,
+                                     cf.rotmode, rot_tol, dup_tol)
+    if badT >= 0:
+        bad_transform(A, badT, True)
+    n = robot.n
+    make, task, labels, solver, stat = IKResult._make, cf.task, cf.labels, cf.solver, _STATUS
+    res = F[:, n:].tolist()
+    out = []
+    for b, (qb, (s, bits, keep), r) in enumerate(zip(F[:, :n], I.tolist(), res)):
+        if not keep:
+            continue
+        if s == 0:
+            msg = ""
+        elif s == V.JOINT_LIMITS:
+            msg = _limits_text(robot, bits)
+        else:
+            msg = _message(robot, s, w0, a0, qb, r[0], r[1], tol, rot_tol)
+        if s == V.OUT_OF_REACH and qb[0] != qb[0]:
+            qb = None
+        out.append(make(s <= 1, qb, stat[s], (r[0], r[1]), task, labels[b], 0, msg, solver))
+    return out
 
 
 def _batch(robot: Robot, task: tuple[str, ...], solver: str, q: np.ndarray, rp: np.ndarray,
