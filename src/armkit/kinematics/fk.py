@@ -77,6 +77,8 @@ def fk(robot: "Robot", q: object) -> np.ndarray:
         elif q.ndim == 2:
             out = _EMPTY((q.shape[0], 4, 4))
             kernel = _SERIAL if q.shape[0] < _PARALLEL_MIN else _parallel()
+            if not q.flags.c_contiguous:  # a failed typed dispatch costs ~0.3 ms: avoid it
+                q = np.ascontiguousarray(q)
             try:
                 status = kernel(q, P, out)
             except TypeError:
