@@ -111,3 +111,16 @@ def test_docs_show_the_runs_and_every_built_in(examples: Path) -> None:
                 "| sensing control | Position | Position, Force |",
                 "| robot application | IBM arm | PUMA |"):
         assert row in doc
+
+
+def test_cycles_and_cli_options(tmp_path: Path) -> None:
+    r = aml.run("DMOVE(J1, 5);", cycles=3)
+    assert r.ok and r.instructions == 3
+    prog = tmp_path / "p.aml"
+    prog.write_text("DMOVE(J1, 5);\n")
+    out = subprocess.run([*ARMKIT, "run", str(prog), "--cycles", "2", "--json"],
+                         capture_output=True, text=True, timeout=120, check=False)
+    assert out.returncode == 0 and json.loads(out.stdout)["instructions"] == 2
+    out = subprocess.run([*ARMKIT, "run", str(prog), "--program-name", "X"],
+                         capture_output=True, text=True, timeout=120, check=False)
+    assert out.returncode == 2 and "an AML file holds one program" in out.stderr

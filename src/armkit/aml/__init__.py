@@ -104,7 +104,7 @@ def check(source: Any, *, robot: Any = None, cell: Any = None) -> Any:
 
 
 def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.0,
-        sample_dt: float = 0.01, max_time: float = 3600.0,
+        cycles: int = 1, sample_dt: float = 0.01, max_time: float = 3600.0,
         max_instructions: int = DEFAULT_MAX_INSTRUCTIONS) -> RunResult:
     """Check and run an AML program; the same contract as :func:`armkit.val.run`.
 
@@ -118,6 +118,8 @@ def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.
         Locations (usable as frames), gripper, parts, and the ``force:`` contact model.
     speed : float
         Monitor speed, percent.
+    cycles : int
+        How many times to run the program (negative: until the budget), as VAL's.
     sample_dt, max_time : float
         Controller tick and simulated-time budget (s).
     max_instructions : int
@@ -146,10 +148,10 @@ def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.
 
     s = Session(robot, cell, speed=speed, sample_dt=sample_dt, max_time=max_time,
                 max_instructions=max_instructions)
-    return run_in(s, source)
+    return run_in(s, source, cycles=cycles)
 
 
-def run_in(session: Any, source: Any) -> RunResult:
+def run_in(session: Any, source: Any, *, cycles: int = 1) -> RunResult:
     """Check and run an AML program in a :class:`armkit.val.Session` (its controller,
     locations and variables), as :func:`run` does; ``armkit run`` uses it for ``.aml``.
 
@@ -160,7 +162,7 @@ def run_in(session: Any, source: Any) -> RunResult:
     """
     session.unit = _compile(session, read_source(source))
     try:
-        result = session.execute()
+        result = session.execute(None, cycles)
     finally:
         session.ctl.guard = None
     if result.error is not None:

@@ -108,7 +108,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         if str(args.program).lower().endswith(".aml"):      # AML: same engine, same result
             from armkit.aml import run_in
 
-            result = run_in(s, args.program)
+            if args.name:
+                raise ValError("--program-name: an AML file holds one program")
+            result = run_in(s, args.program, cycles=args.cycles)
         else:
             s.load(args.program)
             result = s.execute(args.name, args.cycles)
