@@ -210,3 +210,22 @@ def test_compiles_to_the_val_instruction_set_and_runs_on_its_machine() -> None:
     assert out.status.value == "completed"
     assert math.degrees(ctl.q[0]) == pytest.approx(READY_DEG[0] + 20)
     assert np.allclose(ctl.q, aml.run(src).q)
+
+
+def test_the_notes_statements_as_printed() -> None:
+    """Lecture 7's table of AML statements, in armkit's spelling, does what it says."""
+    r = run("BASE: NEW FRAME<<500, 0, 300>> EULER ROT(<180, 0, 0>);\n"
+            "FEATURE: NEW DOT(BASE, <<0, 0, 20>> EULER ROT(<0, 0, 90>));\n"
+            "MOVE(<J1, J2>, <10, 80>);\n"
+            "MOVE(GRIPPER, 30);\n"
+            "X: NEW 1; O: NEW 0; R: NEW 5;\n"
+            "Fmons = MONITOR(<SLP, SRP>, X, O, R);\n"
+            "MOVE(GRIPPER, 0, Fmons);\nT: NEW QMONITOR(Fmons);")
+    B, F = r.locations["BASE"], r.locations["FEATURE"]
+    assert np.allclose(B[:3, 3], [0.5, 0, 0.3]) and np.allclose(B[:3, 2], [0, 0, -1])
+    Tf = np.eye(4)
+    Tf[:3, :3] = rpy2r(np.radians([0, 0, 90]))
+    Tf[2, 3] = 0.02
+    assert np.allclose(F, B @ Tf, atol=1e-12)
+    assert np.allclose(np.degrees(r.q[:2]), [10, 80])
+    assert r.variables["T"] == 0.0 and r.gripper.gap_m == 0.0     # nothing to pinch

@@ -94,6 +94,7 @@ class Compiler:
         self.text = ""
         self.line = self.col = 1
         self.slots: dict[str, str] = {}
+        self.lines: list[str] = []
 
     # ------------------------------------------------------------------ helpers
     def error(self, msg: str, node: A.Node | None = None) -> AmlError:
@@ -134,8 +135,7 @@ class Compiler:
 
     # ------------------------------------------------------------------ program
     def program(self, prog: A.Program) -> isa.Unit:
-        lines = prog.source.splitlines()
-        self.lines = lines
+        self.lines = prog.source.splitlines()
         for st in prog.body:
             if isinstance(st, A.Subr):
                 if st.name in self.subs:
