@@ -42,6 +42,7 @@ def test_no_hole_reports_no_hole(examples: Path) -> None:
     assert r.parts["peg"].held                                   # still holding it
     trips = [e for e in r.log if "monitor tripped" in e.message]
     assert len(trips) == 2 and "SLT" in trips[1].message
+    assert (trips[0].line, trips[1].line) == (35, 58)     # GRASP's close, INSERT's descent
     # it stopped on the block's top face (z 250): the peg's bottom a little below it
     z_bottom = r.parts["peg"].pose[2, 3] - 0.03
     assert 0.245 < z_bottom < 0.25
