@@ -1,5 +1,6 @@
 """armkit teach: scripts on standard input, exit codes, two pendants at once."""
 import os
+import signal
 import subprocess
 import sys
 
@@ -129,7 +130,7 @@ def test_key_pendant_on_a_terminal(tmp_path):
     try:
         until("pendant ready")
         for key, shows in (("]", "step 10 mm / 5 deg"), ("2", "jog joint 2 +: ok"),
-                           ("w", "jog joint 2 -: ok"), ("2", "J2= 95.000"), ("m", "mode world")):
+                           ("w", "jog joint 2 -: ok"), ("2", "J2=  95.000"), ("m", "mode world")):
             os.write(fd, key.encode())
             until(shows)
         os.write(fd, b"h")
@@ -138,7 +139,15 @@ def test_key_pendant_on_a_terminal(tmp_path):
         until("#P1 taught (precision point)")
         os.write(fd, b"x")
     finally:
-        _, status = os.waitpid(pid, 0)
+        # never hang the suite: give the pendant 20 s to exit, then kill it
+        end = time.time() + 20.0
+        done, status = os.waitpid(pid, os.WNOHANG)
+        while done == 0 and time.time() < end:
+            time.sleep(0.05)
+            done, status = os.waitpid(pid, os.WNOHANG)
+        if done == 0:
+            os.kill(pid, signal.SIGKILL)
+            _, status = os.waitpid(pid, 0)
         os.close(fd)
     assert os.waitstatus_to_exitcode(status) == 0
     with store.open(db) as c:
