@@ -28,8 +28,9 @@ import os
 
 from armkit.store._db import SCHEMA_VERSION, identify
 from armkit.store.cell import CellStore
-from armkit.store.files import cell_robot, export_cell, load_any, read_description
-from armkit.store.files import import_cell as _import_into
+from armkit.store.export import export_cell
+from armkit.store.files import cell_robot, load_any, read_description
+from armkit.store.importer import import_cell as _import_into
 from armkit.store.records import (
     Frame,
     Location,
