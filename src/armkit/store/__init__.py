@@ -107,7 +107,7 @@ def import_cell(source: str | os.PathLike[str], path: str | os.PathLike[str] = D
 
 
 def _export(self: CellStore, directory: str | os.PathLike[str]) -> None:
-    """Export the cell to plain files in ``directory`` (see :mod:`armkit.store.files`)."""
+    """Export the cell to plain files in ``directory`` (see :mod:`armkit.store.export`)."""
     export_cell(self, directory)
 
 
