@@ -1,24 +1,509 @@
-"""Compiled dynamics entry points (private): one state and batches.
+"""Compiled rigid-body dynamics kernels (private): Newton-Euler, composite rigid bodies,
+forward dynamics, RK4 integration; one state and batches.
+
+All kernels live in this one file on purpose: numba's on-disk cache checks only the source
+file of the function it compiled, so a kernel that inlined helpers from another file would
+keep running their old code after an edit there.
+
+* ``_rne``: recursive Newton-Euler in link frames (Luh-Walker-Paul for standard DH as in
+  Corke's ``rne_dh``; Craig's outward/inward iterations for modified DH), plus motor
+  inertia G^2 Jm qdd, viscous G^2 B qd and Coulomb |G| Tc(sign qd) when ``fric``. Gravity
+  enters as an upward acceleration of the base.
+* ``_crba``: the joint-space mass matrix from composite rigid bodies in base-frame
+  coordinates, M[j, i] = S_j . (I_i^c S_i) for j <= i (S the joint twists, I_i^c the
+  spatial inertia of links i..n), plus G^2 Jm on the diagonal.
+* ``_fd``: qdd = M^-1 (tau - h(q, qd)) by L D L^T, h from Newton-Euler reusing CRBA's
+  cos/sin; ``rk4_const``: a whole fixed-step RK4 run under a constant torque.
 
 ``P`` is the (n + 1, NCOL) parameter array of :mod:`armkit.dynamics._params` (gravity in its
-last row). The maths is in :mod:`armkit.dynamics._rne_kernel` (Newton-Euler) and
-:mod:`armkit.dynamics._crba_kernel` (mass matrix, forward dynamics); here are the checked
-entry points. Inputs are checked inside (lengths, finiteness): a bad call raises ShapeError
-or NonFiniteError with a short message, which the public wrappers replace by a full one.
+last row). Entry points have explicit signatures (C-contiguous float64 arrays), so anything
+else is refused at dispatch and the public wrappers take their checking path. Inputs are
+checked inside (lengths, finiteness): a bad call raises ShapeError or NonFiniteError with a
+short message, which the wrappers replace by a full one. Sine and cosine come from
+:func:`armkit.kinematics._fk_kernels._sincos` (armkit's one compiled sincos).
 """
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
-from armkit._accel import prange
-from armkit.dynamics._crba_kernel import _crba, _fd
-from armkit.dynamics._jit import M2 as _M
-from armkit.dynamics._jit import NS, SC
-from armkit.dynamics._jit import V as _V
-from armkit.dynamics._jit import entry as _entry
-from armkit.dynamics._jit import inner as _inner
-from armkit.dynamics._rne_kernel import _rne
+from armkit._accel import njit, prange
 from armkit.errors import NonFiniteError, ShapeError
+from armkit.kinematics._fk_kernels import _sincos
+
+_V = "float64[::1]"
+_M = "float64[:, ::1]"
+#: FMA contraction and reassociation only: no "nnan"/"ninf", the finiteness checks must stay
+_FM = {"contract", "reassoc", "nsz", "arcp"}
+_inner = njit(fastmath=_FM, error_model="numpy")
+SC = 17  # scratch columns per link for _crba (and _fd)
+NS = 9  # scratch columns per link for _rne: ct, st, d, F (3), N (3)
+
+
+def _entry(sig: str, parallel: bool = False) -> Any:
+    """Decorator for a compiled entry point with signature ``sig``."""
+    return njit(sig, fastmath=_FM, error_model="numpy", parallel=parallel)
+
+
+@_inner
+def _rne(q, qd, qdd, P, g, fric, out, S, acc=True, pre=False):  # type: ignore[no-untyped-def]
+    """Joint torques for one state into out (n,); returns False if any input is not finite.
+
+    ``acc=False`` takes qdd as zero (it is not read); ``pre=True`` reads cos/sin of the
+    joint angles from S[:, 15:17] (left there by :func:`_crba`) instead of computing them."""
+    n = q.shape[0]
+    modified = P[0, 7] > 0.5
+    w0 = 0.0
+    w1 = 0.0
+    w2 = 0.0
+    e0 = 0.0
+    e1 = 0.0
+    e2 = 0.0
+    a0 = -g[0]
+    a1 = -g[1]
+    a2 = -g[2]
+    fin = 0.0
+    for i in range(n):
+        qi = q[i]
+        vi = qd[i]
+        ai = qdd[i] if acc else 0.0
+        fin += qi * 0.0 + vi * 0.0 + ai * 0.0
+        prism = P[i, 6] > 0.5
+        if prism:
+            th = P[i, 4]
+            di = P[i, 3] + qi + P[i, 5]
+        else:
+            th = P[i, 4] + qi + P[i, 5]
+            di = P[i, 3]
+        if pre:
+            ct = S[i, 15]
+            st = S[i, 16]
+        else:
+            st, ct = _sincos(th)
+        ca = P[i, 1]
+        sa = P[i, 2]
+        a = P[i, 0]
+        S[i, 0] = ct
+        S[i, 1] = st
+        S[i, 2] = di
+        if not modified:
+            # p* = origin i in frame i
+            p0 = a
+            p1 = di * sa
+            p2 = di * ca
+            if prism:
+                x0, x1, x2 = w0, w1, w2
+                y0, y1, y2 = e0, e1, e2
+            else:
+                x0, x1, x2 = w0, w1, w2 + vi
+                y0, y1, y2 = e0 + w1 * vi, e1 - w0 * vi, e2 + ai
+            # R^T x (R = Rz(th) Rx(alpha))
+            u0 = ct * x0 + st * x1
+            u1 = -st * x0 + ct * x1
+            nw0, nw1, nw2 = u0, ca * u1 + sa * x2, -sa * u1 + ca * x2
+            u0 = ct * y0 + st * y1
+            u1 = -st * y0 + ct * y1
+            ne0, ne1, ne2 = u0, ca * u1 + sa * y2, -sa * u1 + ca * y2
+            if prism:
+                z0, z1, z2 = a0, a1, a2 + ai
+            else:
+                z0, z1, z2 = a0, a1, a2
+            u0 = ct * z0 + st * z1
+            u1 = -st * z0 + ct * z1
+            b0, b1, b2 = u0, ca * u1 + sa * z2, -sa * u1 + ca * z2
+            # + wd x p* + w x (w x p*)
+            c0 = nw1 * p2 - nw2 * p1
+            c1 = nw2 * p0 - nw0 * p2
+            c2 = nw0 * p1 - nw1 * p0
+            b0 += ne1 * p2 - ne2 * p1 + nw1 * c2 - nw2 * c1
+            b1 += ne2 * p0 - ne0 * p2 + nw2 * c0 - nw0 * c2
+            b2 += ne0 * p1 - ne1 * p0 + nw0 * c1 - nw1 * c0
+            if prism:
+                # + 2 w x (R^T z qd), R^T z = (0, sa, ca)
+                k1 = sa * vi
+                k2 = ca * vi
+                b0 += 2.0 * (nw1 * k2 - nw2 * k1)
+                b1 += 2.0 * (-nw0 * k2)
+                b2 += 2.0 * (nw0 * k1)
+        else:
+            # P = origin i in frame i-1; everything before the rotation is in frame i-1
+            p0 = a
+            p1 = -sa * di
+            p2 = ca * di
+            c0 = w1 * p2 - w2 * p1
+            c1 = w2 * p0 - w0 * p2
+            c2 = w0 * p1 - w1 * p0
+            z0 = e1 * p2 - e2 * p1 + w1 * c2 - w2 * c1 + a0
+            z1 = e2 * p0 - e0 * p2 + w2 * c0 - w0 * c2 + a1
+            z2 = e0 * p1 - e1 * p0 + w0 * c1 - w1 * c0 + a2
+            # R^T x (R = Rx(alpha) Rz(th))
+            y1 = ca * w1 + sa * w2
+            nw2 = -sa * w1 + ca * w2
+            nw0 = ct * w0 + st * y1
+            nw1 = -st * w0 + ct * y1
+            y1 = ca * e1 + sa * e2
+            ne2 = -sa * e1 + ca * e2
+            ne0 = ct * e0 + st * y1
+            ne1 = -st * e0 + ct * y1
+            y1 = ca * z1 + sa * z2
+            b2 = -sa * z1 + ca * z2
+            b0 = ct * z0 + st * y1
+            b1 = -st * z0 + ct * y1
+            if prism:
+                b0 += 2.0 * nw1 * vi
+                b1 -= 2.0 * nw0 * vi
+                b2 += ai
+            else:
+                ne0 += nw1 * vi
+                ne1 -= nw0 * vi
+                ne2 += ai
+                nw2 += vi
+        w0, w1, w2 = nw0, nw1, nw2
+        e0, e1, e2 = ne0, ne1, ne2
+        a0, a1, a2 = b0, b1, b2
+        # centre-of-mass acceleration, force and moment
+        m = P[i, 8]
+        r0 = P[i, 9]
+        r1 = P[i, 10]
+        r2 = P[i, 11]
+        c0 = w1 * r2 - w2 * r1
+        c1 = w2 * r0 - w0 * r2
+        c2 = w0 * r1 - w1 * r0
+        v0 = e1 * r2 - e2 * r1 + w1 * c2 - w2 * c1 + a0
+        v1 = e2 * r0 - e0 * r2 + w2 * c0 - w0 * c2 + a1
+        v2 = e0 * r1 - e1 * r0 + w0 * c1 - w1 * c0 + a2
+        S[i, 3] = m * v0
+        S[i, 4] = m * v1
+        S[i, 5] = m * v2
+        ixx = P[i, 12]
+        iyy = P[i, 13]
+        izz = P[i, 14]
+        ixy = P[i, 15]
+        ixz = P[i, 16]
+        iyz = P[i, 17]
+        if ixy == 0.0 and ixz == 0.0 and iyz == 0.0:
+            h0 = ixx * w0
+            h1 = iyy * w1
+            h2 = izz * w2
+            S[i, 6] = ixx * e0 + w1 * h2 - w2 * h1
+            S[i, 7] = iyy * e1 + w2 * h0 - w0 * h2
+            S[i, 8] = izz * e2 + w0 * h1 - w1 * h0
+        else:
+            h0 = ixx * w0 + ixy * w1 + ixz * w2
+            h1 = ixy * w0 + iyy * w1 + iyz * w2
+            h2 = ixz * w0 + iyz * w1 + izz * w2
+            S[i, 6] = ixx * e0 + ixy * e1 + ixz * e2 + w1 * h2 - w2 * h1
+            S[i, 7] = ixy * e0 + iyy * e1 + iyz * e2 + w2 * h0 - w0 * h2
+            S[i, 8] = ixz * e0 + iyz * e1 + izz * e2 + w0 * h1 - w1 * h0
+    # inward recursion: f, m of link i+1 on link i, in frame i+1
+    f0 = 0.0
+    f1 = 0.0
+    f2 = 0.0
+    m0 = 0.0
+    m1 = 0.0
+    m2 = 0.0
+    for i in range(n - 1, -1, -1):
+        if i < n - 1:
+            # R_{i+1} applied to f and m
+            ct = S[i + 1, 0]
+            st = S[i + 1, 1]
+            ca = P[i + 1, 1]
+            sa = P[i + 1, 2]
+            if not modified:
+                y1 = ca * f1 - sa * f2
+                g2 = sa * f1 + ca * f2
+                g0 = ct * f0 - st * y1
+                g1 = st * f0 + ct * y1
+                y1 = ca * m1 - sa * m2
+                k2 = sa * m1 + ca * m2
+                k0 = ct * m0 - st * y1
+                k1 = st * m0 + ct * y1
+            else:
+                x0 = ct * f0 - st * f1
+                y1 = st * f0 + ct * f1
+                g0 = x0
+                g1 = ca * y1 - sa * f2
+                g2 = sa * y1 + ca * f2
+                x0 = ct * m0 - st * m1
+                y1 = st * m0 + ct * m1
+                k0 = x0
+                k1 = ca * y1 - sa * m2
+                k2 = sa * y1 + ca * m2
+        else:
+            g0 = 0.0
+            g1 = 0.0
+            g2 = 0.0
+            k0 = 0.0
+            k1 = 0.0
+            k2 = 0.0
+        F0 = S[i, 3]
+        F1 = S[i, 4]
+        F2 = S[i, 5]
+        r0 = P[i, 9]
+        r1 = P[i, 10]
+        r2 = P[i, 11]
+        if not modified:
+            sa = P[i, 2]
+            ca = P[i, 1]
+            di = S[i, 2]
+            p0 = P[i, 0]
+            p1 = di * sa
+            p2 = di * ca
+            s0 = p0 + r0
+            s1 = p1 + r1
+            s2 = p2 + r2
+            m0 = k0 + p1 * g2 - p2 * g1 + s1 * F2 - s2 * F1 + S[i, 6]
+            m1 = k1 + p2 * g0 - p0 * g2 + s2 * F0 - s0 * F2 + S[i, 7]
+            m2 = k2 + p0 * g1 - p1 * g0 + s0 * F1 - s1 * F0 + S[i, 8]
+            f0 = g0 + F0
+            f1 = g1 + F1
+            f2 = g2 + F2
+            if P[i, 6] > 0.5:
+                t = f1 * sa + f2 * ca
+            else:
+                t = m1 * sa + m2 * ca
+        else:
+            if i < n - 1:
+                dn = S[i + 1, 2]
+                p0 = P[i + 1, 0]
+                p1 = -P[i + 1, 2] * dn
+                p2 = P[i + 1, 1] * dn
+            else:
+                p0 = 0.0
+                p1 = 0.0
+                p2 = 0.0
+            m0 = k0 + p1 * g2 - p2 * g1 + r1 * F2 - r2 * F1 + S[i, 6]
+            m1 = k1 + p2 * g0 - p0 * g2 + r2 * F0 - r0 * F2 + S[i, 7]
+            m2 = k2 + p0 * g1 - p1 * g0 + r0 * F1 - r1 * F0 + S[i, 8]
+            f0 = g0 + F0
+            f1 = g1 + F1
+            f2 = g2 + F2
+            if P[i, 6] > 0.5:
+                t = f2
+            else:
+                t = m2
+        if fric:
+            vi = qd[i]
+            if acc:
+                t += P[i, 18] * qdd[i]
+            t += P[i, 19] * vi
+            if vi > 0.0:
+                t += P[i, 20]
+            elif vi < 0.0:
+                t += P[i, 21]
+        out[i] = t
+    return fin == 0.0
+
+
+@_inner
+def _crba(q, P, M, S):  # type: ignore[no-untyped-def]
+    """Mass matrix for one q into M (n, n) (with G^2 Jm on the diagonal); S is (n, SC).
+    Leaves cos/sin of the joint angles in S[:, 15:17] for :func:`_rne` (``pre=True``)."""
+    n = q.shape[0]
+    modified = P[0, 7] > 0.5
+    R00, R01, R02 = 1.0, 0.0, 0.0
+    R10, R11, R12 = 0.0, 1.0, 0.0
+    R20, R21, R22 = 0.0, 0.0, 1.0
+    o0, o1, o2 = 0.0, 0.0, 0.0
+    fin = 0.0
+    for i in range(n):
+        qi = q[i]
+        fin += qi * 0.0
+        if P[i, 6] > 0.5:
+            th = P[i, 4]
+            di = P[i, 3] + qi + P[i, 5]
+        else:
+            th = P[i, 4] + qi + P[i, 5]
+            di = P[i, 3]
+        st, ct = _sincos(th)
+        S[i, 15] = ct
+        S[i, 16] = st
+        ca = P[i, 1]
+        sa = P[i, 2]
+        a = P[i, 0]
+        if not modified:
+            # joint axis: z of frame i-1 through its origin
+            z0, z1, z2 = R02, R12, R22
+            x0, x1, x2 = o0, o1, o2
+            # R <- R Rz(theta) Rx(alpha), column by column; o <- o + a x_new + d z_old
+            u0 = ct * R00 + st * R01
+            u1 = ct * R10 + st * R11
+            u2 = ct * R20 + st * R21
+            v0 = ct * R01 - st * R00
+            v1 = ct * R11 - st * R10
+            v2 = ct * R21 - st * R20
+            o0 += a * u0 + di * R02
+            o1 += a * u1 + di * R12
+            o2 += a * u2 + di * R22
+            R00, R10, R20 = u0, u1, u2
+            R01, R11, R21, R02, R12, R22 = (ca * v0 + sa * R02, ca * v1 + sa * R12,
+                                            ca * v2 + sa * R22, ca * R02 - sa * v0,
+                                            ca * R12 - sa * v1, ca * R22 - sa * v2)
+        else:
+            # R <- R Rx(alpha) Rz(theta); o <- o + a x_old + d z_new
+            v0 = ca * R01 + sa * R02
+            v1 = ca * R11 + sa * R12
+            v2 = ca * R21 + sa * R22
+            w0_ = ca * R02 - sa * R01
+            w1_ = ca * R12 - sa * R11
+            w2_ = ca * R22 - sa * R21
+            o0 += a * R00 + di * w0_
+            o1 += a * R10 + di * w1_
+            o2 += a * R20 + di * w2_
+            R00, R10, R20, R01, R11, R21 = (ct * R00 + st * v0, ct * R10 + st * v1,
+                                            ct * R20 + st * v2, ct * v0 - st * R00,
+                                            ct * v1 - st * R10, ct * v2 - st * R20)
+            R02, R12, R22 = w0_, w1_, w2_
+        if modified:
+            z0, z1, z2 = R02, R12, R22
+            x0, x1, x2 = o0, o1, o2
+        if P[i, 6] > 0.5:
+            S[i, 0] = 0.0
+            S[i, 1] = 0.0
+            S[i, 2] = 0.0
+            S[i, 3] = z0
+            S[i, 4] = z1
+            S[i, 5] = z2
+        else:
+            S[i, 0] = z0
+            S[i, 1] = z1
+            S[i, 2] = z2
+            S[i, 3] = x1 * z2 - x2 * z1
+            S[i, 4] = x2 * z0 - x0 * z2
+            S[i, 5] = x0 * z1 - x1 * z0
+        m = P[i, 8]
+        r0 = P[i, 9]
+        r1 = P[i, 10]
+        r2 = P[i, 11]
+        c0 = o0 + R00 * r0 + R01 * r1 + R02 * r2
+        c1 = o1 + R10 * r0 + R11 * r1 + R12 * r2
+        c2 = o2 + R20 * r0 + R21 * r1 + R22 * r2
+        ixx = P[i, 12]
+        iyy = P[i, 13]
+        izz = P[i, 14]
+        ixy = P[i, 15]
+        ixz = P[i, 16]
+        iyz = P[i, 17]
+        # T = R I, then R I R^T (upper triangle) + m (|c|^2 1 - c c^T)
+        if ixy == 0.0 and ixz == 0.0 and iyz == 0.0:  # principal axes: the common case
+            T00, T01, T02 = R00 * ixx, R01 * iyy, R02 * izz
+            T10, T11, T12 = R10 * ixx, R11 * iyy, R12 * izz
+            T20, T21, T22 = R20 * ixx, R21 * iyy, R22 * izz
+        else:
+            T00 = R00 * ixx + R01 * ixy + R02 * ixz
+            T01 = R00 * ixy + R01 * iyy + R02 * iyz
+            T02 = R00 * ixz + R01 * iyz + R02 * izz
+            T10 = R10 * ixx + R11 * ixy + R12 * ixz
+            T11 = R10 * ixy + R11 * iyy + R12 * iyz
+            T12 = R10 * ixz + R11 * iyz + R12 * izz
+            T20 = R20 * ixx + R21 * ixy + R22 * ixz
+            T21 = R20 * ixy + R21 * iyy + R22 * iyz
+            T22 = R20 * ixz + R21 * iyz + R22 * izz
+        mc0 = m * c0
+        mc1 = m * c1
+        mc2 = m * c2
+        S[i, 6] = mc0
+        S[i, 7] = mc1
+        S[i, 8] = mc2
+        S[i, 9] = T00 * R00 + T01 * R01 + T02 * R02 + mc1 * c1 + mc2 * c2
+        S[i, 10] = T10 * R10 + T11 * R11 + T12 * R12 + mc0 * c0 + mc2 * c2
+        S[i, 11] = T20 * R20 + T21 * R21 + T22 * R22 + mc0 * c0 + mc1 * c1
+        S[i, 12] = T00 * R10 + T01 * R11 + T02 * R12 - mc0 * c1
+        S[i, 13] = T00 * R20 + T01 * R21 + T02 * R22 - mc0 * c2
+        S[i, 14] = T10 * R20 + T11 * R21 + T12 * R22 - mc1 * c2
+    # composite bodies from the tip inward
+    Mt = 0.0
+    H0 = 0.0
+    H1 = 0.0
+    H2 = 0.0
+    Jxx = 0.0
+    Jyy = 0.0
+    Jzz = 0.0
+    Jxy = 0.0
+    Jxz = 0.0
+    Jyz = 0.0
+    for i in range(n - 1, -1, -1):
+        Mt += P[i, 8]
+        H0 += S[i, 6]
+        H1 += S[i, 7]
+        H2 += S[i, 8]
+        Jxx += S[i, 9]
+        Jyy += S[i, 10]
+        Jzz += S[i, 11]
+        Jxy += S[i, 12]
+        Jxz += S[i, 13]
+        Jyz += S[i, 14]
+        w0 = S[i, 0]
+        w1 = S[i, 1]
+        w2 = S[i, 2]
+        v0 = S[i, 3]
+        v1 = S[i, 4]
+        v2 = S[i, 5]
+        # L = J w + H x v ; f = Mt v + w x H
+        L0 = Jxx * w0 + Jxy * w1 + Jxz * w2 + H1 * v2 - H2 * v1
+        L1 = Jxy * w0 + Jyy * w1 + Jyz * w2 + H2 * v0 - H0 * v2
+        L2 = Jxz * w0 + Jyz * w1 + Jzz * w2 + H0 * v1 - H1 * v0
+        F0 = Mt * v0 + w1 * H2 - w2 * H1
+        F1 = Mt * v1 + w2 * H0 - w0 * H2
+        F2 = Mt * v2 + w0 * H1 - w1 * H0
+        for j in range(i + 1):
+            x = (S[j, 0] * L0 + S[j, 1] * L1 + S[j, 2] * L2
+                 + S[j, 3] * F0 + S[j, 4] * F1 + S[j, 5] * F2)
+            M[j, i] = x
+            M[i, j] = x
+        M[i, i] += P[i, 18]
+    return fin == 0.0
+
+
+@_inner
+def _chol_solve(M, b, x, d):  # type: ignore[no-untyped-def]
+    """Solve M x = b for symmetric positive definite M by L D L^T (no square roots): the
+    lower triangle of M is overwritten by L D, d (n,) receives 1 / D. Returns False if M is
+    not positive definite."""
+    n = M.shape[0]
+    for j in range(n):
+        s = M[j, j]
+        for k in range(j):
+            s -= M[j, k] * M[j, k] * d[k]
+        if not s > 0.0:
+            return False
+        d[j] = 1.0 / s
+        for i in range(j + 1, n):
+            s = M[i, j]
+            for k in range(j):
+                s -= M[i, k] * M[j, k] * d[k]
+            M[i, j] = s
+    for i in range(n):
+        s = b[i]
+        for k in range(i):
+            s -= M[i, k] * d[k] * x[k]
+        x[i] = s
+    for i in range(n):
+        x[i] *= d[i]
+    for i in range(n - 1, -1, -1):
+        s = x[i]
+        for k in range(i + 1, n):
+            s -= M[k, i] * d[i] * x[k]
+        x[i] = s
+    return True
+
+
+@_inner
+def _fd(q, qd, tau, P, g, out, S, M, h):  # type: ignore[no-untyped-def]
+    """Joint accelerations for one state into out; returns 0 ok, 1 not finite, 2 not SPD."""
+    n = q.shape[0]
+    ok2 = _crba(q, P, M, S)
+    ok = _rne(q, qd, qd, P, g, True, h, S, False, True)
+    fin = 0.0
+    for i in range(n):
+        fin += tau[i] * 0.0
+        h[i] = tau[i] - h[i]
+    if not (ok and ok2 and fin == 0.0):
+        return 1
+    if not _chol_solve(M, h, out, S[:, 0]):
+        return 2
+    return 0
 
 
 # ----------------------------------------------------------------------------- one state
@@ -229,3 +714,57 @@ def cor_many(q, qd, P):  # type: ignore[no-untyped-def]
     if not good.all():
         raise NonFiniteError("q, qd: not finite")
     return out
+
+
+@_entry("int64(float64[::1], float64[::1], float64[::1], float64[:, ::1], float64[::1], "
+        "float64[:, ::1], float64[:, ::1])")
+def rk4_const(q0, qd0, tau, P, t, Q, QD):  # type: ignore[no-untyped-def]
+    """Integrate qdd = FD(q, qd, tau) on the grid t; write samples into Q, QD (K, n).
+
+    Returns the number of samples written (K when the run completed; fewer when the state
+    stopped being finite or the mass matrix stopped being positive definite)."""
+    n = P.shape[0] - 1
+    K = t.shape[0]
+    g = P[n, :3]
+    S = np.empty((n, SC))
+    M = np.empty((n, n))
+    h = np.empty(n)
+    q = np.empty(n)
+    v = np.empty(n)
+    k1 = np.empty(n)
+    k2 = np.empty(n)
+    k3 = np.empty(n)
+    k4 = np.empty(n)
+    for i in range(n):
+        Q[0, i] = q0[i]
+        QD[0, i] = qd0[i]
+    for k in range(K - 1):
+        dt = t[k + 1] - t[k]
+        x = Q[k]
+        xd = QD[k]
+        if _fd(x, xd, tau, P, g, k1, S, M, h) != 0:
+            return k + 1
+        for i in range(n):
+            q[i] = x[i] + 0.5 * dt * xd[i]
+            v[i] = xd[i] + 0.5 * dt * k1[i]
+        if _fd(q, v, tau, P, g, k2, S, M, h) != 0:
+            return k + 1
+        for i in range(n):
+            q[i] = x[i] + 0.5 * dt * (xd[i] + 0.5 * dt * k1[i])
+            v[i] = xd[i] + 0.5 * dt * k2[i]
+        if _fd(q, v, tau, P, g, k3, S, M, h) != 0:
+            return k + 1
+        for i in range(n):
+            q[i] = x[i] + dt * (xd[i] + 0.5 * dt * k2[i])
+            v[i] = xd[i] + dt * k3[i]
+        if _fd(q, v, tau, P, g, k4, S, M, h) != 0:
+            return k + 1
+        fin = 0.0
+        for i in range(n):
+            # position: q + dt (v1 + 2 v2 + 2 v3 + v4) / 6 with v_j the stage velocities
+            Q[k + 1, i] = x[i] + dt * xd[i] + dt * dt / 6.0 * (k1[i] + k2[i] + k3[i])
+            QD[k + 1, i] = xd[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+            fin += Q[k + 1, i] * 0.0 + QD[k + 1, i] * 0.0
+        if fin != 0.0:
+            return k + 1
+    return K

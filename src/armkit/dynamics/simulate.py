@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from armkit.dynamics import _kernels as K
-from armkit.dynamics._sim_kernels import rk4_const
+from armkit.dynamics._kernels import rk4_const
 from armkit.dynamics.rne import _P, _states
 from armkit.errors import NoSolutionError, ParameterError, ShapeError
 
