@@ -166,3 +166,20 @@ def test_puma_effective_forearm():
         z2 = frames[2][:3, 2]
         v = wrist - elbow
         assert np.linalg.norm(v - (v @ z2) * z2) == pytest.approx(L, abs=1e-12)
+
+
+def test_table_11_4_cylindrical_arm():
+    """Table 11.4: T = [[c1, 0, -s1, -s1 d3], [s1, 0, c1, c1 d3], [0, -1, 0, d1 + d2]];
+    inverting the last column: theta1 = Atan2(y, -x) (notes' order: Atan2(c1 d3, s1 d3)),
+    d2 = z - d1, d3 = sqrt(x^2 + y^2)."""
+    arm = get("cylindrical3")
+    t1, d2, d3 = 0.8, 0.35, 0.6
+    s1, c1 = math.sin(t1), math.cos(t1)
+    T = np.array([[c1, 0, -s1, -s1 * d3], [s1, 0, c1, c1 * d3], [0, -1, 0, 0.5 + d2],
+                  [0, 0, 0, 1.0]])
+    np.testing.assert_allclose(arm.fk([t1, d2, d3]), T, atol=1e-12)
+    (sol,) = ik_all(arm, T)
+    assert sol.ok and sol.config == frozenset() and sol.task == ("x", "y", "z")
+    np.testing.assert_allclose(sol.q, [t1, d2, d3], atol=1e-12)
+    x, y = T[0, 3], T[1, 3]
+    assert float(notes_atan2(y, -x)) == pytest.approx(t1, abs=1e-14)
