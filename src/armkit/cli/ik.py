@@ -100,8 +100,9 @@ def register(sub: Any) -> None:
                        "roll pitch yaw). Closed form where the robot has one, numeric "
                        "otherwise. Exit 0 when solved, 1 when there is no solution.")
     p.add_argument("robot", help="zoo name or robot file")
-    p.add_argument("pose", nargs="+", metavar="x y z [roll pitch yaw]",
-                   help="tool position, optionally roll pitch yaw")
+    p.add_argument("pose", nargs="+", metavar="X",
+                   help="the tool pose: x y z, or x y z roll pitch yaw (R = Rz(yaw) "
+                   "Ry(pitch) Rx(roll))")
     p.add_argument("--all", action="store_true",
                    help="every closed-form branch (out-of-limit ones included)")
     p.add_argument("--config", default=None,
