@@ -41,6 +41,9 @@ def test_transformation_round_trip(cell):
     assert got.robot == "puma560" and got.taught_by == "ann"
     assert got.taught_at.endswith("+00:00")
     assert loc.taught_at == got.taught_at
+    for a in (got.pose, got.trans, got.joints, cell.locations()[0].pose):
+        with pytest.raises(ValueError, match="read-only"):
+            a[0] = 1.0  # the record is frozen, and so are its arrays
 
 
 def test_precision_point(cell):

@@ -39,6 +39,7 @@ def _samples(t: Any, q: Any, what: str) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _arrays(t: bytes, q: bytes, n: int, m: int) -> tuple[np.ndarray, np.ndarray]:
+    # read-only views of private copies: the records holding them are frozen
     return (np.frombuffer(t, dtype=_F8).copy(),
             np.frombuffer(q, dtype=_F8).reshape(n, m).copy())
 

@@ -72,6 +72,12 @@ def _path_point(p: Any, i: int) -> PathPoint:
     return PathPoint(pp.location, speed, dwell)
 
 
+def _frozen(a: np.ndarray | None) -> np.ndarray | None:
+    if a is not None:
+        a.setflags(write=False)
+    return a
+
+
 def _number_lists(texts: Sequence[str | None]) -> list[Any]:
     """JSON lists of numbers (or None) -> float64 arrays (or None), parsed in one go."""
     present = [t for t in texts if t]
@@ -123,9 +129,10 @@ class LocationsMixin:
         if kind == "precision":
             v = loads(value)
             q = _units.joints_to_si(v, self._revolute(robot, len(v)), units)
-            return Location(name, kind, None, None, q, cfg, robot, by, at)
+            return Location(name, kind, None, None, _frozen(q), cfg, robot, by, at)
         tr = _units.trans_to_si(loads(value), units)
-        return Location(name, kind, _pose_of_trans(tr), tr, q, cfg, robot, by, at)
+        return Location(name, kind, _frozen(_pose_of_trans(tr)), _frozen(tr), _frozen(q), cfg,
+                        robot, by, at)
 
     def _loc_row(self, name: str) -> Any:
         rows = self._db.query(f"SELECT id, {_LOC_COLS} FROM locations WHERE name = ?", (name,))
@@ -249,6 +256,8 @@ class LocationsMixin:
             scale = np.array(_units._trans_scales(units))
             tr = np.where(scale != 1.0, tr * scale, tr)
             T = _pose_of_trans(tr)
+            T.setflags(write=False)  # the records are frozen: so are their arrays
+            tr.setflags(write=False)
             poses = {i: (T[k], tr[k]) for k, i in enumerate(trans)}
         qs: dict[int, np.ndarray] = {}
         groups: dict[tuple[Any, int], list[int]] = {}
@@ -261,6 +270,7 @@ class LocationsMixin:
             a = np.array([values[i] if rows[i][1] == "precision" else joints[i] for i in idx],
                          dtype=np.float64)
             a = np.where(scale != 1.0, a * scale, a)
+            a.setflags(write=False)
             qs.update(zip(idx, a))
         out: list[Location] = []
         empty: frozenset[str] = frozenset()
