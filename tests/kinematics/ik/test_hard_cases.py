@@ -1,14 +1,17 @@
 """The hard cases of tests/data/ik_hard_cases.json (near-singular, on limits, tiny moves)."""
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
-from tests.conftest import load_data
 
 from armkit.kinematics.ik import IKStatus, ik, ik_all
 from armkit.models import get
 
-CASES = load_data("ik_hard_cases.json")["cases"]
+DATA = Path(__file__).resolve().parents[2] / "data" / "ik_hard_cases.json"
+CASES = json.loads(DATA.read_text())["cases"]
 
 
 @pytest.mark.parametrize("case", CASES, ids=[f"{c['robot']}-{c['kind']}-{i}"
