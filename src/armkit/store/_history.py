@@ -39,9 +39,12 @@ def _samples(t: Any, q: Any, what: str) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _arrays(t: bytes, q: bytes, n: int, m: int) -> tuple[np.ndarray, np.ndarray]:
-    # read-only views of private copies: the records holding them are frozen
-    return (np.frombuffer(t, dtype=_F8).copy(),
-            np.frombuffer(q, dtype=_F8).reshape(n, m).copy())
+    # private copies, read-only: the records holding them are frozen
+    ta = np.frombuffer(t, dtype=_F8).copy()
+    qa = np.frombuffer(q, dtype=_F8).reshape(n, m).copy()
+    ta.setflags(write=False)
+    qa.setflags(write=False)
+    return ta, qa
 
 
 def _ends(first: bytes | None, last: bytes | None) -> float:
