@@ -241,7 +241,9 @@ class Trajectory:
         else:
             r = np.einsum("pk,knpj->nkj", V, d.take(idx, axis=0))
         oshape = tshape + self._shape
-        return [np.ascontiguousarray(r[i]).reshape(oshape) for i in range(len(orders))]
+        if r.shape[1:] == oshape:                 # (K, J): the rows are the answers
+            return list(r)
+        return [r[i].reshape(oshape) for i in range(len(orders))]
 
     def _stack(self, orders: tuple[int, ...]) -> np.ndarray:
         """Coefficients of the requested derivatives: (S, len(orders), P, J)."""
