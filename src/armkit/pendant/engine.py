@@ -97,7 +97,9 @@ class Pendant:
         self.cell = cell
         self.by = by
         self._register_robot()
-        self.ctl = Controller(self.robot, cell.description(), sample_dt=sample_dt, q0=q0)
+        # no time budget: a teaching session may jog for hours of simulated time
+        self.ctl = Controller(self.robot, cell.description(), sample_dt=sample_dt, q0=q0,
+                              max_time=math.inf)
         self.path_name = path
         self.mode = "joint"
         self.linear_step = 0.0
