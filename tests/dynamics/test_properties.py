@@ -167,3 +167,48 @@ def test_base_transform_rotates_gravity_only() -> None:
     np.testing.assert_allclose(side.inverse_dynamics(q, qd, qdd),
                                r.inverse_dynamics(q, qd, qdd, gravity=g_local), atol=1e-11)
     np.testing.assert_allclose(side.mass_matrix(q), r.mass_matrix(q), atol=1e-12)
+
+
+def test_threaded_batches_equal_one_thread() -> None:
+    from armkit.dynamics import _kernels as K
+    from armkit.dynamics.rne import _P
+
+    r = get("puma560")
+    rng = np.random.default_rng(4)
+    N = K.PARALLEL_MIN + 77
+    Q, QD, QDD = (rng.uniform(-1, 1, (N, 6)) for _ in range(3))
+    P = _P(r, True, True, None, None)
+    np.testing.assert_array_equal(r.inverse_dynamics(Q, QD, QDD), K.rne_serial(Q, QD, QDD, P))
+    np.testing.assert_array_equal(r.mass_matrix(Q), K.mass_serial(Q, P))
+    np.testing.assert_array_equal(r.gravity_torque(Q), K.grav_serial(Q, P))
+    np.testing.assert_array_equal(r.forward_dynamics(Q, QD, QDD), K.fd_serial(Q, QD, QDD, P))
+    np.testing.assert_array_equal(r.coriolis(Q, QD), K.cor_serial(Q, QD, P))
+    bad = Q.copy()
+    bad[N - 3, 2] = np.nan
+    with pytest.raises(ValueError, match="finite"):
+        r.mass_matrix(bad)
+
+
+def _child_batch(conn) -> None:  # type: ignore[no-untyped-def]
+    r = get("puma560")
+    Q = np.zeros((2000, 6))
+    conn.send(float(r.mass_matrix(Q)[0, 0, 0]))
+    conn.close()
+
+
+def test_batches_work_in_a_forked_child() -> None:
+    """GNU OpenMP kills a forked child that starts threads after its parent did: the
+    child runs batches on one thread."""
+    import multiprocessing as mp
+
+    if "fork" not in mp.get_all_start_methods():
+        pytest.skip("no fork on this platform")
+    r = get("puma560")
+    expected = float(r.mass_matrix(np.zeros((2000, 6)))[0, 0, 0])  # parent uses threads
+    ctx = mp.get_context("fork")
+    a, b = ctx.Pipe()
+    p = ctx.Process(target=_child_batch, args=(b,))
+    p.start()
+    p.join(60)
+    assert p.exitcode == 0
+    assert a.recv() == expected

@@ -595,96 +595,191 @@ def cor_one(q, qd, P, C):  # type: ignore[no-untyped-def]
 
 
 # ----------------------------------------------------------------------------- batches
-# prange over chunks of rows, one scratch array per chunk
+# Each batch runs through a rows function (states k0..k1-1, one scratch array) called by a
+# one-thread entry point, or by a threaded one that hands chunks of CHUNK states to the
+# threads one at a time (chunk size 1, so a core busy with other work cannot hold half the
+# batch). The threaded kernels are compiled, or loaded from the cache, on first use.
+
+#: states per chunk of a threaded batch
+CHUNK = 64
+#: below this many states (about 0.1 ms of work) a batch runs on one thread
+PARALLEL_MIN = 512
+
+
 @_inner
-def _chunks(N):  # type: ignore[no-untyped-def]
-    c = (N + 63) // 64
-    return c
+def _rne_rows(q, qd, qdd, P, out, k0, k1):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    S = np.empty((n, NS))
+    g = P[n, :3]
+    ok = True
+    for k in range(k0, k1):
+        ok &= _rne(q[k], qd[k], qdd[k], P, g, True, out[k], S)
+    return ok
 
 
-@_entry(f"{_M}({_M}, {_M}, {_M}, {_M})", parallel=True)
-def rne_many(q, qd, qdd, P):  # type: ignore[no-untyped-def]
+@_inner
+def _grav_rows(q, P, out, k0, k1):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    S = np.empty((n, NS))
+    z = np.zeros(n)
+    g = P[n, :3]
+    ok = True
+    for k in range(k0, k1):
+        ok &= _rne(q[k], z, z, P, g, False, out[k], S)
+    return ok
+
+
+@_inner
+def _mass_rows(q, P, out, k0, k1):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    S = np.empty((n, SC))
+    ok = True
+    for k in range(k0, k1):
+        ok &= _crba(q[k], P, out[k], S)
+    return ok
+
+
+@_inner
+def _fd_rows(q, qd, tau, P, out, k0, k1):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    S = np.empty((n, SC))
+    M = np.empty((n, n))
+    h = np.empty(n)
+    g = P[n, :3]
+    worst = 0
+    for k in range(k0, k1):
+        worst = max(worst, _fd(q[k], qd[k], tau[k], P, g, out[k], S, M, h))
+    return worst
+
+
+@_inner
+def _cor_rows(q, qd, P, out, k0, k1):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    S = np.empty((n, NS))
+    a = np.empty(n)
+    b = np.empty(n)
+    t = np.empty(n)
+    z = np.empty(n)
+    ok = True
+    for k in range(k0, k1):
+        ok &= _coriolis(q[k], qd[k], P, out[k], S, a, b, t, z)
+    return ok
+
+
+@_inner
+def _check3(q, qd, qdd, P):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
     N = q.shape[0]
     if (q.shape[1] != n or qd.shape[1] != n or qdd.shape[1] != n or qd.shape[0] != N
             or qdd.shape[0] != N):
         raise ShapeError("q, qd, qdd: wrong shape")
-    out = np.empty((N, n))
-    C = _chunks(N)
-    good = np.empty(C, dtype=np.bool_)
-    g = P[n, :3]
-    for c in prange(C):
-        S = np.empty((n, NS))
-        ok = True
-        for k in range(c * 64, min(N, c * 64 + 64)):
-            ok &= _rne(q[k], qd[k], qdd[k], P, g, True, out[k], S)
-        good[c] = ok
-    if not good.all():
+
+
+@_inner
+def _check2(q, qd, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[1] != n or qd.shape[1] != n or qd.shape[0] != q.shape[0]:
+        raise ShapeError("q, qd: wrong shape")
+
+
+_SIG3 = f"{_M}({_M}, {_M}, {_M}, {_M})"
+_SIG1 = f"{_M}({_M}, {_M})"
+_SIGM = f"float64[:, :, ::1]({_M}, {_M})"
+_SIGC = f"float64[:, :, ::1]({_M}, {_M}, {_M})"
+
+
+@_entry(_SIG3)
+def rne_serial(q, qd, qdd, P):  # type: ignore[no-untyped-def]
+    _check3(q, qd, qdd, P)
+    out = np.empty((q.shape[0], P.shape[0] - 1))
+    if not _rne_rows(q, qd, qdd, P, out, 0, q.shape[0]):
         raise NonFiniteError("q, qd, qdd: not finite")
     return out
 
 
-@_entry(f"{_M}({_M}, {_M})", parallel=True)
-def grav_many(q, P):  # type: ignore[no-untyped-def]
-    n = P.shape[0] - 1
+def _rne_threads(q, qd, qdd, P):  # type: ignore[no-untyped-def]
+    _check3(q, qd, qdd, P)
     N = q.shape[0]
-    if q.shape[1] != n:
+    out = np.empty((N, P.shape[0] - 1))
+    bad = 0
+    for c in prange((N + CHUNK - 1) // CHUNK):
+        if not _rne_rows(q, qd, qdd, P, out, c * CHUNK, min(N, c * CHUNK + CHUNK)):
+            bad += 1
+    if bad:
+        raise NonFiniteError("q, qd, qdd: not finite")
+    return out
+
+
+@_entry(_SIG1)
+def grav_serial(q, P):  # type: ignore[no-untyped-def]
+    if q.shape[1] != P.shape[0] - 1:
         raise ShapeError("q: wrong shape")
-    out = np.empty((N, n))
-    C = _chunks(N)
-    good = np.empty(C, dtype=np.bool_)
-    z = np.zeros(n)
-    g = P[n, :3]
-    for c in prange(C):
-        S = np.empty((n, NS))
-        ok = True
-        for k in range(c * 64, min(N, c * 64 + 64)):
-            ok &= _rne(q[k], z, z, P, g, False, out[k], S)
-        good[c] = ok
-    if not good.all():
+    out = np.empty((q.shape[0], P.shape[0] - 1))
+    if not _grav_rows(q, P, out, 0, q.shape[0]):
         raise NonFiniteError("q: not finite")
     return out
 
 
-@_entry(f"float64[:, :, ::1]({_M}, {_M})", parallel=True)
-def mass_many(q, P):  # type: ignore[no-untyped-def]
-    n = P.shape[0] - 1
+def _grav_threads(q, P):  # type: ignore[no-untyped-def]
+    if q.shape[1] != P.shape[0] - 1:
+        raise ShapeError("q: wrong shape")
     N = q.shape[0]
+    out = np.empty((N, P.shape[0] - 1))
+    bad = 0
+    for c in prange((N + CHUNK - 1) // CHUNK):
+        if not _grav_rows(q, P, out, c * CHUNK, min(N, c * CHUNK + CHUNK)):
+            bad += 1
+    if bad:
+        raise NonFiniteError("q: not finite")
+    return out
+
+
+@_entry(_SIGM)
+def mass_serial(q, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
     if q.shape[1] != n:
         raise ShapeError("q: wrong shape")
+    out = np.empty((q.shape[0], n, n))
+    if not _mass_rows(q, P, out, 0, q.shape[0]):
+        raise NonFiniteError("q: not finite")
+    return out
+
+
+def _mass_threads(q, P):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[1] != n:
+        raise ShapeError("q: wrong shape")
+    N = q.shape[0]
     out = np.empty((N, n, n))
-    C = _chunks(N)
-    good = np.empty(C, dtype=np.bool_)
-    for c in prange(C):
-        S = np.empty((n, SC))
-        ok = True
-        for k in range(c * 64, min(N, c * 64 + 64)):
-            ok &= _crba(q[k], P, out[k], S)
-        good[c] = ok
-    if not good.all():
+    bad = 0
+    for c in prange((N + CHUNK - 1) // CHUNK):
+        if not _mass_rows(q, P, out, c * CHUNK, min(N, c * CHUNK + CHUNK)):
+            bad += 1
+    if bad:
         raise NonFiniteError("q: not finite")
     return out
 
 
-@_entry(f"{_M}({_M}, {_M}, {_M}, {_M})", parallel=True)
-def fd_many(q, qd, tau, P):  # type: ignore[no-untyped-def]
-    n = P.shape[0] - 1
+@_entry(_SIG3)
+def fd_serial(q, qd, tau, P):  # type: ignore[no-untyped-def]
+    _check3(q, qd, tau, P)
+    out = np.empty((q.shape[0], P.shape[0] - 1))
+    st = _fd_rows(q, qd, tau, P, out, 0, q.shape[0])
+    if st == 1:
+        raise NonFiniteError("q, qd, tau: not finite")
+    if st == 2:
+        raise ValueError("mass matrix is not positive definite")
+    return out
+
+
+def _fd_threads(q, qd, tau, P):  # type: ignore[no-untyped-def]
+    _check3(q, qd, tau, P)
     N = q.shape[0]
-    if (q.shape[1] != n or qd.shape[1] != n or tau.shape[1] != n or qd.shape[0] != N
-            or tau.shape[0] != N):
-        raise ShapeError("q, qd, tau: wrong shape")
-    out = np.empty((N, n))
-    C = _chunks(N)
+    out = np.empty((N, P.shape[0] - 1))
+    C = (N + CHUNK - 1) // CHUNK
     st = np.zeros(C, dtype=np.int64)
-    g = P[n, :3]
     for c in prange(C):
-        S = np.empty((n, SC))
-        M = np.empty((n, n))
-        h = np.empty(n)
-        worst = 0
-        for k in range(c * 64, min(N, c * 64 + 64)):
-            worst = max(worst, _fd(q[k], qd[k], tau[k], P, g, out[k], S, M, h))
-        st[c] = worst
+        st[c] = _fd_rows(q, qd, tau, P, out, c * CHUNK, min(N, c * CHUNK + CHUNK))
     if (st == 1).any():
         raise NonFiniteError("q, qd, tau: not finite")
     if (st == 2).any():
@@ -692,28 +787,96 @@ def fd_many(q, qd, tau, P):  # type: ignore[no-untyped-def]
     return out
 
 
-@_entry(f"float64[:, :, ::1]({_M}, {_M}, {_M})", parallel=True)
-def cor_many(q, qd, P):  # type: ignore[no-untyped-def]
+@_entry(_SIGC)
+def cor_serial(q, qd, P):  # type: ignore[no-untyped-def]
+    _check2(q, qd, P)
     n = P.shape[0] - 1
-    N = q.shape[0]
-    if q.shape[1] != n or qd.shape[1] != n or qd.shape[0] != N:
-        raise ShapeError("q, qd: wrong shape")
-    out = np.empty((N, n, n))
-    C = _chunks(N)
-    good = np.empty(C, dtype=np.bool_)
-    for c in prange(C):
-        S = np.empty((n, NS))
-        a = np.empty(n)
-        b = np.empty(n)
-        t = np.empty(n)
-        z = np.empty(n)
-        ok = True
-        for k in range(c * 64, min(N, c * 64 + 64)):
-            ok &= _coriolis(q[k], qd[k], P, out[k], S, a, b, t, z)
-        good[c] = ok
-    if not good.all():
+    out = np.empty((q.shape[0], n, n))
+    if not _cor_rows(q, qd, P, out, 0, q.shape[0]):
         raise NonFiniteError("q, qd: not finite")
     return out
+
+
+def _cor_threads(q, qd, P):  # type: ignore[no-untyped-def]
+    _check2(q, qd, P)
+    n = P.shape[0] - 1
+    N = q.shape[0]
+    out = np.empty((N, n, n))
+    bad = 0
+    for c in prange((N + CHUNK - 1) // CHUNK):
+        if not _cor_rows(q, qd, P, out, c * CHUNK, min(N, c * CHUNK + CHUNK)):
+            bad += 1
+    if bad:
+        raise NonFiniteError("q, qd: not finite")
+    return out
+
+
+_THREADED: dict[str, Any] = {}
+_SOURCES = {"rne": (_rne_threads, _SIG3), "grav": (_grav_threads, _SIG1),
+            "mass": (_mass_threads, _SIGM), "fd": (_fd_threads, _SIG3),
+            "cor": (_cor_threads, _SIGC)}
+
+
+def threaded(name: str) -> Any:
+    """The threaded batch kernel ``name`` (compiled or loaded from cache on first use),
+    called with numba's parallel chunk size 1 (chunks go to the threads one by one)."""
+    fn = _THREADED.get(name)
+    if fn is None:
+        import numba
+
+        kernel = _entry(_SOURCES[name][1], parallel=True)(_SOURCES[name][0])
+
+        def fn(*args: Any) -> Any:
+            old = numba.set_parallel_chunksize(1)
+            try:
+                return kernel(*args)
+            finally:
+                numba.set_parallel_chunksize(old)
+
+        _THREADED[name] = fn
+    return fn
+
+
+def _use_threads(N: int) -> bool:
+    from armkit._accel import ENABLED
+    from armkit.kinematics._fk_kernels import _FORKED
+
+    return ENABLED and N >= PARALLEL_MIN and not _FORKED[0]
+
+
+def rne_many(q, qd, qdd, P):  # type: ignore[no-untyped-def]
+    """tau (N, n) for a batch (one thread below PARALLEL_MIN states or in a forked child)."""
+    if _use_threads(q.shape[0]):
+        return threaded("rne")(q, qd, qdd, P)
+    return rne_serial(q, qd, qdd, P)
+
+
+def grav_many(q, P):  # type: ignore[no-untyped-def]
+    """Gravity torques (N, n) for a batch."""
+    if _use_threads(q.shape[0]):
+        return threaded("grav")(q, P)
+    return grav_serial(q, P)
+
+
+def mass_many(q, P):  # type: ignore[no-untyped-def]
+    """Mass matrices (N, n, n) for a batch."""
+    if _use_threads(q.shape[0]):
+        return threaded("mass")(q, P)
+    return mass_serial(q, P)
+
+
+def fd_many(q, qd, tau, P):  # type: ignore[no-untyped-def]
+    """Joint accelerations (N, n) for a batch."""
+    if _use_threads(q.shape[0]):
+        return threaded("fd")(q, qd, tau, P)
+    return fd_serial(q, qd, tau, P)
+
+
+def cor_many(q, qd, P):  # type: ignore[no-untyped-def]
+    """Coriolis matrices (N, n, n) for a batch."""
+    if _use_threads(q.shape[0]):
+        return threaded("cor")(q, qd, P)
+    return cor_serial(q, qd, P)
 
 
 @_entry("int64(float64[::1], float64[::1], float64[::1], float64[:, ::1], float64[::1], "
