@@ -151,8 +151,12 @@ def test_edit_touchup_insert_rename_delete_timing(cell, pendant):
         pendant.set_timing(9, speed=10)
     with pytest.raises(UnknownNameError):
         pendant.set_timing("NOPE", speed=10)
-    with pytest.raises(ParameterError, match="percentage"):
+    with pytest.raises(ParameterError, match="speed must be 1 to 100"):
         pendant.set_timing("B", speed=0)
+    with pytest.raises(ParameterError, match="dwell must be 0 to 600"):
+        pendant.set_timing("B", dwell=1e9)
+    with pytest.raises(ParameterError, match="wait: expected 0 to 600"):
+        pendant.wait(1e9)
 
 
 def test_record_samples_at_the_set_rate(cell, pendant):
@@ -223,8 +227,8 @@ def test_play_recording_ends_where_it_ended(cell, pendant):
     pendant.move_to(store.Location("x", "precision", None, None, Q0))
     r50 = pendant.play_recording("R1", speed=50)
     assert r50.ok and r50.time == pytest.approx(2 * rec.duration, abs=0.011)
-    with pytest.raises(ParameterError, match="percentage"):
-        pendant.play_recording("R1", speed=0)
+    with pytest.raises(ParameterError, match="from 1 to 100"):
+        pendant.play_recording("R1", speed=0.01)
 
 
 def test_retime_recording(cell, pendant):

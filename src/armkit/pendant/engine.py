@@ -38,6 +38,11 @@ MODES = ("joint", "world", "tool")
 AXES = ("X", "Y", "Z", "RX", "RY", "RZ")
 #: default jog speed, percent of the rated joint speed (a slow, safe teaching speed)
 JOG_SPEED = 10.0
+#: simulated-time budget of a pendant session (s) and the longest single wait or dwell (s)
+SESSION_TIME = 86400.0
+MAX_WAIT = 600.0
+#: slowest playback, percent (slower would make a single motion last for hours)
+MIN_PLAY_SPEED = 1.0
 
 
 def _robot(robot: Any) -> Any:
@@ -97,9 +102,9 @@ class Pendant:
         self.cell = cell
         self.by = by
         self._register_robot()
-        # no time budget: a teaching session may jog for hours of simulated time
+        # a teaching session may jog for hours of simulated time: a day's budget
         self.ctl = Controller(self.robot, cell.description(), sample_dt=sample_dt, q0=q0,
-                              max_time=math.inf)
+                              max_time=SESSION_TIME)
         self.path_name = path
         self.mode = "joint"
         self.linear_step = 0.0
@@ -331,6 +336,11 @@ class Pendant:
                    dwell: float | None = None) -> None:
         """Change the timing of a point of the path (by 1-based index or name): the speed
         (percent) of the motion that reaches it, and the dwell (s) spent there."""
+        if speed is not None and not (math.isfinite(speed) and MIN_PLAY_SPEED <= speed <= 100):
+            raise ParameterError(f"timing: speed must be {MIN_PLAY_SPEED:g} to 100 %, got "
+                                 f"{speed!r}")
+        if dwell is not None and not (math.isfinite(dwell) and 0 <= dwell <= MAX_WAIT):
+            raise ParameterError(f"timing: dwell must be 0 to {MAX_WAIT:g} s, got {dwell!r}")
         with self.cell.transaction():
             pts = self._points()
             if isinstance(point, str) and not point.strip().isdigit():
@@ -434,7 +444,10 @@ class Pendant:
         return info
 
     def wait(self, seconds: float) -> PendantResult:
-        """Stand still (the recording, if any, keeps the pause)."""
+        """Stand still up to :data:`MAX_WAIT` s (the recording, if any, keeps the pause)."""
+        s = float(seconds)
+        if not (math.isfinite(s) and 0 <= s <= MAX_WAIT):
+            raise ParameterError(f"wait: expected 0 to {MAX_WAIT:g} s, got {seconds!r}")
         return self._motion(f"wait {seconds:g} s", lambda: self.ctl.delay(seconds),
                             monitor=100.0)
 
@@ -446,6 +459,12 @@ class Pendant:
         p = self.cell.path(path or self.path_name)
         locs = [self.cell.location(pp.location) for pp in p.points]
         sp = self._play_speed(speed)
+        for i, pp in enumerate(p.points, 1):
+            if (pp.speed is not None and pp.speed < MIN_PLAY_SPEED) or pp.dwell > MAX_WAIT:
+                raise ParameterError(f"path {p.name}, point {i} ({pp.location}): speed "
+                                     f"{pp.speed}% / dwell {pp.dwell} s is outside what the "
+                                     f"pendant plays ({MIN_PLAY_SPEED:g}-100 %, dwell <= "
+                                     f"{MAX_WAIT:g} s); change its timing")
 
         def run() -> None:
             for pp, loc in zip(p.points, locs):
@@ -478,9 +497,9 @@ class Pendant:
     @staticmethod
     def _play_speed(speed: float) -> float:
         x = float(speed)
-        if not (math.isfinite(x) and 0 < x <= 100):
-            raise ParameterError(f"playback speed: expected a percentage in (0, 100], got "
-                                 f"{speed!r}")
+        if not (math.isfinite(x) and MIN_PLAY_SPEED <= x <= 100):
+            raise ParameterError(f"playback speed: expected a percentage from "
+                                 f"{MIN_PLAY_SPEED:g} to 100, got {speed!r}")
         return x
 
     # ------------------------------------------------------------------ programs
@@ -529,4 +548,5 @@ class Pendant:
         return lines
 
 
-__all__ = ["AXES", "JOG_SPEED", "MODES", "Pendant"]
+__all__ = ["AXES", "JOG_SPEED", "MAX_WAIT", "MIN_PLAY_SPEED", "MODES", "SESSION_TIME",
+           "Pendant"]
