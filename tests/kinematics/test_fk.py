@@ -132,3 +132,26 @@ def test_fk_accepts_lists_and_ints():
     r = models.get("planar2")
     assert np.allclose(r.fk([0, 0])[:3, 3], [2, 0, 0])
     assert r.fk([[0, 0], [1, 1]]).shape == (2, 4, 4)
+
+
+@pytest.mark.parametrize("name", models.names())
+def test_jacobian_compiled_and_numpy_paths_agree(name, monkeypatch):
+    from armkit import _accel
+    from armkit.kinematics.jacobian import jacobian
+
+    r = models.get(name)
+    rng = np.random.default_rng(3)
+    Q = rng.uniform(r.qlim[:, 0], r.qlim[:, 1], (5, r.n))
+    for frame in ("base", "tool"):
+        Jc = jacobian(r, Q, frame)
+        monkeypatch.setattr(_accel, "ENABLED", False)
+        Jn = jacobian(r, Q, frame)
+        monkeypatch.setattr(_accel, "ENABLED", True)
+        assert np.abs(Jc - Jn).max() < 1e-12
+        assert np.abs(jacobian(r, Q[0], frame) - Jn[0]).max() < 1e-12
+
+
+def test_jacobian_against_peer_reference():
+    d = load_data("puma560_jacobian.json")
+    r = models.get("puma560")
+    assert np.abs(r.jacobian(np.array(d["q"])) - np.array(d["J"])).max() < 1e-12

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from armkit import _accel
 from armkit.errors import ParameterError
 from armkit.kinematics.check import check_q
 from armkit.kinematics.fk import link_matrices
@@ -40,6 +41,18 @@ def joint_axes(robot: "Robot", q: np.ndarray) -> tuple[np.ndarray, np.ndarray, n
     return sel[..., :3, 2], sel[..., :3, 3], T
 
 
+_HOT: tuple[object, object] | None = None
+
+
+def _load_hot() -> None:
+    """Bind the compiled kernel and the parameter pack once (imports cost ~0.5 us each)."""
+    global _HOT
+    from armkit.kinematics._jac_kernels import jac_one
+    from armkit.kinematics.ik.numeric import pack
+
+    _HOT = (jac_one, pack)
+
+
 def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
     """Geometric Jacobian of the tool point.
 
@@ -56,7 +69,20 @@ def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
     """
     if frame not in ("base", "tool"):
         raise ParameterError(f"frame must be 'base' or 'tool', got {frame!r}")
+    if (_accel.ENABLED and frame == "base" and type(q) is np.ndarray and q.ndim == 1
+            and q.dtype == np.float64 and q.shape[0] == robot.n and q.flags.c_contiguous):
+        # hot path: one compiled call, finiteness checked inside the kernel
+        if _HOT is None:
+            _load_hot()
+        jac_one, pack = _HOT  # type: ignore[misc]
+        P, BT, _ = pack(robot)
+        T = np.empty((4, 4))
+        J = np.empty((6, robot.n))
+        if jac_one(q, P, BT, robot._p.modified, T, J):
+            return J
     qa = check_q(robot, q)
+    if _accel.ENABLED:
+        return _compiled(robot, qa, frame)
     z, o, T = joint_axes(robot, qa)
     p = T[..., None, :3, 3]
     prism = robot._p.prismatic.astype(bool)
@@ -67,3 +93,21 @@ def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
         Rt = np.swapaxes(T[..., :3, :3], -1, -2)
         J = np.concatenate([Rt @ J[..., :3, :], Rt @ J[..., 3:, :]], axis=-2)
     return J
+
+
+def _compiled(robot: "Robot", qa: np.ndarray, frame: str) -> np.ndarray:
+    """The Jacobian from the compiled fk + Jacobian kernel (same maths as the numpy path)."""
+    from armkit.kinematics import _jac_kernels as K
+    from armkit.kinematics.ik.numeric import pack
+
+    P, BT, _ = pack(robot)
+    n = robot.n
+    modified = robot.convention == "modified"
+    Q = np.ascontiguousarray(qa.reshape(-1, n))
+    T = np.empty((Q.shape[0], 4, 4))
+    J = np.empty((Q.shape[0], 6, n))
+    K.jac_many(Q, P, BT, modified, T, J)
+    if frame == "tool":
+        Rt = np.swapaxes(T[:, :3, :3], -1, -2)
+        J = np.concatenate([Rt @ J[:, :3, :], Rt @ J[:, 3:, :]], axis=-2)
+    return J[0] if qa.ndim == 1 else J

@@ -29,6 +29,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 #: armkit.kinematics.fk.fk, bound by Robot.fk on first use (kinematics is the layer above)
 _FK: list[Any] = [None]
+_JAC: list[Any] = [None]
 
 
 def _matrix(x: object, name: str) -> np.ndarray:
@@ -294,10 +295,14 @@ class Robot:
         return fk_symbolic(self, numeric=numeric)
 
     def jacobian(self, q: object, frame: str = "base") -> np.ndarray:
-        """Geometric Jacobian (6, n) of the tool point, rows (vx, vy, vz, wx, wy, wz)."""
-        from armkit.kinematics.jacobian import jacobian
+        """Geometric Jacobian (6, n) of the tool point, rows (vx, vy, vz, wx, wy, wz);
+        (N, 6, n) for q of shape (N, n). ``frame`` is "base" or "tool"."""
+        f = _JAC[0]
+        if f is None:  # bind once, as for fk
+            from armkit.kinematics.jacobian import jacobian as f
 
-        return jacobian(self, q, frame=frame)
+            _JAC[0] = f
+        return f(self, q, frame)
 
     def ik(self, T: object, *, q0: object = None, config: object = None, **kw: Any) -> "IKResult":
         """Inverse kinematics (closed form where the robot has one, numeric otherwise)."""

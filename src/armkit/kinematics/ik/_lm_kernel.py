@@ -22,75 +22,8 @@ import math
 import numpy as np
 
 from armkit._accel import njit
+from armkit.kinematics._jac_kernels import fk_jac
 from armkit.kinematics.ik._verify import fk3x4, wrap_into
-
-
-@njit
-def fk_jac(q, P, BT, modified, T, J):  # type: ignore
-    """Tool pose T (4, 4) and geometric Jacobian J (6, n) in the base frame at q."""
-    n = q.shape[0]
-    R = np.empty((3, 3))
-    p = np.empty(3)
-    for i in range(3):
-        for j in range(3):
-            R[i, j] = BT[0, i, j]
-        p[i] = BT[0, i, 3]
-    z = np.empty((n, 3))
-    o = np.empty((n, 3))
-    Rn = np.empty((3, 3))
-    for i in range(n):
-        qi = q[i]
-        if P[6, i] > 0.5:
-            th = P[4, i]
-            di = P[3, i] + qi + P[5, i]
-        else:
-            th = P[4, i] + qi + P[5, i]
-            di = P[3, i]
-        ct, st = math.cos(th), math.sin(th)
-        cai, sai, ai = P[1, i], P[2, i], P[0, i]
-        if not modified:
-            for m in range(3):
-                z[i, m] = R[m, 2]
-                o[i, m] = p[m]
-            m00, m01, m02, m03 = ct, -st * cai, st * sai, ai * ct
-            m10, m11, m12, m13 = st, ct * cai, -ct * sai, ai * st
-            m20, m21, m22, m23 = 0.0, sai, cai, di
-        else:
-            m00, m01, m02, m03 = ct, -st, 0.0, ai
-            m10, m11, m12, m13 = st * cai, ct * cai, -sai, -sai * di
-            m20, m21, m22, m23 = st * sai, ct * sai, cai, cai * di
-        for r in range(3):
-            x0, x1, x2 = R[r, 0], R[r, 1], R[r, 2]
-            Rn[r, 0] = x0 * m00 + x1 * m10 + x2 * m20
-            Rn[r, 1] = x0 * m01 + x1 * m11 + x2 * m21
-            Rn[r, 2] = x0 * m02 + x1 * m12 + x2 * m22
-            p[r] += x0 * m03 + x1 * m13 + x2 * m23
-        for r in range(3):
-            for c in range(3):
-                R[r, c] = Rn[r, c]
-        if modified:
-            for m in range(3):
-                z[i, m] = R[m, 2]
-                o[i, m] = p[m]
-    for r in range(3):
-        for c in range(3):
-            T[r, c] = R[r, 0] * BT[1, 0, c] + R[r, 1] * BT[1, 1, c] + R[r, 2] * BT[1, 2, c]
-        T[r, 3] = p[r] + R[r, 0] * BT[1, 0, 3] + R[r, 1] * BT[1, 1, 3] + R[r, 2] * BT[1, 2, 3]
-    T[3, 0] = 0.0
-    T[3, 1] = 0.0
-    T[3, 2] = 0.0
-    T[3, 3] = 1.0
-    for i in range(n):
-        zx, zy, zz = z[i, 0], z[i, 1], z[i, 2]
-        if P[6, i] > 0.5:
-            J[0, i], J[1, i], J[2, i] = zx, zy, zz
-            J[3, i], J[4, i], J[5, i] = 0.0, 0.0, 0.0
-        else:
-            dx, dy, dz = T[0, 3] - o[i, 0], T[1, 3] - o[i, 1], T[2, 3] - o[i, 2]
-            J[0, i] = zy * dz - zz * dy
-            J[1, i] = zz * dx - zx * dz
-            J[2, i] = zx * dy - zy * dx
-            J[3, i], J[4, i], J[5, i] = zx, zy, zz
 
 
 @njit
