@@ -175,16 +175,24 @@ def test_threaded_batches_equal_one_thread() -> None:
 
     r = get("puma560")
     rng = np.random.default_rng(4)
-    N = K.PARALLEL_MIN + 77
+    N = 4 * K.PARALLEL_MIN + 77
     Q, QD, QDD = (rng.uniform(-1, 1, (N, 6)) for _ in range(3))
     P = _P(r, True, True, None, None)
-    np.testing.assert_array_equal(r.inverse_dynamics(Q, QD, QDD), K.rne_serial(Q, QD, QDD, P))
-    np.testing.assert_array_equal(r.mass_matrix(Q), K.mass_serial(Q, P))
-    np.testing.assert_array_equal(r.gravity_torque(Q), K.grav_serial(Q, P))
-    np.testing.assert_array_equal(r.forward_dynamics(Q, QD, QDD), K.fd_serial(Q, QD, QDD, P))
-    np.testing.assert_array_equal(r.coriolis(Q, QD), K.cor_serial(Q, QD, P))
+
+    def one(kernel, shape, *args):  # type: ignore[no-untyped-def]
+        out = np.empty(shape)
+        kernel(*args, P, out, 0, N)
+        return out
+
+    np.testing.assert_array_equal(r.inverse_dynamics(Q, QD, QDD),
+                                  one(K.rne_rows, (N, 6), Q, QD, QDD))
+    np.testing.assert_array_equal(r.mass_matrix(Q), one(K.mass_rows, (N, 6, 6), Q))
+    np.testing.assert_array_equal(r.gravity_torque(Q), one(K.grav_rows, (N, 6), Q))
+    np.testing.assert_array_equal(r.forward_dynamics(Q, QD, QDD),
+                                  one(K.fd_rows, (N, 6), Q, QD, QDD))
+    np.testing.assert_array_equal(r.coriolis(Q, QD), one(K.cor_rows, (N, 6, 6), Q, QD))
     bad = Q.copy()
-    bad[N - 3, 2] = np.nan
+    bad[N - 3, 2] = np.nan          # in the last part, computed on a pool thread
     with pytest.raises(ValueError, match="finite"):
         r.mass_matrix(bad)
 

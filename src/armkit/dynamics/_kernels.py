@@ -24,11 +24,12 @@ short message, which the wrappers replace by a full one. Sine and cosine come fr
 """
 from __future__ import annotations
 
+import os
 from typing import Any
 
 import numpy as np
 
-from armkit._accel import njit, prange
+from armkit._accel import njit
 from armkit.errors import NonFiniteError, ShapeError
 from armkit.kinematics._fk_kernels import _sincos
 
@@ -595,16 +596,11 @@ def cor_one(q, qd, P, C):  # type: ignore[no-untyped-def]
 
 
 # ----------------------------------------------------------------------------- batches
-# Each batch runs through a rows function (states k0..k1-1, one scratch array) called by a
-# one-thread entry point, or by a threaded one that hands chunks of CHUNK states to the
-# threads one at a time (chunk size 1, so a core busy with other work cannot hold half the
-# batch). The threaded kernels are compiled, or loaded from the cache, on first use.
-
-#: states per chunk of a threaded batch
-CHUNK = 64
-#: below this many states (about 0.1 ms of work) a batch runs on one thread
-PARALLEL_MIN = 512
-
+# Each batch runs through a rows kernel (states k0..k1-1 of arrays the caller allocated).
+# Large batches are cut into one part per core and the parts run on Python threads (the
+# kernels release the GIL): unlike OpenMP's spinning threads, a thread that waits for a
+# core busy with other work then sleeps instead of stalling the call (on a loaded machine
+# an OpenMP batch took tens of times its one-thread time).
 
 @_inner
 def _rne_rows(q, qd, qdd, P, out, k0, k1):  # type: ignore[no-untyped-def]
@@ -666,217 +662,133 @@ def _cor_rows(q, qd, P, out, k0, k1):  # type: ignore[no-untyped-def]
     return ok
 
 
-@_inner
-def _check3(q, qd, qdd, P):  # type: ignore[no-untyped-def]
-    n = P.shape[0] - 1
-    N = q.shape[0]
-    if (q.shape[1] != n or qd.shape[1] != n or qdd.shape[1] != n or qd.shape[0] != N
-            or qdd.shape[0] != N):
-        raise ShapeError("q, qd, qdd: wrong shape")
-
-
-@_inner
-def _check2(q, qd, P):  # type: ignore[no-untyped-def]
-    n = P.shape[0] - 1
-    if q.shape[1] != n or qd.shape[1] != n or qd.shape[0] != q.shape[0]:
-        raise ShapeError("q, qd: wrong shape")
-
-
-_SIG3 = f"{_M}({_M}, {_M}, {_M}, {_M})"
-_SIG1 = f"{_M}({_M}, {_M})"
-_SIGM = f"float64[:, :, ::1]({_M}, {_M})"
-_SIGC = f"float64[:, :, ::1]({_M}, {_M}, {_M})"
+_SIG3 = f"void({_M}, {_M}, {_M}, {_M}, {_M}, int64, int64)"
+_SIG1 = f"void({_M}, {_M}, {_M}, int64, int64)"
+_SIGM = f"void({_M}, {_M}, float64[:, :, ::1], int64, int64)"
+_SIGC = f"void({_M}, {_M}, {_M}, float64[:, :, ::1], int64, int64)"
 
 
 @_entry(_SIG3)
-def rne_serial(q, qd, qdd, P):  # type: ignore[no-untyped-def]
-    _check3(q, qd, qdd, P)
-    out = np.empty((q.shape[0], P.shape[0] - 1))
-    if not _rne_rows(q, qd, qdd, P, out, 0, q.shape[0]):
+def rne_rows(q, qd, qdd, P, out, k0, k1):  # type: ignore[no-untyped-def]
+    if not _rne_rows(q, qd, qdd, P, out, k0, k1):
         raise NonFiniteError("q, qd, qdd: not finite")
-    return out
-
-
-def _rne_threads(q, qd, qdd, P):  # type: ignore[no-untyped-def]
-    _check3(q, qd, qdd, P)
-    N = q.shape[0]
-    out = np.empty((N, P.shape[0] - 1))
-    bad = 0
-    for c in prange((N + CHUNK - 1) // CHUNK):
-        if not _rne_rows(q, qd, qdd, P, out, c * CHUNK, min(N, c * CHUNK + CHUNK)):
-            bad += 1
-    if bad:
-        raise NonFiniteError("q, qd, qdd: not finite")
-    return out
 
 
 @_entry(_SIG1)
-def grav_serial(q, P):  # type: ignore[no-untyped-def]
-    if q.shape[1] != P.shape[0] - 1:
-        raise ShapeError("q: wrong shape")
-    out = np.empty((q.shape[0], P.shape[0] - 1))
-    if not _grav_rows(q, P, out, 0, q.shape[0]):
+def grav_rows(q, P, out, k0, k1):  # type: ignore[no-untyped-def]
+    if not _grav_rows(q, P, out, k0, k1):
         raise NonFiniteError("q: not finite")
-    return out
-
-
-def _grav_threads(q, P):  # type: ignore[no-untyped-def]
-    if q.shape[1] != P.shape[0] - 1:
-        raise ShapeError("q: wrong shape")
-    N = q.shape[0]
-    out = np.empty((N, P.shape[0] - 1))
-    bad = 0
-    for c in prange((N + CHUNK - 1) // CHUNK):
-        if not _grav_rows(q, P, out, c * CHUNK, min(N, c * CHUNK + CHUNK)):
-            bad += 1
-    if bad:
-        raise NonFiniteError("q: not finite")
-    return out
 
 
 @_entry(_SIGM)
-def mass_serial(q, P):  # type: ignore[no-untyped-def]
-    n = P.shape[0] - 1
-    if q.shape[1] != n:
-        raise ShapeError("q: wrong shape")
-    out = np.empty((q.shape[0], n, n))
-    if not _mass_rows(q, P, out, 0, q.shape[0]):
+def mass_rows(q, P, out, k0, k1):  # type: ignore[no-untyped-def]
+    if not _mass_rows(q, P, out, k0, k1):
         raise NonFiniteError("q: not finite")
-    return out
-
-
-def _mass_threads(q, P):  # type: ignore[no-untyped-def]
-    n = P.shape[0] - 1
-    if q.shape[1] != n:
-        raise ShapeError("q: wrong shape")
-    N = q.shape[0]
-    out = np.empty((N, n, n))
-    bad = 0
-    for c in prange((N + CHUNK - 1) // CHUNK):
-        if not _mass_rows(q, P, out, c * CHUNK, min(N, c * CHUNK + CHUNK)):
-            bad += 1
-    if bad:
-        raise NonFiniteError("q: not finite")
-    return out
 
 
 @_entry(_SIG3)
-def fd_serial(q, qd, tau, P):  # type: ignore[no-untyped-def]
-    _check3(q, qd, tau, P)
-    out = np.empty((q.shape[0], P.shape[0] - 1))
-    st = _fd_rows(q, qd, tau, P, out, 0, q.shape[0])
+def fd_rows(q, qd, tau, P, out, k0, k1):  # type: ignore[no-untyped-def]
+    st = _fd_rows(q, qd, tau, P, out, k0, k1)
     if st == 1:
         raise NonFiniteError("q, qd, tau: not finite")
     if st == 2:
         raise ValueError("mass matrix is not positive definite")
-    return out
-
-
-def _fd_threads(q, qd, tau, P):  # type: ignore[no-untyped-def]
-    _check3(q, qd, tau, P)
-    N = q.shape[0]
-    out = np.empty((N, P.shape[0] - 1))
-    C = (N + CHUNK - 1) // CHUNK
-    st = np.zeros(C, dtype=np.int64)
-    for c in prange(C):
-        st[c] = _fd_rows(q, qd, tau, P, out, c * CHUNK, min(N, c * CHUNK + CHUNK))
-    if (st == 1).any():
-        raise NonFiniteError("q, qd, tau: not finite")
-    if (st == 2).any():
-        raise ValueError("mass matrix is not positive definite")
-    return out
 
 
 @_entry(_SIGC)
-def cor_serial(q, qd, P):  # type: ignore[no-untyped-def]
-    _check2(q, qd, P)
-    n = P.shape[0] - 1
-    out = np.empty((q.shape[0], n, n))
-    if not _cor_rows(q, qd, P, out, 0, q.shape[0]):
+def cor_rows(q, qd, P, out, k0, k1):  # type: ignore[no-untyped-def]
+    if not _cor_rows(q, qd, P, out, k0, k1):
         raise NonFiniteError("q, qd: not finite")
-    return out
 
 
-def _cor_threads(q, qd, P):  # type: ignore[no-untyped-def]
-    _check2(q, qd, P)
-    n = P.shape[0] - 1
-    N = q.shape[0]
-    out = np.empty((N, n, n))
-    bad = 0
-    for c in prange((N + CHUNK - 1) // CHUNK):
-        if not _cor_rows(q, qd, P, out, c * CHUNK, min(N, c * CHUNK + CHUNK)):
-            bad += 1
-    if bad:
-        raise NonFiniteError("q, qd: not finite")
-    return out
+#: below this many states (about 0.1 ms of work) a batch runs on the calling thread alone
+PARALLEL_MIN = 512
+_POOL: list[Any] = [None, 1]
 
 
-_THREADED: dict[str, Any] = {}
-_SOURCES = {"rne": (_rne_threads, _SIG3), "grav": (_grav_threads, _SIG1),
-            "mass": (_mass_threads, _SIGM), "fd": (_fd_threads, _SIG3),
-            "cor": (_cor_threads, _SIGC)}
+def _reset_pool() -> None:
+    _POOL[0], _POOL[1] = None, 1
 
 
-def threaded(name: str) -> Any:
-    """The threaded batch kernel ``name`` (compiled or loaded from cache on first use),
-    called with numba's parallel chunk size 1 (chunks go to the threads one by one)."""
-    fn = _THREADED.get(name)
-    if fn is None:
-        import numba
-
-        kernel = _entry(_SOURCES[name][1], parallel=True)(_SOURCES[name][0])
-
-        def fn(*args: Any) -> Any:
-            old = numba.set_parallel_chunksize(1)
-            try:
-                return kernel(*args)
-            finally:
-                numba.set_parallel_chunksize(old)
-
-        _THREADED[name] = fn
-    return fn
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_reset_pool)
 
 
-def _use_threads(N: int) -> bool:
+def _run(kernel: Any, N: int, *args: Any) -> None:
+    """kernel(*args, k0, k1) over 0..N, in one part per core for large batches."""
     from armkit._accel import ENABLED
-    from armkit.kinematics._fk_kernels import _FORKED
 
-    return ENABLED and N >= PARALLEL_MIN and not _FORKED[0]
+    if N < PARALLEL_MIN or not ENABLED:
+        kernel(*args, 0, N)
+        return
+    if _POOL[0] is None:
+        from concurrent.futures import ThreadPoolExecutor
+
+        cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else \
+            (os.cpu_count() or 1)
+        _POOL[1] = max(1, cores)
+        _POOL[0] = ThreadPoolExecutor(max_workers=max(1, cores - 1),
+                                      thread_name_prefix="armkit-dynamics")
+    parts = min(_POOL[1], N // (PARALLEL_MIN // 2))
+    if parts < 2:
+        kernel(*args, 0, N)
+        return
+    cuts = [N * i // parts for i in range(parts + 1)]
+    futures = [_POOL[0].submit(kernel, *args, cuts[i], cuts[i + 1]) for i in range(1, parts)]
+    kernel(*args, cuts[0], cuts[1])
+    for f in futures:
+        f.result()
+
+
+def _check(names: str, n: int, N: int, *arrays: Any) -> None:
+    for a in arrays:
+        if a.ndim != 2 or a.shape[0] != N or a.shape[1] != n:
+            raise ShapeError(f"{names}: wrong shape")
 
 
 def rne_many(q, qd, qdd, P):  # type: ignore[no-untyped-def]
-    """tau (N, n) for a batch (one thread below PARALLEL_MIN states or in a forked child)."""
-    if _use_threads(q.shape[0]):
-        return threaded("rne")(q, qd, qdd, P)
-    return rne_serial(q, qd, qdd, P)
+    """tau (N, n) for a batch."""
+    n, N = P.shape[0] - 1, q.shape[0]
+    _check("q, qd, qdd", n, N, q, qd, qdd)
+    out = np.empty((N, n))
+    _run(rne_rows, N, q, qd, qdd, P, out)
+    return out
 
 
 def grav_many(q, P):  # type: ignore[no-untyped-def]
     """Gravity torques (N, n) for a batch."""
-    if _use_threads(q.shape[0]):
-        return threaded("grav")(q, P)
-    return grav_serial(q, P)
+    n, N = P.shape[0] - 1, q.shape[0]
+    _check("q", n, N, q)
+    out = np.empty((N, n))
+    _run(grav_rows, N, q, P, out)
+    return out
 
 
 def mass_many(q, P):  # type: ignore[no-untyped-def]
     """Mass matrices (N, n, n) for a batch."""
-    if _use_threads(q.shape[0]):
-        return threaded("mass")(q, P)
-    return mass_serial(q, P)
+    n, N = P.shape[0] - 1, q.shape[0]
+    _check("q", n, N, q)
+    out = np.empty((N, n, n))
+    _run(mass_rows, N, q, P, out)
+    return out
 
 
 def fd_many(q, qd, tau, P):  # type: ignore[no-untyped-def]
     """Joint accelerations (N, n) for a batch."""
-    if _use_threads(q.shape[0]):
-        return threaded("fd")(q, qd, tau, P)
-    return fd_serial(q, qd, tau, P)
+    n, N = P.shape[0] - 1, q.shape[0]
+    _check("q, qd, tau", n, N, q, qd, tau)
+    out = np.empty((N, n))
+    _run(fd_rows, N, q, qd, tau, P, out)
+    return out
 
 
 def cor_many(q, qd, P):  # type: ignore[no-untyped-def]
     """Coriolis matrices (N, n, n) for a batch."""
-    if _use_threads(q.shape[0]):
-        return threaded("cor")(q, qd, P)
-    return cor_serial(q, qd, P)
+    n, N = P.shape[0] - 1, q.shape[0]
+    _check("q, qd", n, N, q, qd)
+    out = np.empty((N, n, n))
+    _run(cor_rows, N, q, qd, P, out)
+    return out
 
 
 @_entry("int64(float64[::1], float64[::1], float64[::1], float64[:, ::1], float64[::1], "
