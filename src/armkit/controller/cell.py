@@ -146,8 +146,10 @@ class Cell:
     inputs : dict[int, InputSpec]
     gripper : GripperSpec
     parts : tuple[PartSpec, ...]
-    floor_z : float
-        Height (m, world frame) of the collision plane.
+    floor_z : float or None
+        Height (m, world frame) of the collision plane; None (no cell, or a cell without
+        ``floor_z``) means no floor check, so a robot working in or below its base plane
+        (the planar arms lie in z = 0) can move.
     wait_timeout : float
         Default ``WAIT`` timeout (s of simulated time).
     robot : str or None
@@ -161,7 +163,7 @@ class Cell:
     inputs: dict[int, InputSpec] = field(default_factory=dict)
     gripper: GripperSpec = field(default_factory=GripperSpec)
     parts: tuple[PartSpec, ...] = ()
-    floor_z: float = 0.0
+    floor_z: float | None = None
     wait_timeout: float = 60.0
     robot: str | None = None
     tool: np.ndarray | None = None
@@ -245,7 +247,8 @@ class Cell:
                 d["arrive"] = {"at": p.arrive_at}
             parts.append(d)
         out["parts"] = parts
-        out["floor_z"] = self.floor_z * L
+        if self.floor_z is not None:
+            out["floor_z"] = self.floor_z * L
         out["wait_timeout"] = self.wait_timeout
         if self.tool is not None:
             out["tool"] = pose(self.tool)
@@ -568,7 +571,8 @@ def _build(raw: Mapping[str, Any], source: str) -> Cell:
     robot = raw.get("robot")
     return Cell(
         locations=locations, inputs=inputs, gripper=gripper, parts=tuple(parts),
-        floor_z=r.number("floor_z", raw.get("floor_z", 0.0)) * r.L,
+        floor_z=(None if raw.get("floor_z") is None
+                 else r.number("floor_z", raw["floor_z"]) * r.L),
         wait_timeout=r.number("wait_timeout", raw.get("wait_timeout", 60.0), positive=True),
         robot=None if robot is None else str(robot),
         tool=None if raw.get("tool") is None else r.pose("tool", raw["tool"]),

@@ -55,6 +55,8 @@ class Controller:
     robot : Robot
     cell : Cell, mapping, YAML path or None
         The work cell (see :func:`armkit.controller.load_cell`); None for an empty cell.
+        The floor check uses the cell's ``floor_z``; with no cell, or a cell without
+        ``floor_z``, there is no floor (the planar arms, which lie in z = 0, can move).
     speed : float
         Monitor speed, percent (scales every motion, as VAL's monitor ``SPEED``).
     sample_dt : float
@@ -880,8 +882,9 @@ class Controller:
         pending = self._gripper.pending
         if pending is not None and not pending.close:
             held = None                    # an OPEN at the start of this motion lets go
-        check_floor(self._arm, m.q, self.cell.floor_z, f"the {what}",
-                    None if held is None else self._parts.load(held))
+        if self.cell.floor_z is not None:          # no floor_z (or no cell): no floor
+            check_floor(self._arm, m.q, self.cell.floor_z, f"the {what}",
+                        None if held is None else self._parts.load(held))
         self._budget(m.ticks, f"the {what}")
         if consume_request:
             self._config_request = frozenset()
