@@ -80,16 +80,16 @@ def _batched(r, pin, m, d, N, rng, T):  # type: ignore[no-untyped-def]
         ("mass matrix", lambda: r.mass_matrix(Q), pin_crba_loop),
         ("forward dynamics", lambda: r.forward_dynamics(Q, QD, TAU), pin_aba_loop),
     ]
-    import numba
+    from armkit.dynamics import _kernels as K
 
-    threads = numba.get_num_threads()
+    threshold = K.PARALLEL_MIN
     for name, fa, fp in batch:
         ta = T(fa) / N
-        numba.set_num_threads(1)
+        K.PARALLEL_MIN = 1 << 62      # every batch on the calling thread
         try:
             t1 = T(fa) / N
         finally:
-            numba.set_num_threads(threads)
+            K.PARALLEL_MIN = threshold
         tp = T(fp) / N if pin else None
         rows.append((f"{name}, N = {N}", ta, t1, tp, ratio(tp, ta), ratio(tp, t1)))
     return rows
@@ -151,9 +151,10 @@ def main(argv: list[str] | None = None) -> None:
     rows = []
     for N in ((1000,) if args.quick else (1000, 10000)):
         rows += _batched(r, pin, m if pin else None, d if pin else None, N, rng, T)
-    import numba
+    import os
 
-    print_table(rows, ["batched (us per state)", f"armkit ({numba.get_num_threads()} threads)",
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    print_table(rows, ["batched (us per state)", f"armkit ({cores} threads)",
                        "armkit (1 thread)", "pin loop", "pin/armkit", "pin/armkit 1 thread"],
                 title="batched calls (target: pin/armkit >= 10)")
 

@@ -701,8 +701,10 @@ def cor_rows(q, qd, P, out, k0, k1):  # type: ignore[no-untyped-def]
         raise NonFiniteError("q, qd: not finite")
 
 
-#: below this many states (about 0.1 ms of work) a batch runs on the calling thread alone
-PARALLEL_MIN = 512
+#: below this many states (about 0.5 ms of work) a batch runs on the calling thread alone;
+#: waking a pool thread costs up to ~0.1 ms here, so each part gets at least PART_MIN states
+PARALLEL_MIN = 2048
+PART_MIN = 1024
 _POOL: list[Any] = [None, 1]
 
 
@@ -729,7 +731,7 @@ def _run(kernel: Any, N: int, *args: Any) -> None:
         _POOL[1] = max(1, cores)
         _POOL[0] = ThreadPoolExecutor(max_workers=max(1, cores - 1),
                                       thread_name_prefix="armkit-dynamics")
-    parts = min(_POOL[1], N // (PARALLEL_MIN // 2))
+    parts = min(_POOL[1], N // PART_MIN)
     if parts < 2:
         kernel(*args, 0, N)
         return
