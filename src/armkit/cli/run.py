@@ -121,6 +121,11 @@ def cmd_run(args: argparse.Namespace) -> int:
         return EXIT_BAD
     if args.plot:
         plot_run(result, s.robot, args.plot)
+    if args.animate:
+        from armkit.plot.animate import animate_run
+
+        anim = animate_run(result, args.animate, robot=s.robot, cell=args.cell)
+        print(f"armkit run: animation {anim.path}: {anim.frames} frames", file=sys.stderr)
     if args.json:
         print_json(result_json(result, s.robot))
     else:
@@ -145,6 +150,8 @@ def register(subparsers: Any) -> None:
     p.add_argument("--cell", default=None, help="work-cell YAML file")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--plot", metavar="OUT.png", help="write joints and tool path to a PNG")
+    p.add_argument("--animate", metavar="OUT.gif", help="animate the run to a GIF (or .mp4 "
+                   "when ffmpeg is on PATH): the arm, gripper, parts, time and program line")
     p.add_argument("--speed", type=float, default=100.0, help="monitor speed, percent")
     p.add_argument("--program-name", dest="name", default=None,
                    help="which program of the file to run (default: the first)")
