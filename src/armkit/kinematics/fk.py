@@ -183,11 +183,49 @@ def link_poses(robot: "Robot", q: object) -> np.ndarray:
     """The base frame then the frame of each link: (n + 1, 4, 4), or (N, n + 1, 4, 4).
 
     The tool transform is not applied (the last entry is base . A1 ... An).
+
+    Notes
+    -----
+    Compiled with numba (the kernel is imported on the first call); with
+    ``ARMKIT_NO_NUMBA=1`` the same frames come from vectorised numpy.
+
+    Examples
+    --------
+    >>> from armkit.models import get
+    >>> puma = get("puma560")
+    >>> F = link_poses(puma, np.zeros((2, 6)))
+    >>> F.shape, bool(np.allclose(F[0, -1] @ puma.tool, fk(puma, np.zeros(6))))
+    ((2, 7, 4, 4), True)
     """
-    a = check_q(robot, q)
+    try:
+        P = robot._p._fk_packed
+    except AttributeError:
+        P = _packed(robot)
+    if P is not None:
+        a = q if type(q) is _NDARRAY and q.dtype is _F64 else _as_q(robot, q)
+        if 1 <= a.ndim <= 2 and a.shape[-1] == robot.n:
+            a2 = a if a.ndim == 2 and a.flags.c_contiguous else \
+                np.ascontiguousarray(a.reshape(-1, robot.n))
+            out = _EMPTY((a2.shape[0], robot.n + 1, 4, 4))
+            if not _frames_kernel()(a2, P, out):
+                return out if a.ndim == 2 else out[0]
+    a = check_q(robot, q)           # raises for a wrong shape or non-finite values
     A = link_matrices(robot, a)
     out = np.empty(a.shape[:-1] + (robot.n + 1, 4, 4))
     out[..., 0, :, :] = robot.base
     for i in range(robot.n):
         out[..., i + 1, :, :] = out[..., i, :, :] @ A[..., i, :, :]
     return out
+
+
+_FRAMES: list[Any] = [None]
+
+
+def _frames_kernel() -> Any:
+    """link_poses' compiled kernel, imported on first use."""
+    k = _FRAMES[0]
+    if k is None:
+        from armkit.kinematics._link_kernels import link_frames as k
+
+        _FRAMES[0] = k
+    return k

@@ -56,15 +56,58 @@ def distances(p1: np.ndarray, q1: np.ndarray, p2: np.ndarray, q2: np.ndarray,
 
 
 @njit
-def first_overlap(starts: np.ndarray, ends: np.ndarray, I: np.ndarray, J: np.ndarray,
-                  reach: np.ndarray) -> tuple[int, int, float]:
-    """First (sample, pair, distance) with distance < reach[pair]; (-1, -1, 0) if none.
+def first_contact(F: np.ndarray, tp: np.ndarray, radii: np.ndarray, use_floor: bool,
+                  floor: float, I: np.ndarray, J: np.ndarray, reach: np.ndarray
+                  ) -> tuple[int, int, int, float]:
+    """The first sample that hits the floor or overlaps itself, in one pass.
 
-    starts, ends: (K, m, 3) capsule end points; I, J, reach: (npairs,).
+    F: link frames (K, n + 1, 4, 4); capsule c < n runs from frame c's origin to frame
+    c + 1's, capsule n (the tool) from frame n's origin to F[k, n] @ tp (tp: the tool
+    point, (4,)). radii (n + 1,). Floor: capsules 1..n with a radius, and the tool always,
+    whose lowest point (min z of the ends - radius) is below ``floor``. Self: the pairs
+    (I[p], J[p]) closer than reach[p]; a pair whose bounding spheres (around the segment
+    midpoints) are reach[p] apart or more is skipped without the exact distance.
+
+    Returns (kind, sample, index, value): kind 0 none, 1 floor (index: the capsule,
+    value: its lowest point), 2 self (index: the pair, value: the distance).
     """
-    for k in range(starts.shape[0]):
+    K = F.shape[0]
+    m = F.shape[1]
+    S = np.empty((m, 3))
+    E = np.empty((m, 3))
+    C = np.empty((m, 3))
+    H = np.empty(m)
+    for k in range(K):
+        for c in range(m):
+            for r in range(3):
+                S[c, r] = F[k, c, r, 3]
+                if c + 1 < m:
+                    E[c, r] = F[k, c + 1, r, 3]
+                else:
+                    E[c, r] = (F[k, c, r, 0] * tp[0] + F[k, c, r, 1] * tp[1]
+                               + F[k, c, r, 2] * tp[2] + F[k, c, r, 3] * tp[3])
+        if use_floor:
+            for c in range(1, m):
+                if radii[c] > 0.0 or c == m - 1:
+                    low = min(S[c, 2], E[c, 2]) - radii[c]
+                    if low < floor:
+                        return 1, k, c, low
+        if I.shape[0] == 0:
+            continue
+        for c in range(m):
+            hx = 0.0
+            for r in range(3):
+                C[c, r] = 0.5 * (S[c, r] + E[c, r])
+                hx += (E[c, r] - S[c, r]) ** 2
+            H[c] = 0.5 * math.sqrt(hx)
         for p in range(I.shape[0]):
-            d = _dist(starts[k, I[p]], ends[k, I[p]], starts[k, J[p]], ends[k, J[p]])
+            a = I[p]
+            b = J[p]
+            cc = math.sqrt((C[a, 0] - C[b, 0]) ** 2 + (C[a, 1] - C[b, 1]) ** 2
+                           + (C[a, 2] - C[b, 2]) ** 2)
+            if cc - H[a] - H[b] >= reach[p] * (1.0 + 1e-12) + 1e-12:
+                continue            # the segments are at least cc - H[a] - H[b] apart
+            d = _dist(S[a], E[a], S[b], E[b])
             if d < reach[p]:
-                return k, p, d
-    return -1, -1, 0.0
+                return 2, k, p, d
+    return 0, -1, -1, 0.0

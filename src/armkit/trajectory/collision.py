@@ -126,37 +126,41 @@ def first_collision(robot: Any, q: np.ndarray, *, floor: float | None = 0.0,
     >>> first_collision(puma, np.array([puma.poses["ready"]])) is None
     True
     """
-    q = np.asarray(q, dtype=np.float64)
-    starts, ends, radii = _segments(robot, q)
-    radii = np.where(radii > 0, radii + margin, 0.0)
-    K = q.shape[0]
-    first, found = K, None
-    if floor is not None:
-        low = np.minimum(starts[:, 1:, 2], ends[:, 1:, 2]) - radii[1:]   # skip link 1
-        checked = radii[1:] > 0
-        checked[-1] = True                        # the tool point itself
-        hit = (low < floor) & checked
-        rows = np.flatnonzero(hit.any(axis=1))
-        if rows.size:
-            k = int(rows[0])
-            i = int(np.flatnonzero(hit[k])[0]) + 1
-            what = "the tool" if i == radii.size - 1 else f"link {i + 1}"
-            first, found = k, Contact(k, "floor", f"{what} goes {floor - low[k, i - 1]:.3g} m "
-                                                  f"below the floor (z = {floor:g} m)")
-    if self_collision:
-        I, J = _free_pairs(robot, radii)
-        if I.size:
-            from armkit.trajectory._collision_kernels import first_overlap
+    from armkit.trajectory._collision_kernels import first_contact
 
-            k, p, d = first_overlap(np.ascontiguousarray(starts[:first]),
-                                    np.ascontiguousarray(ends[:first]), I, J,
-                                    radii[I] + radii[J])
-            if k >= 0:
-                name = [f"link {x + 1}" if x < radii.size - 1 else "the tool"
-                        for x in (I[p], J[p])]
-                found = Contact(int(k), "self", f"{name[0]} and {name[1]} collide (their "
-                                f"capsules overlap by {radii[I[p]] + radii[J[p]] - d:.3g} m)")
-    return found
+    q = np.asarray(q, dtype=np.float64)
+    frames = robot.link_poses(q)
+    if frames.ndim != 4:
+        raise ShapeError(f"q must be a batch of joint vectors (K, {robot.n}); got shape "
+                         f"{q.shape}")
+    radii = _radii(robot, margin)
+    I, J = _free_pairs(robot, radii) if self_collision else (_NONE, _NONE)
+    use_floor = floor is not None
+    kind, k, i, v = first_contact(frames, _tool_point(robot), radii, use_floor,
+                                  float(floor) if use_floor else 0.0, I, J,
+                                  radii[I] + radii[J])
+    if kind == 1:
+        what = "the tool" if i == radii.size - 1 else f"link {i + 1}"
+        return Contact(k, "floor", f"{what} goes {floor - v:.3g} m below the floor "
+                                   f"(z = {floor:g} m)")
+    if kind == 2:
+        name = [f"link {x + 1}" if x < radii.size - 1 else "the tool" for x in (I[i], J[i])]
+        return Contact(k, "self", f"{name[0]} and {name[1]} collide (their capsules overlap "
+                                  f"by {radii[I[i]] + radii[J[i]] - v:.3g} m)")
+    return None
+
+
+_NONE = np.zeros(0, dtype=np.intp)
+
+
+def _radii(robot: Any, margin: float) -> np.ndarray:
+    """Capsule radii (n + 1,), links then the tool, each plus ``margin`` where > 0."""
+    r = np.array([lk.radius for lk in robot.links] + [robot.links[-1].radius])
+    return np.where(r > 0, r + margin, 0.0) if margin else r
+
+
+def _tool_point(robot: Any) -> np.ndarray:
+    return np.ascontiguousarray(np.asarray(robot.tool, dtype=np.float64)[:, 3])
 
 
 __all__ = ["Contact", "first_collision", "segment_distance"]

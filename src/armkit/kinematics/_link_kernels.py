@@ -1,0 +1,80 @@
+"""Compiled kernel of ``link_poses`` (private): every link frame of a batch of joints.
+
+It walks the chain as :func:`armkit.kinematics._fk_kernels._chain` does (the same packed
+parameters, the same elementary factors in the same order, the same ``_sincos``), and
+stores the running transform after the base and after each link, so the last frame is
+bit-identical to fk without the tool. Imported on the first ``link_poses`` call only.
+"""
+from __future__ import annotations
+
+from armkit._accel import njit
+from armkit.kinematics._fk_kernels import _BASE, _BASE_ID, _LINKS, _MOD, _N, _STRIDE, _sincos
+
+
+@njit
+def link_frames(Q, P, out):  # type: ignore[no-untyped-def]
+    """Frames (N, n + 1, 4, 4) for Q (N, n) into out; returns 0, or 1 when Q holds NaN or
+    infinity (out is then partly written)."""
+    n = int(P[_N])
+    modified = P[_MOD] > 0.5
+    o = out.reshape(out.size)
+    for k in range(Q.shape[0]):
+        if P[_BASE_ID] > 0.5:
+            x0, x1, x2 = 1.0, 0.0, 0.0
+            y0, y1, y2 = 0.0, 1.0, 0.0
+            z0, z1, z2 = 0.0, 0.0, 1.0
+            p0, p1, p2 = 0.0, 0.0, 0.0
+        else:
+            b = _BASE
+            x0, y0, z0, p0 = P[b], P[b + 1], P[b + 2], P[b + 3]
+            x1, y1, z1, p1 = P[b + 4], P[b + 5], P[b + 6], P[b + 7]
+            x2, y2, z2, p2 = P[b + 8], P[b + 9], P[b + 10], P[b + 11]
+        s = k * (n + 1) * 16
+        for i in range(n + 1):
+            if i > 0:
+                j = _LINKS + _STRIDE * (i - 1)
+                qi = Q[k, i - 1]
+                if qi - qi != 0.0:  # NaN or infinity
+                    return 1
+                if P[j + 6] > 0.5:  # prismatic
+                    th = P[j + 4]
+                    di = P[j + 3] + qi + P[j + 5]
+                else:
+                    th = P[j + 4] + qi + P[j + 5]
+                    di = P[j + 3]
+                st, ct = _sincos(th)
+                ai = P[j]
+                ca = P[j + 1]
+                sa = P[j + 2]
+                twist = sa != 0.0 or ca != 1.0
+                if modified:  # Rx(alpha) Tx(a) Rz(theta) Tz(d)
+                    if twist:
+                        y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
+                        y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
+                        y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+                    p0 += ai * x0
+                    p1 += ai * x1
+                    p2 += ai * x2
+                    x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
+                    x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
+                    x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
+                    p0 += di * z0
+                    p1 += di * z1
+                    p2 += di * z2
+                else:  # Rz(theta) Tz(d) Tx(a) Rx(alpha)
+                    x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
+                    x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
+                    x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
+                    p0 += di * z0 + ai * x0
+                    p1 += di * z1 + ai * x1
+                    p2 += di * z2 + ai * x2
+                    if twist:
+                        y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
+                        y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
+                        y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+            m = s + 16 * i
+            o[m], o[m + 1], o[m + 2], o[m + 3] = x0, y0, z0, p0
+            o[m + 4], o[m + 5], o[m + 6], o[m + 7] = x1, y1, z1, p1
+            o[m + 8], o[m + 9], o[m + 10], o[m + 11] = x2, y2, z2, p2
+            o[m + 12], o[m + 13], o[m + 14], o[m + 15] = 0.0, 0.0, 0.0, 1.0
+    return 0
