@@ -5,7 +5,7 @@ time, the program line being carried out and the gripper state.
 
 Run:  python examples/anim_pick_and_place.py [--out out/figures] [--max-frames 120]
 (the same as ``armkit run examples/val/pick_and_place.val --cell
-examples/cells/pick_and_place.yaml --animate out.gif`` where that flag is available)
+examples/cells/pick_and_place.yaml --animate out.gif``)
 """
 from __future__ import annotations
 
