@@ -27,6 +27,7 @@ import numpy as np
 
 from armkit.errors import ParameterError, PlanningError, ShapeError
 from armkit.trajectory import _checks
+from armkit.trajectory._branch_ik import branch_of, solve_branch
 from armkit.trajectory._core import Samples, Trajectory, _make
 from armkit.trajectory.collision import first_collision
 from armkit.trajectory.lspb import lspb
@@ -236,11 +237,16 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
     if config is None:
         labels = robot.config_of(qs)
         config = labels if labels else None
-    sol = robot.ik(poses, q0=qs, config=config)
-    bad = np.flatnonzero(~np.asarray(sol.ok))
-    first_bad = int(bad[0]) if bad.size else K
-    q = _unwrap(robot, np.where(np.asarray(sol.ok)[:, None], sol.q, 0.0)
-                if first_bad < K else np.asarray(sol.q, dtype=np.float64))
+    one = branch_of(robot, config)      # labels naming one branch: solve only that one
+    fast = solve_branch(one[0], one[1], poses, qs) if one is not None else None
+    if fast is not None and fast[1].all():
+        first_bad, q = K, _unwrap(robot, fast[0])
+    else:                                # the general path (and every failure's message)
+        sol = robot.ik(poses, q0=qs, config=config)
+        bad = np.flatnonzero(~np.asarray(sol.ok))
+        first_bad = int(bad[0]) if bad.size else K
+        q = _unwrap(robot, np.where(np.asarray(sol.ok)[:, None], sol.q, 0.0)
+                    if first_bad < K else np.asarray(sol.q, dtype=np.float64))
     if first_bad > 0:                    # whole turns: sample 0 nearest the start joints
         q = q + 2 * np.pi * np.round((qs - q[0]) / (2 * np.pi)) * \
             np.array([lk.revolute for lk in robot.links])

@@ -1,0 +1,95 @@
+"""The fast paths of the Cartesian planner give what the general ones give: the one-branch
+IK against ``robot.ik``, the compiled ``link_poses`` against the chain of A matrices, and
+the one-pass capsule check (with its bounding-sphere skip) against a plain reference."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import armkit
+from armkit.trajectory._branch_ik import branch_of, solve_branch
+from armkit.trajectory.collision import _free_pairs, _radii, first_collision, segment_distance
+
+CLOSED = ["planar2", "spherical3", "scara", "elbow3", "elbow3_offset", "puma560", "stanford"]
+
+
+@pytest.mark.parametrize("name", CLOSED)
+def test_one_branch_ik_equals_robot_ik(name):
+    r = armkit.models.get(name)
+    rng = np.random.default_rng(7)
+    lo, hi = np.maximum(r.qlim[:, 0], -3.0), np.minimum(r.qlim[:, 1], 3.0)
+    n_ok = 0
+    for _ in range(10):
+        q0 = rng.uniform(lo, hi)
+        T = r.fk(rng.uniform(lo, hi, (25, r.n)))
+        cfg = r.config_of(q0)
+        one = branch_of(r, cfg)
+        if not armkit._accel.ENABLED:
+            assert one is None
+            return
+        assert one is not None
+        q, ok = solve_branch(one[0], one[1], T, q0)
+        ref = r.ik(T, q0=q0, config=cfg)
+        assert np.array_equal(ok, np.asarray(ref.ok))
+        assert np.array_equal(q[ok], ref.q[ok])
+        n_ok += int(ok.sum())
+    assert n_ok > 20
+
+
+def test_branch_of_needs_one_branch():
+    puma = armkit.models.get("puma560")
+    assert branch_of(puma, None) is None
+    assert branch_of(puma, "RIGHTY ABOVE") is None            # two wrist branches
+    assert branch_of(armkit.models.get("panda"), "RIGHTY") is None   # no closed form
+
+
+@pytest.mark.parametrize("name", ["puma560", "stanford", "panda", "scara", "planar2"])
+def test_link_poses_against_the_a_matrix_chain(name):
+    r = armkit.models.get(name)
+    Q = np.random.default_rng(3).uniform(-2, 2, (20, r.n))
+    F = r.link_poses(Q)
+    assert F.shape == (20, r.n + 1, 4, 4)
+    for k in (0, 7, 19):
+        M = r.base.copy()
+        assert np.allclose(F[k, 0], M, atol=1e-15)
+        for i in range(r.n):
+            M = M @ r.A(i + 1, Q[k, i])
+            assert np.allclose(F[k, i + 1], M, atol=1e-13)
+        assert np.array_equal(r.link_poses(Q[k]), F[k])
+    assert np.allclose(F[:, -1] @ r.tool, r.fk(Q), atol=1e-14)
+    assert np.array_equal(r.link_poses(np.asfortranarray(Q)), F)
+
+
+def _reference(robot, q, floor):
+    """The capsule rules written out plainly: per sample floor first, then every pair."""
+    F = robot.link_poses(q)
+    radii = _radii(robot, 0.0)
+    I, J = _free_pairs(robot, radii)
+    tip = F[:, -1, :3, :] @ robot.tool[:, 3]
+    S = F[:, :, :3, 3]
+    E = np.concatenate([S[:, 1:], tip[:, None]], axis=1)
+    for k in range(q.shape[0]):
+        if floor is not None:
+            for c in range(1, radii.size):
+                if (radii[c] > 0 or c == radii.size - 1) and \
+                        min(S[k, c, 2], E[k, c, 2]) - radii[c] < floor:
+                    return k, "floor"
+        for a, b in zip(I, J):
+            if segment_distance(S[k, a], E[k, a], S[k, b], E[k, b]) < radii[a] + radii[b]:
+                return k, "self"
+    return None
+
+
+def test_capsule_pass_against_a_plain_reference():
+    puma = armkit.models.get("puma560")
+    rng = np.random.default_rng(11)
+    kinds = set()
+    for _ in range(60):
+        q = rng.uniform(-3, 3, (8, 6))
+        for floor in (None, 0.0, 0.3):
+            hit = first_collision(puma, q, floor=floor)
+            ref = _reference(puma, q, floor)
+            assert (None if hit is None else (hit.sample, hit.kind)) == ref
+            if ref is not None:
+                kinds.add(ref[1])
+    assert kinds == {"floor", "self"}
