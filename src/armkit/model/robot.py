@@ -30,6 +30,19 @@ if TYPE_CHECKING:  # pragma: no cover
 #: armkit.kinematics.fk.fk, bound by Robot.fk on first use (kinematics is the layer above)
 _FK: list[Any] = [None]
 _JAC: list[Any] = [None]
+_BOUND: dict[str, Any] = {}
+
+
+def _fn(module: str, name: str) -> Any:
+    """The layer function ``module.name``, imported once (an import inside a method costs
+    ~0.6 us per call, more than some of the calls it forwards to)."""
+    key = module + "." + name
+    f = _BOUND.get(key)
+    if f is None:
+        import importlib
+
+        f = _BOUND[key] = getattr(importlib.import_module(module), name)
+    return f
 
 
 def _matrix(x: object, name: str) -> np.ndarray:
@@ -239,9 +252,7 @@ class Robot:
                                    f"{sorted(self.poses)}") from None
 
     def _check_q(self, q: object, name: str = "q") -> np.ndarray:
-        from armkit.kinematics.check import check_q
-
-        return check_q(self, q, name)
+        return _fn("armkit.kinematics.check", "check_q")(self, q, name)
 
     # ------------------------------------------------------------------ kinematics
     def A(self, i: int, qi: float) -> np.ndarray:
@@ -251,9 +262,7 @@ class Robot:
         >>> get("planar2").A(1, 0.0)[:3, 3]
         array([1., 0., 0.])
         """
-        from armkit.kinematics.fk import link_transform
-
-        return link_transform(self, i, qi)
+        return _fn("armkit.kinematics.fk", "link_transform")(self, i, qi)
 
     def fk(self, q: object) -> np.ndarray:
         """Forward kinematics T = base . A1 ... An . tool.
@@ -280,9 +289,7 @@ class Robot:
         >>> get("planar2").link_poses([0, 0])[-1][:3, 3]
         array([2., 0., 0.])
         """
-        from armkit.kinematics.fk import link_poses
-
-        return link_poses(self, q)
+        return _fn("armkit.kinematics.fk", "link_poses")(self, q)
 
     def fk_symbolic(self, *, numeric: bool = False) -> Any:
         """Symbolic A matrices and T in the notes' shorthand (needs sympy).
@@ -290,9 +297,7 @@ class Robot:
         ``numeric=True`` substitutes the link lengths; by default non-zero constant lengths
         appear as symbols ``a_i``, ``d_i`` as in the notes.
         """
-        from armkit.kinematics.symbolic import fk_symbolic
-
-        return fk_symbolic(self, numeric=numeric)
+        return _fn("armkit.kinematics.symbolic", "fk_symbolic")(self, numeric=numeric)
 
     def jacobian(self, q: object, frame: str = "base") -> np.ndarray:
         """Geometric Jacobian (6, n) of the tool point, rows (vx, vy, vz, wx, wy, wz);
@@ -306,53 +311,38 @@ class Robot:
 
     def ik(self, T: object, *, q0: object = None, config: object = None, **kw: Any) -> "IKResult":
         """Inverse kinematics (closed form where the robot has one, numeric otherwise)."""
-        from armkit.kinematics.ik import ik
-
-        return ik(self, T, q0=q0, config=config, **kw)
+        return _fn("armkit.kinematics.ik", "ik")(self, T, q0=q0, config=config, **kw)
 
     def ik_all(self, T: object, **kw: Any) -> list["IKResult"]:
         """Every closed-form branch for pose T, each verified by fk."""
-        from armkit.kinematics.ik import ik_all
-
-        return ik_all(self, T, **kw)
+        return _fn("armkit.kinematics.ik", "ik_all")(self, T, **kw)
 
     def config_of(self, q: object) -> Any:
         """The configuration labels (LEFTY/RIGHTY, ABOVE/BELOW, FLIP/NOFLIP, ...) of q."""
-        from armkit.kinematics.ik import config_of
-
-        return config_of(self, q)
+        return _fn("armkit.kinematics.ik", "config_of")(self, q)
 
     # ------------------------------------------------------------------ dynamics
     def inverse_dynamics(self, q: object, qd: object, qdd: object, *,
                          gravity: object = None, **kw: Any) -> np.ndarray:
         """Joint torques/forces (n,) (Newton-Euler), with motor inertia and friction."""
-        from armkit.dynamics.rne import inverse_dynamics
-
-        return inverse_dynamics(self, q, qd, qdd, gravity=gravity, **kw)
+        f = _fn("armkit.dynamics.rne", "inverse_dynamics")
+        return f(self, q, qd, qdd, gravity=gravity, **kw)
 
     def mass_matrix(self, q: object, **kw: Any) -> np.ndarray:
         """Joint-space mass matrix (n, n)."""
-        from armkit.dynamics.rne import mass_matrix
-
-        return mass_matrix(self, q, **kw)
+        return _fn("armkit.dynamics.rne", "mass_matrix")(self, q, **kw)
 
     def gravity_torque(self, q: object, **kw: Any) -> np.ndarray:
         """Torque that holds the arm still, ``inverse_dynamics(q, 0, 0)``."""
-        from armkit.dynamics.rne import gravity_torque
-
-        return gravity_torque(self, q, **kw)
+        return _fn("armkit.dynamics.rne", "gravity_torque")(self, q, **kw)
 
     def coriolis(self, q: object, qd: object, **kw: Any) -> np.ndarray:
         """Coriolis/centrifugal matrix C (n, n) with C @ qd the velocity torques."""
-        from armkit.dynamics.rne import coriolis
-
-        return coriolis(self, q, qd, **kw)
+        return _fn("armkit.dynamics.rne", "coriolis")(self, q, qd, **kw)
 
     def forward_dynamics(self, q: object, qd: object, tau: object, **kw: Any) -> np.ndarray:
         """Joint accelerations (n,) from torques."""
-        from armkit.dynamics.rne import forward_dynamics
-
-        return forward_dynamics(self, q, qd, tau, **kw)
+        return _fn("armkit.dynamics.rne", "forward_dynamics")(self, q, qd, tau, **kw)
 
     # ------------------------------------------------------------------ files & display
     def save(self, path: str) -> None:
@@ -371,9 +361,7 @@ class Robot:
         return [lk.to_mapping() for lk in self.links]
 
     def _repr_html_(self) -> str:
-        from armkit.model.display import robot_html
-
-        return robot_html(self)
+        return _fn("armkit.model.display", "robot_html")(self)
 
     def describe(self, *, deg: bool = True) -> str:
         """A text table of the DH parameters and limits (degrees by default).
@@ -382,9 +370,7 @@ class Robot:
         >>> print(get("planar2").describe().splitlines()[0])
         planar2: two-link planar arm (a1 = a2 = 1 m) in the vertical x-y plane, gravity along -y
         """
-        from armkit.model.display import robot_text
-
-        return robot_text(self, deg=deg)
+        return _fn("armkit.model.display", "robot_text")(self, deg=deg)
 
 
 def _finite_or_none(x: float) -> float | None:
