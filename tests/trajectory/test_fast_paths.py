@@ -93,3 +93,26 @@ def test_capsule_pass_against_a_plain_reference():
             if ref is not None:
                 kinds.add(ref[1])
     assert kinds == {"floor", "self"}
+
+
+@pytest.mark.parametrize("profile", ["lspb", "quintic", "linear"])
+def test_plan_samples_and_deviation_read_from_the_pieces(profile):
+    from armkit.trajectory import cartesian_line
+    from armkit.trajectory.cartesian import _midpoints
+
+    puma = armkit.models.get("puma560")
+    q0 = np.array([0.8, 0.6, 0.2, 0.3, 0.7, -0.2])
+    T0, T1 = puma.fk(q0), puma.fk(q0 + [0.3, 0.1, -0.2, 0.2, 0.1, 0.3])
+    plan = cartesian_line(puma, T0, T1, duration=1.3, dt=0.03, q0=q0, profile=profile)
+    assert plan.ok
+    s, tr = plan.samples, plan.trajectory
+    assert s.t[-1] == 1.3 and s.t.size == 45
+    for got, want in zip((s.q, s.qd, s.qdd), tr(s.t)):
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
+    tm = 0.5 * (s.t[1:] + s.t[:-1])
+    np.testing.assert_allclose(_midpoints(tr), tr(tm)[0], rtol=0, atol=1e-12)
+    p = puma.fk(tr(tm)[0])[:, :3, 3]
+    u = (T1[:3, 3] - T0[:3, 3]) / np.linalg.norm(T1[:3, 3] - T0[:3, 3])
+    r = p - T0[:3, 3]
+    d = np.linalg.norm(r - (r @ u)[:, None] * u, axis=1)
+    np.testing.assert_allclose(plan.deviation, d, rtol=1e-6, atol=1e-15)

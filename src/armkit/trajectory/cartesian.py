@@ -32,7 +32,7 @@ from armkit.trajectory._core import Samples, Trajectory, _make
 from armkit.trajectory.collision import first_collision
 from armkit.trajectory.lspb import lspb
 from armkit.trajectory.polynomial import quintic
-from armkit.trajectory.via import via
+from armkit.trajectory.via import _hermite, spline_velocities
 
 PROFILES = ("lspb", "quintic", "linear")
 
@@ -177,21 +177,64 @@ def _joint_trajectory(t: np.ndarray, q: np.ndarray, profile: str) -> Trajectory:
         c = np.zeros((1, 1, q.shape[1]))
         c[0, 0] = q[0]
         return _make(np.array([0.0, 0.0]), c, (q.shape[1],), "cartesian")
+    h = t[1:] - t[:-1]
     if profile == "linear":
-        h = np.diff(t)
         c = np.empty((t.size - 1, 2, q.shape[1]))
         c[:, 0] = q[:-1]
-        c[:, 1] = np.diff(q, axis=0) / h[:, None]
+        c[:, 1] = (q[1:] - q[:-1]) / h[:, None]
         return _make(t.copy(), c, (q.shape[1],), "cartesian")
-    tr = via(q, t, mode="spline")
-    return Trajectory(tr._breaks, tr._c, tr.shape, "cartesian")
+    # what via(q, t, mode="spline") builds (the samples are known finite and increasing)
+    return _make(t.copy(), _hermite(q, spline_velocities(q, t), h), (q.shape[1],),
+                 "cartesian")
 
 
-def _unwrap(robot: Any, q: np.ndarray) -> np.ndarray:
-    """Revolute angles shifted by whole turns so that each sample is nearest the previous."""
-    rev = np.array([lk.revolute for lk in robot.links])
+def _at_knots(traj: Trajectory, t: np.ndarray) -> Samples:
+    """The trajectory at its own knot times t (= its breaks): position, velocity and
+    acceleration read from each piece's coefficients, the end from the last piece."""
+    c = traj._c                                           # (S, P, J)
+    S, P = c.shape[0], c.shape[1]
+    if t.size < 2 or S != t.size - 1:
+        return Samples(t.copy(), *traj(t))
+    q, qd, qdd = (np.empty((t.size, c.shape[2])) for _ in range(3))
+    q[:S] = c[:, 0]
+    qd[:S] = c[:, 1]
+    if P > 2:
+        np.multiply(c[:, 2], 2.0, out=qdd[:S])
+    else:
+        qdd[:S] = 0.0
+    x = float(t[-1] - t[-2])
+    last = c[-1]
+    pw = x ** np.arange(P)                                # 1, x, x^2, ...
+    q[-1] = pw @ last
+    qd[-1] = (np.arange(1, P) * pw[:-1]) @ last[1:]
+    qdd[-1] = ((np.arange(2, P) * np.arange(1, P - 1)) * pw[:-2]) @ last[2:] if P > 2 else 0.0
+    return Samples(t.copy(), q, qd, qdd)
+
+
+def _midpoints(traj: Trajectory) -> np.ndarray:
+    """Joint positions (S, J) in the middle of each piece (Horner in the local time)."""
+    c = traj._c
+    x = (0.5 * (traj._breaks[1:] - traj._breaks[:-1]))[:, None]
+    out = c[:, -1].copy()
+    for p in range(c.shape[1] - 2, -1, -1):
+        out *= x
+        out += c[:, p]
+    return out
+
+
+def _unwrap(rev: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Revolute angles (``rev``: the revolute joints' mask) shifted by whole turns so that
+    each sample is nearest the previous."""
     if q.shape[0] < 2 or not rev.any():
         return q
+    if rev.all():
+        d = q[1:] - q[:-1]
+        d -= 2 * np.pi * np.round(d / (2 * np.pi))
+        out = np.empty_like(q)
+        out[0] = q[0]
+        np.cumsum(d, axis=0, out=out[1:])
+        out[1:] += q[0]
+        return out
     d = np.diff(q[:, rev], axis=0)
     d -= 2 * np.pi * np.round(d / (2 * np.pi))
     out = q.copy()
@@ -228,28 +271,29 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
         if qs.shape != (n,) or not np.isfinite(qs).all():
             raise ShapeError(f"q0 must be {n} finite joint values for {robot.name}; got "
                              f"shape {qs.shape}")
-        from armkit.spatial import pose_error
-        dp, dr = pose_error(robot.fk(qs), T_first)
-        if dp > start_tol or dr > start_tol:
+        if not _near(robot.fk(qs), T_first, start_tol):
+            from armkit.spatial import pose_error
+
+            dp, dr = pose_error(robot.fk(qs), T_first)
             raise ParameterError(f"q0 puts the tool {float(dp):.3g} m and {float(dr):.3g} rad "
                                  f"away from T0; give the joints of the start pose (or "
                                  f"q0=None to solve for them)")
     if config is None:
         labels = robot.config_of(qs)
         config = labels if labels else None
+    rev = np.array([lk.revolute for lk in robot.links])
     one = branch_of(robot, config)      # labels naming one branch: solve only that one
     fast = solve_branch(one[0], one[1], poses, qs) if one is not None else None
     if fast is not None and fast[1].all():
-        first_bad, q = K, _unwrap(robot, fast[0])
+        first_bad, q = K, _unwrap(rev, fast[0])
     else:                                # the general path (and every failure's message)
         sol = robot.ik(poses, q0=qs, config=config)
         bad = np.flatnonzero(~np.asarray(sol.ok))
         first_bad = int(bad[0]) if bad.size else K
-        q = _unwrap(robot, np.where(np.asarray(sol.ok)[:, None], sol.q, 0.0)
+        q = _unwrap(rev, np.where(np.asarray(sol.ok)[:, None], sol.q, 0.0)
                     if first_bad < K else np.asarray(sol.q, dtype=np.float64))
     if first_bad > 0:                    # whole turns: sample 0 nearest the start joints
-        q = q + 2 * np.pi * np.round((qs - q[0]) / (2 * np.pi)) * \
-            np.array([lk.revolute for lk in robot.links])
+        q = q + 2 * np.pi * np.round((qs - q[0]) / (2 * np.pi)) * rev
     failure: tuple[int, PlanStatus, str] | None = None
     if first_bad < K:
         r = sol[first_bad]
@@ -266,12 +310,15 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
         good = k
     # joint steps against the speed limits (and the start joints)
     if good > 0:
-        prev = np.vstack([qs[None], q[:good - 1]])
-        dts = np.diff(np.append(0.0, t[:good]))
-        dts[0] = max(dts[0], t[1] - t[0] if K > 1 else 1.0)
+        dts = np.empty(good)
+        dts[0] = max(t[0], t[1] - t[0] if K > 1 else 1.0)
+        np.subtract(t[1:good], t[:good - 1], out=dts[1:])
         qd_max = np.asarray(robot.qd_max, dtype=np.float64)
         allow = np.where(np.isfinite(qd_max), qd_max * dts[:, None], max_step)
-        step = np.abs(q[:good] - prev)
+        step = np.empty((good, n))
+        np.subtract(q[0], qs, out=step[0])
+        np.subtract(q[1:good], q[:good - 1], out=step[1:])
+        np.abs(step, out=step)
         over = np.flatnonzero((step > allow * (1 + 1e-9) + 1e-12).any(axis=1))
         if over.size:
             k = int(over[0])
@@ -301,8 +348,7 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
         k = int(np.argmax(dev > max_deviation)) + 1
         failure = (k, PlanStatus.DEVIATION, (f"the tool leaves the path by {dev.max():.3g} m "
                    f"between samples (allowed {max_deviation:g} m): use a smaller dt"))
-    qs_, qd_, qdd_ = traj(t[:good])
-    samples = Samples(t[:good].copy(), qs_, qd_, qdd_)
+    samples = _at_knots(traj, t[:good])
     mdev = float(dev.max()) if dev.size else 0.0
     if failure is None:
         return CartesianPlan(True, PlanStatus.OK, traj, None, samples, poses, dev, mdev)
@@ -316,9 +362,21 @@ def _deviation(robot: Any, path: Any, traj: Trajectory, t: np.ndarray) -> np.nda
     error of the interpolated joints peaks)."""
     if t.size < 2:
         return np.zeros(0)
-    tm = 0.5 * (t[:-1] + t[1:])
-    p = robot.fk(traj(tm)[0])[:, :3, 3]
+    p = robot.fk(_midpoints(traj))[:, :3, 3]
     return path.distance(p)
+
+
+def _near(Ta: np.ndarray, Tb: np.ndarray, tol: float) -> bool:
+    """pose_error(Ta, Tb) both <= tol; decided without it when every entry of the 3x4
+    parts differs by less than tol / 3 (then the position error is below sqrt(3) tol / 3
+    and the rotation angle below 2 asin(tol / (2 sqrt 2)) < tol)."""
+    m = float(np.abs(Ta[:3] - Tb[:3]).max())
+    if 3.0 * m < tol and m < 1e-3:
+        return True
+    from armkit.spatial import pose_error
+
+    dp, dr = pose_error(Ta, Tb)
+    return not (dp > tol or dr > tol)
 
 
 def _status_of(r: Any) -> PlanStatus:

@@ -34,23 +34,28 @@ def spline_velocities(points: np.ndarray, times: np.ndarray, v0: float = 0.0,
     >>> spline_velocities(np.array([[0.0], [1.0], [0.0]]), np.array([0.0, 1.0, 2.0])).ravel()
     array([0., 0., 0.])
     """
-    from scipy.linalg import solve_banded
-
     M = points.shape[0]
     v = np.empty_like(points)
     v[0], v[-1] = v0, vf
     if M == 2:
         return v
-    h = np.diff(times)
-    delta = np.diff(points, axis=0) / h[:, None]
+    h = times[1:] - times[:-1]
+    delta = (points[1:] - points[:-1]) / h[:, None]
     rhs = 3.0 * (h[1:, None] * delta[:-1] + h[:-1, None] * delta[1:])
     rhs[0] -= h[1] * v[0]
     rhs[-1] -= h[-2] * v[-1]
-    ab = np.zeros((3, M - 2))
-    ab[0, 1:] = h[:-2]                 # super-diagonal: coefficient of m_{i+1} is h_{i-1}
-    ab[1] = 2.0 * (h[:-1] + h[1:])
-    ab[2, :-1] = h[2:]                 # sub-diagonal: coefficient of m_{i-1} is h_i
-    v[1:-1] = solve_banded((1, 1), ab, rhs, check_finite=False)
+    diag = 2.0 * (h[:-1] + h[1:])
+    if M == 3:
+        v[1] = rhs[0] / diag[0]
+        return v
+    # the tridiagonal system (LAPACK gtsv, as scipy's solve_banded uses for one band
+    # either side): row i is h_i m_{i-1} + 2 (h_{i-1} + h_i) m_i + h_{i-1} m_{i+1}
+    from scipy.linalg.lapack import dgtsv
+
+    *_, x, info = dgtsv(h[2:], diag, h[:-2].copy(), rhs, 1, 1, 1, 1)
+    if info != 0:  # pragma: no cover - the matrix is diagonally dominant for h > 0
+        raise ParameterError(f"spline: the knot times give a singular system (info {info})")
+    v[1:-1] = x
     return v
 
 
