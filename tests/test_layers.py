@@ -1,0 +1,154 @@
+"""The layer rule of STYLE.md: no module under src/armkit imports a layer above its own.
+
+Every ``import`` and ``from ... import`` of every module is read with :mod:`ast`, at any
+depth (imports inside functions count), relative imports resolved; so are calls whose first
+argument is a literal dotted module name ``"armkit.x.y"`` (``importlib.import_module`` and
+the ``Robot`` forwarders' ``_fn("armkit.kinematics.fk", ...)``). Only imports under
+``if TYPE_CHECKING:`` are skipped: they never run and exist for annotations.
+"""
+from __future__ import annotations
+
+import ast
+import re
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+SRC = Path(__file__).resolve().parents[1] / "src" / "armkit"
+
+#: rank of each top-level module or package of armkit; a module may import equal or lower
+RANK = {
+    "errors": 0, "units": 0, "_accel": 0,
+    "spatial": 1,
+    "model": 2, "models": 2,
+    "kinematics": 3,
+    "dynamics": 4,
+    "trajectory": 5,
+    "metrics": 6,
+    "controller": 7,
+    "val": 8, "aml": 8,
+    "pendant": 9,
+    "cli": 10, "plot": 10,
+}
+#: the SQLite work cell sits beside the middle: it imports only these ...
+STORE_MAY_IMPORT = {"errors", "units", "spatial", "model", "models", "store"}
+#: ... and only these layers and the ones above them use it (STYLE.md: val, aml and cli)
+STORE_USERS_FROM = RANK["val"]
+#: names the package root ``armkit`` resolves lazily (``from armkit import Robot``)
+ROOT_LAZY = {"Robot": "model", "load_robot": "model", "simulate": "dynamics"}
+
+#: (importing module, imported top-level layer): deliberate upward imports, each documented
+ALLOWED = {
+    # Robot's methods forward to the layer functions (STYLE.md, "Layers": "a method on Robot
+    # that merely forwards to a function in a layer module is fine"); armkit.model.robot
+    # imports them lazily, inside the methods.
+    ("armkit.model.robot", "kinematics"),
+    ("armkit.model.robot", "dynamics"),
+}
+
+_MODULE_NAME = re.compile(r"armkit(\.[A-Za-z_]\w*)+")
+
+
+def _module_of(path: Path) -> tuple[str, bool]:
+    parts = list(path.relative_to(SRC.parent).with_suffix("").parts)
+    is_pkg = parts[-1] == "__init__"
+    return ".".join(parts[:-1] if is_pkg else parts), is_pkg
+
+
+def _is_type_checking(test: ast.expr) -> bool:
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
+
+
+def _nodes(tree: ast.AST) -> Iterator[ast.AST]:
+    """Every node, leaving out the bodies of ``if TYPE_CHECKING:``."""
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        yield node
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, ast.If) and _is_type_checking(child.test):
+                stack.extend(child.orelse)
+            else:
+                stack.append(child)
+
+
+def resolve(importer: str, is_pkg: bool, level: int, module: str | None) -> str:
+    """The absolute name of ``from <level dots><module> import ...`` written in ``importer``."""
+    if not level:
+        return module or ""
+    base = importer.split(".") if is_pkg else importer.split(".")[:-1]
+    base = base[: len(base) - (level - 1)]
+    return ".".join(base + ([module] if module else []))
+
+
+def imports_of(path: Path) -> Iterator[tuple[str, int]]:
+    """(imported armkit module, line) for each import of the file at ``path``."""
+    name, is_pkg = _module_of(path)
+    for node in _nodes(ast.parse(path.read_text(encoding="utf-8"), str(path))):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                yield a.name, node.lineno
+        elif isinstance(node, ast.ImportFrom):
+            mod = resolve(name, is_pkg, node.level, node.module)
+            if mod == "armkit" or not node.module:
+                for a in node.names:
+                    yield f"{mod}.{ROOT_LAZY.get(a.name, a.name)}", node.lineno
+            else:
+                yield mod, node.lineno
+        elif isinstance(node, ast.Call) and node.args:
+            a0 = node.args[0]
+            if (isinstance(a0, ast.Constant) and isinstance(a0.value, str)
+                    and _MODULE_NAME.fullmatch(a0.value)):
+                yield a0.value, node.lineno
+
+
+def _layer(module: str) -> str | None:
+    parts = module.split(".")
+    return parts[1] if parts[0] == "armkit" and len(parts) > 1 else None
+
+
+FILES = sorted(SRC.rglob("*.py"))
+
+
+def test_the_scan_sees_the_tree() -> None:
+    assert len(FILES) > 100
+    found = {m for m, _ in imports_of(SRC / "model" / "robot.py")}
+    assert "armkit.kinematics.fk" in found            # a lazy import inside a method
+    assert "armkit.kinematics.ik.result" not in found  # under TYPE_CHECKING only
+
+
+def test_every_top_level_module_has_a_rank() -> None:
+    names = {p.stem if p.is_file() else p.name for p in SRC.iterdir()
+             if (p.suffix == ".py" and p.stem != "__init__") or (p / "__init__.py").exists()}
+    missing = names - set(RANK) - {"store"}
+    assert not missing, f"give these a place in RANK (STYLE.md, Layers): {sorted(missing)}"
+
+
+def test_relative_imports_resolve() -> None:
+    assert resolve("armkit.val.parser", False, 1, None) == "armkit.val"
+    assert resolve("armkit.val.parser", False, 2, "spatial") == "armkit.spatial"
+    assert resolve("armkit.val", True, 1, "isa") == "armkit.val.isa"
+    assert resolve("armkit.kinematics.ik.solve", False, 2, "fk") == "armkit.kinematics.fk"
+    assert resolve("armkit.val", False, 0, "armkit.store") == "armkit.store"
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: str(p.relative_to(SRC)))
+def test_no_import_goes_up_a_layer(path: Path) -> None:
+    name, _ = _module_of(path)
+    own = _layer(name)
+    bad = []
+    for target, line in imports_of(path):
+        layer = _layer(target)
+        if own is None or layer is None or layer == own or (name, layer) in ALLOWED:
+            continue
+        if own == "store":
+            ok = layer in STORE_MAY_IMPORT
+        elif layer == "store":
+            ok = RANK[own] >= STORE_USERS_FROM
+        else:
+            ok = RANK[layer] <= RANK[own]
+        if not ok:
+            bad.append(f"line {line}: {target}")
+    assert not bad, f"{name} ({own}) imports from a layer above its own: {sorted(bad)}"
