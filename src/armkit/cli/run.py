@@ -6,6 +6,13 @@ floor collision, WAIT timeout, runaway loop). With ``--json`` the result goes to
 output as JSON: final joints in degrees (prismatic joints in mm), the pose in mm and
 degrees (ZYZ o, a, t as VAL's TRANS), the time, gripper, outputs, parts, the log and the
 error (line, column, reason, kind) or null.
+
+``--cell FILE`` is a YAML cell description or a work-cell store (SQLite; see ``armkit
+cell``): the run takes the cell's locations, paths and setup, and its robot (which may be
+stored in the cell) unless ``--robot`` says otherwise. With a SQLite cell the run is saved
+there (result, log, trajectory; ``armkit cell runs`` lists them), and PROGRAM may also name
+a program stored in the cell. A program that fails its check before any motion is not
+saved.
 """
 from __future__ import annotations
 
@@ -99,26 +106,70 @@ def plot_run(result: Any, robot: Any, path: str) -> None:
     plt.close(fig)
 
 
+def _stored_program(cell: Any, name: str) -> str | None:
+    """The source of program ``name`` stored in the SQLite cell, or None."""
+    import os
+
+    from armkit.val.session import is_store_path
+
+    if cell is None or os.path.exists(name) or not is_store_path(cell):
+        return None
+    from armkit import store
+    from armkit.errors import UnknownNameError
+
+    with store.open(cell, create=False) as c:
+        try:
+            return c.program(name).source
+        except UnknownNameError:
+            return None
+
+
+def save_run(cell: str, s: Any, result: Any, program: str, text: str) -> int:
+    """Save a run in the SQLite cell ``cell``; returns the run id. When the cell holds
+    the program that ran with the same text (as the monitor's STORE keeps it), the run
+    records that version."""
+    from armkit import store
+    from armkit.errors import UnknownNameError
+
+    with store.open(cell, create=False) as c:
+        source = text
+        if program in s.sources:
+            own = s.program_source(program)
+            try:
+                if any(p.source == own for p in c.program_versions(program)):
+                    source = own
+            except UnknownNameError:       # the cell does not hold this program
+                pass
+        return c.save_run_result(result, program=program, source=source, robot=s.robot.name)
+
+
 def cmd_run(args: argparse.Namespace) -> int:
-    from armkit.val.session import Session
+    from armkit.val.session import Session, is_store_path, read_source
 
     try:
         s = Session(args.robot, args.cell, speed=args.speed,
                     max_instructions=args.max_instructions)
+        stored = _stored_program(args.cell, str(args.program))
         if str(args.program).lower().endswith(".aml"):      # AML: same engine, same result
+            from armkit.aml import read_source as read_aml
             from armkit.aml import run_in
 
             if args.name:
                 raise ValError("--program-name: an AML file holds one program")
-            result = run_in(s, args.program, cycles=args.cycles)
+            text = read_aml(args.program)
+            result = run_in(s, text, cycles=args.cycles)
+            name = s.unit.main_name
         else:
-            s.load(args.program)
+            text = stored if stored is not None else read_source(args.program)
+            names = s.load(text)
             result = s.execute(args.name, args.cycles)
+            name = (args.name or names[0]).upper()
     except ValError as e:
         if args.json:
             print_json({"ok": False, "status": "error", "error": _error_json(e)})
         print(f"armkit run: {args.program}: {e}", file=sys.stderr)
         return EXIT_BAD
+    run_id = save_run(args.cell, s, result, name, text) if is_store_path(args.cell) else None
     if args.plot:
         plot_run(result, s.robot, args.plot)
     if args.animate:
@@ -127,11 +178,13 @@ def cmd_run(args: argparse.Namespace) -> int:
         anim = animate_run(result, args.animate, robot=s.robot, cell=args.cell)
         print(f"armkit run: animation {anim.path}: {anim.frames} frames", file=sys.stderr)
     if args.json:
-        print_json(result_json(result, s.robot))
+        print_json({**result_json(result, s.robot), "run_id": run_id})
     else:
-        for t, ln, text in result.typed:
-            print(f"{t:8.2f} s  line {ln}: {text}")
+        for t, ln, typed in result.typed:
+            print(f"{t:8.2f} s  line {ln}: {typed}")
         print(result.summary())
+        if run_id is not None:
+            print(f"saved as run {run_id} of {name} in {args.cell}")
     if not result.ok:
         if not args.json:
             print(f"armkit run: fault: {result.error}", file=sys.stderr)
@@ -144,10 +197,12 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser("run", help="run a VAL program on the simulated controller",
                               description=__doc__,
                               formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("program", help="VAL program file (.val) or AML program file (.aml)")
+    p.add_argument("program", help="VAL program file (.val) or AML program file (.aml), or "
+                   "the name of a program stored in the SQLite --cell")
     p.add_argument("--robot", default=None, help="zoo name or robot file (default: the "
                    "cell's robot, else puma560)")
-    p.add_argument("--cell", default=None, help="work-cell YAML file")
+    p.add_argument("--cell", default=None, help="work cell: YAML description or SQLite cell "
+                   "file (the run is saved in a SQLite cell)")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--plot", metavar="OUT.png", help="write joints and tool path to a PNG")
     p.add_argument("--animate", metavar="OUT.gif", help="animate the run to a GIF (or .mp4 "

@@ -2,22 +2,36 @@
 
 Type HELP for the commands: EXECUTE, PROCEED, DO, HERE, WHERE, POINT, TEACH, LISTL, LISTP,
 SPEED, STORE, LOAD, QUIT. Programs given on the command line are loaded first.
+
+With ``--cell FILE.db`` (a work-cell store; created when missing) HERE, POINT and TEACH
+write to the cell, STORE / LOAD save and load programs (with versions) and locations there,
+LISTL / LISTP list it. A YAML ``--cell`` only gives the starting locations and setup.
 """
 from __future__ import annotations
 
 import argparse
+import os
 from typing import Any
 
 
 def cmd_val(args: argparse.Namespace) -> int:
     from armkit.val.monitor import Monitor
-    from armkit.val.session import Session
 
-    m = Monitor(Session(args.robot, args.cell, speed=args.speed))
-    for f in args.programs:
-        print(m.command(f"LOAD {f}"))
-    print(f"armkit VAL monitor, robot {m.session.robot.name}; HELP lists the commands")
-    m.loop(history=not args.no_history)
+    cell = args.cell
+    if cell is not None and not os.path.exists(cell) and not str(cell).lower().endswith(
+            (".yaml", ".yml")):
+        from armkit import store
+
+        with store.open(cell) as new:               # a new work cell for teaching
+            if args.robot is not None:
+                new.set_robot(args.robot)
+    with Monitor(cell=cell, robot=args.robot, speed=args.speed, by=args.user) as m:
+        for f in args.programs:
+            print(m.command(f"LOAD {f}"))
+        where = f", cell {m.cell.filename}" if m.cell is not None else ""
+        print(f"armkit VAL monitor, robot {m.session.robot.name}{where}; HELP lists the "
+              f"commands")
+        m.loop(history=not args.no_history)
     return 0
 
 
@@ -28,7 +42,11 @@ def register(subparsers: Any) -> None:
                               formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("programs", nargs="*", help="VAL files to LOAD first")
     p.add_argument("--robot", default=None, help="zoo name or robot file")
-    p.add_argument("--cell", default=None, help="work-cell YAML file")
+    p.add_argument("--cell", default=None, help="work cell: a SQLite cell file (HERE, TEACH, "
+                   "STORE, LOAD, LISTL, LISTP use it; created when missing) or a YAML "
+                   "description")
     p.add_argument("--speed", type=float, default=100.0, help="monitor speed, percent")
+    p.add_argument("--user", default=None, help="who is teaching (default $ARMKIT_USER, "
+                   "else the login name)")
     p.add_argument("--no-history", action="store_true", help="do not read or write history")
     p.set_defaults(func=cmd_val)

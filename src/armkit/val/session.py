@@ -20,7 +20,7 @@ from armkit.val.interpreter import DEFAULT_MAX_INSTRUCTIONS, Machine, Outcome, S
 from armkit.val.parser import parse, parse_statement
 from armkit.val.result import RunResult
 
-__all__ = ["Session", "read_source", "resolve_cell", "resolve_robot"]
+__all__ = ["Session", "is_store_path", "read_source", "resolve_cell", "resolve_robot"]
 
 
 def resolve_robot(robot: Any, cell: Any = None) -> Any:
@@ -46,6 +46,20 @@ def resolve_robot(robot: Any, cell: Any = None) -> Any:
     return robot
 
 
+def is_store_path(cell: Any) -> bool:
+    """True when ``cell`` is the path of a work-cell store (an armkit SQLite cell file).
+
+    >>> is_store_path("examples/cells/pick_and_place.yaml"), is_store_path(None)
+    (False, False)
+    """
+    if not isinstance(cell, (str, os.PathLike)) or "\n" in str(cell) or str(cell).lower(
+            ).endswith((".yaml", ".yml")) or not Path(cell).is_file():
+        return False
+    from armkit import store
+
+    return store.is_cell_file(cell)
+
+
 def resolve_cell(cell: Any) -> Any:
     """A loaded Cell from None, a YAML path or text, a mapping, a Cell, a work-cell store
     (an object with a ``to_cell()`` method, such as ``armkit.store.open(path)``) or the path
@@ -58,13 +72,11 @@ def resolve_cell(cell: Any) -> Any:
 
     if cell is None:
         return None
-    if isinstance(cell, (str, os.PathLike)) and not str(cell).lower().endswith(
-            (".yaml", ".yml")) and "\n" not in str(cell) and Path(cell).is_file():
+    if is_store_path(cell):                    # a work-cell store (SQLite)
         from armkit import store
 
-        if store.is_cell_file(cell):           # a work-cell store (SQLite)
-            with store.open(cell, create=False) as st:
-                return load_cell(st.to_cell())
+        with store.open(cell, create=False) as st:
+            return load_cell(st.to_cell())
     to_cell = getattr(cell, "to_cell", None)
     if callable(to_cell):
         cell = to_cell()
@@ -97,6 +109,9 @@ class Session:
     robot : Robot, zoo name, robot file or None
         None: the cell's robot, else the PUMA 560.
     cell : cell path, mapping, Cell, store or None
+        A work-cell store (its file's path, or an open ``armkit.store.CellStore``) gives
+        its locations and paths, and its robot (which may be stored in the cell, not in
+        the zoo) when ``robot`` is None.
     speed : float
         Monitor speed, percent.
     sample_dt, max_time : float
@@ -117,14 +132,24 @@ class Session:
                  max_instructions: int = DEFAULT_MAX_INSTRUCTIONS) -> None:
         from armkit.controller import Controller
 
-        c = resolve_cell(cell)
-        self.robot = resolve_robot(robot, c)
+        paths: list[Any] = []
+        if is_store_path(cell):
+            from armkit import store
+
+            with store.open(cell, create=False) as st:
+                c, rob, paths = self._from_store(st, robot)
+        elif callable(getattr(cell, "to_cell", None)) and callable(getattr(cell, "paths", None)):
+            c, rob, paths = self._from_store(cell, robot)
+        else:
+            c, rob = resolve_cell(cell), robot
+        self.robot = resolve_robot(rob, c)
         self.ctl = Controller(self.robot, c, speed=speed, sample_dt=sample_dt,
                               max_time=max_time)
         self.locations: dict[str, L.Value] = {}
         for k, v in self.ctl.locations.items():
             self.locations[k] = (L.PrecisionPoint(np.asarray(v, dtype=float))
                                  if k.startswith("#") or np.ndim(v) == 1 else np.asarray(v))
+        self.add_paths(paths)
         self.reals: dict[str, float] = {}
         self.unit = isa.Unit({}, "")
         self.sources: dict[str, str] = {}
@@ -132,6 +157,41 @@ class Session:
         self.machine: Machine | None = None
         self.typed: list[tuple[float, int, str]] = []
         self.last: Outcome | None = None
+
+    @staticmethod
+    def _from_store(st: Any, robot: Any) -> tuple[Any, Any, list[Any]]:
+        """(Cell, robot, paths) of an open work-cell store."""
+        from armkit.controller import load_cell
+
+        if robot is None and st.robot_name is not None:
+            robot = st.robot()
+        return load_cell(st.to_cell()), robot, list(st.paths())
+
+    def add_paths(self, paths: Any) -> None:
+        """Add a work-cell store's paths (``armkit.store.Path`` records, whose points name
+        locations already in the session) as VAL paths; a point that names no location
+        of the session is left out."""
+        for p in paths:
+            pts = [self.locations[pp.location.upper()] for pp in p.points
+                   if pp.location.upper() in self.locations]
+            pts = [v for v in pts if not isinstance(v, L.Path)]
+            if pts:
+                self.locations[p.name.upper()] = L.Path(tuple(pts))
+
+    def program_source(self, name: str) -> str:
+        """The text of loaded program ``name`` as one ``.PROGRAM`` block (what the monitor
+        STOREs in a work cell).
+
+        >>> s = Session(); _ = s.load("DELAY 1")
+        >>> print(s.program_source("MAIN"), end="")
+        .PROGRAM MAIN
+        DELAY 1
+        .END
+        """
+        text = self.sources[name]
+        if _has_directive(text):
+            return text if text.endswith("\n") else text + "\n"
+        return f".PROGRAM {name}\n{text.rstrip()}\n.END\n"
 
     # ------------------------------------------------------------------------ programs
     def _compile(self, text: str) -> tuple[isa.Unit, list[str]]:
