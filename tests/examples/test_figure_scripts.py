@@ -21,6 +21,7 @@ SCRIPTS = {
     "fig_6_05_resolution_grid.py": ["fig_6_05_resolution_grid.png"],
     "fig_11_01_planar_two_solutions.py": ["fig_11_01_planar_two_solutions.png"],
     "fig_11_10_puma_four_solutions.py": ["fig_11_10_puma_four_solutions.png"],
+    "fig_zoo_gallery.py": ["fig_zoo_gallery.png"],
     "fig_cylindrical_envelope.py": ["fig_6_04a_cylindrical_envelope.png",
                                     "fig_6_04b_cylindrical_sweep.png",
                                     "fig_6_04c_cylindrical_robot.png"],
