@@ -16,10 +16,10 @@ import numpy as np
 
 from armkit.errors import CellError
 from armkit.spatial import r2zyz, zyz2tr
+from armkit.units import ANGLE as ANGLE_UNITS
+from armkit.units import LENGTH as LENGTH_UNITS
 
 FORMAT_VERSION = 1
-LENGTH_UNITS = {"m": 1.0, "mm": 1e-3, "cm": 1e-2, "in": 0.0254}
-ANGLE_UNITS = {"rad": 1.0, "deg": math.pi / 180.0}
 
 
 # ------------------------------------------------------------------------------ records

@@ -29,7 +29,6 @@ True
 """
 from __future__ import annotations
 
-import math
 import os
 from typing import Any, Mapping
 
@@ -38,10 +37,12 @@ import numpy as np
 from armkit.errors import RobotFileError
 from armkit.model.link import Link
 from armkit.model.robot import Robot
+from armkit.units import ANGLE as _ANG
+from armkit.units import LENGTH
 
 FORMAT_VERSION = 1
-_LEN = {"m": 1.0, "mm": 1e-3}
-_ANG = {"rad": 1.0, "deg": math.pi / 180.0}
+#: a robot file states its lengths in m or mm (the factors are armkit.units')
+_LEN = {k: LENGTH[k] for k in ("m", "mm")}
 
 
 def _scales(units: Any, source: str) -> tuple[float, float]:

@@ -12,16 +12,14 @@ API is SI.
 """
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
 from armkit.errors import CellError
+from armkit.units import ANGLE, LENGTH
 
-LENGTH = {"m": 1.0, "mm": 1e-3, "cm": 1e-2, "in": 0.0254}
-ANGLE = {"rad": 1.0, "deg": math.pi / 180.0}
 DEFAULT_UNITS = {"length": "mm", "angle": "deg"}
 
 

@@ -18,12 +18,11 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import ValError
+from armkit.units import DEG as _DEG
 from armkit.val import isa
 from armkit.val import locations as L
 
 __all__ = ["Evaluator"]
-
-_DEG = math.pi / 180.0
 
 
 def _finite(x: float, e: isa.Expr) -> float:

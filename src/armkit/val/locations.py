@@ -28,6 +28,7 @@ import numpy as np
 
 from armkit.errors import ValError
 from armkit.spatial import angvec2r, r2zyz, zyz2tr
+from armkit.units import DEG, MM
 
 __all__ = [
     "Path",
@@ -49,9 +50,6 @@ __all__ = [
     "shift",
     "trans",
 ]
-
-MM = 1e-3
-DEG = math.pi / 180.0
 
 
 @dataclass(frozen=True)
