@@ -1,6 +1,7 @@
 """Animations: bounded frames, GIF content, the VAL run timeline (line, gripper, parts)."""
 from __future__ import annotations
 
+import os
 import shutil
 from pathlib import Path
 
@@ -154,3 +155,23 @@ def test_a_faulted_run_is_animated_up_to_the_fault(tmp_path, monkeypatch):
     assert captions[-1][0] == "line 3: FAULT"
     assert "beyond the reach" in captions[-1][1].replace("\n", " ")
     assert captions[1][0] == "line 1: DMOVE (J1, 30)"
+
+
+def test_mp4_goes_through_ffmpeg_on_path(tmp_path, monkeypatch):
+    """A stand-in ffmpeg records its arguments and the bytes piped to it."""
+    bindir = tmp_path / "bin"
+    bindir.mkdir()
+    fake = bindir / "ffmpeg"
+    fake.write_text('#!/bin/sh\ncat > "$0.stdin"\necho "$@" > "$0.args"\n'
+                    'for a; do last="$a"; done\nprintf mp4 > "$last"\n')
+    fake.chmod(0o755)
+    monkeypatch.setenv("PATH", f"{bindir}{os.pathsep}{os.environ['PATH']}")
+    r = get("planar2")
+    out = tmp_path / "x.mp4"
+    a = an.animate_trajectory(r, quintic(r.pose("zero"), r.pose("ready"), 1.0), out,
+                              max_frames=4)
+    assert a.format == "mp4" and out.read_text() == "mp4"
+    args = (bindir / "ffmpeg.args").read_text().split()
+    w, h = a.size
+    assert args[args.index("-s") + 1] == f"{w}x{h}" and "rgb24" in args
+    assert (bindir / "ffmpeg.stdin").stat().st_size == 4 * w * h * 3   # 4 RGB frames
