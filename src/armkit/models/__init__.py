@@ -61,6 +61,51 @@ def get(name: str) -> "Robot":
     return _load(key)
 
 
+#: the endings of robot files (:func:`armkit.load_robot` reads them)
+ROBOT_FILE_SUFFIXES = (".yaml", ".yml", ".toml")
+
+
+def is_robot_file(name: str | os.PathLike[str]) -> bool:
+    """True when ``name`` names a robot file rather than a zoo robot: it ends in .yaml,
+    .yml or .toml, or holds a path separator.
+
+    >>> is_robot_file("scara"), is_robot_file("arms/my_arm.yaml"), is_robot_file("a.TOML")
+    (False, True, True)
+    """
+    s = os.fspath(name)
+    return s.lower().endswith(ROBOT_FILE_SUFFIXES) or os.sep in s or (
+        os.altsep is not None and os.altsep in s)
+
+
+def resolve(name: str | os.PathLike[str]) -> "Robot":
+    """The robot a user names: a robot file (see :func:`is_robot_file`), else the zoo
+    robot of that name. What ``--robot`` and a cell's ``robot:`` accept.
+
+    Raises
+    ------
+    UnknownNameError
+        Neither a robot file nor a zoo name (the message lists the zoo).
+    RobotFileError
+        The robot file cannot be read.
+
+    >>> resolve("scara").name
+    'scara'
+    >>> import os, tempfile
+    >>> p = os.path.join(tempfile.mkdtemp(), "arm.yaml")
+    >>> get("planar2").save(p)
+    >>> resolve(p).n
+    2
+    """
+    if not isinstance(name, (str, os.PathLike)):
+        raise UnknownNameError(f"robot: expected a zoo name or a robot file path, got "
+                               f"{type(name).__name__} {name!r}")
+    if is_robot_file(name):
+        from armkit.model.files import load_robot
+
+        return load_robot(os.fspath(name))
+    return get(os.fspath(name))
+
+
 def describe() -> list[tuple[str, int, str, str]]:
     """(name, n, joint types, description) for every zoo robot.
 
@@ -70,4 +115,4 @@ def describe() -> list[tuple[str, int, str, str]]:
     return [(r.name, r.n, r.joint_types, r.description) for r in map(get, names())]
 
 
-__all__ = ["names", "get", "describe"]
+__all__ = ["ROBOT_FILE_SUFFIXES", "describe", "get", "is_robot_file", "names", "resolve"]

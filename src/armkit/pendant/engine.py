@@ -47,15 +47,9 @@ MIN_PLAY_SPEED = 1.0
 
 def _robot(robot: Any) -> Any:
     if isinstance(robot, str):
-        import os
+        from armkit.models import resolve
 
-        if robot.lower().endswith((".yaml", ".yml", ".toml")) or os.sep in robot:
-            from armkit.model import load_robot
-
-            return load_robot(robot)
-        from armkit import models
-
-        return models.get(robot)
+        return resolve(robot)
     return robot
 
 

@@ -153,12 +153,12 @@ class CellStore(LocationsMixin, HistoryMixin):
     def set_robot(self, robot: Any) -> None:
         """Make ``robot`` the cell's robot: a zoo name, a robot file path, or a
         :class:`~armkit.model.Robot` (whose file is then stored in the cell)."""
-        from armkit.model import Robot, load_robot
+        from armkit.model import Robot
+        from armkit.models import is_robot_file, resolve
 
         with self._db.write():
-            if isinstance(robot, str) and (robot.lower().endswith((".yaml", ".yml", ".toml"))
-                                           or os.sep in robot):
-                robot = load_robot(robot)
+            if isinstance(robot, str) and is_robot_file(robot):
+                robot = resolve(robot)
             if isinstance(robot, Robot):
                 name = self.save_robot(robot)
             elif isinstance(robot, str):

@@ -14,6 +14,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from armkit.errors import CellError
+from armkit.models import is_robot_file
 from armkit.store import _units
 from armkit.store._db import identify
 from armkit.store._plain import FORMAT, _yaml_load
@@ -68,8 +69,7 @@ def load_any(path: str | os.PathLike[str]) -> dict[str, Any]:
         raise CellError(f"{p} is a SQLite database but not an armkit cell")
     desc = read_description(p)
     rob = desc.get("robot")
-    if isinstance(rob, str) and rob.lower().endswith((".yaml", ".yml", ".toml")) and \
-            not os.path.isabs(rob):
+    if isinstance(rob, str) and is_robot_file(rob) and not os.path.isabs(rob):
         desc["robot"] = os.path.join(os.path.dirname(os.path.abspath(p)), rob)
     return desc
 
@@ -95,13 +95,9 @@ def cell_robot(path: str | os.PathLike[str]) -> Any:
     rob = load_any(p).get("robot")
     if rob is None:
         return None
-    if str(rob).lower().endswith((".yaml", ".yml", ".toml")):
-        from armkit.model import load_robot
+    from armkit.models import resolve
 
-        return load_robot(str(rob))
-    from armkit import models
-
-    return models.get(str(rob))
+    return resolve(str(rob))
 
 
 __all__ = ["cell_robot", "load_any", "read_description"]

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from armkit.errors import CellError, ParameterError
+from armkit.models import is_robot_file
 from armkit.store import _units
 from armkit.store._common import check_limits, check_name, dumps, vector
 from armkit.store._plain import FORMAT, _csv_read, _yaml_load
@@ -107,7 +108,7 @@ def import_cell(source: str | os.PathLike[str], cell: CellStore, *,
                     del robot
         rob = meta.get("robot") or desc.get("robot")
         if isinstance(rob, str):
-            if rob.lower().endswith((".yaml", ".yml", ".toml")):
+            if is_robot_file(rob):
                 stem = os.path.splitext(os.path.basename(rob))[0]
                 if db.query("SELECT 1 FROM robots WHERE name = ?", (stem,)):
                     cell._set_meta("robot", stem)
