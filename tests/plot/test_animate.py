@@ -175,3 +175,18 @@ def test_mp4_goes_through_ffmpeg_on_path(tmp_path, monkeypatch):
     w, h = a.size
     assert args[args.index("-s") + 1] == f"{w}x{h}" and "rgb24" in args
     assert (bindir / "ffmpeg.stdin").stat().st_size == 4 * w * h * 3   # 4 RGB frames
+
+
+def test_palletising_parts_appear_one_after_another():
+    cell = EX / "cells" / "palletise.yaml"
+    r = armkit.val.run((EX / "val" / "palletise.val").read_text(), cell=str(cell))
+    assert r.ok
+    tl = run_timeline(r, cell=str(cell))
+    arrivals = sorted(p.arrive for p in tl.parts)
+    assert len(arrivals) == 12 and np.all(np.diff(arrivals) > 0)
+    visible = [sum(v is not None for v in tl.part_poses(t).values())
+               for t in np.linspace(0.0, r.time, 40)]
+    assert visible[0] <= 1 and visible[-1] == 12 and visible == sorted(visible)
+    final = tl.part_poses(r.time)
+    for name, state in r.parts.items():
+        np.testing.assert_allclose(final[name], state.pose, atol=1e-9)

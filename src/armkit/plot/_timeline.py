@@ -159,13 +159,24 @@ def run_timeline(result: Any, *, robot: Any = None, cell: Any = None) -> RunTime
     for name, state in result.parts.items():
         spec = specs.get(name)
         size = np.asarray(spec.size, dtype=float) if spec is not None else np.full(3, 0.04)
-        arrive = float(spec.arrive_at) if spec is not None and not spec.arrive_after else 0.0
+        arrive = _arrival(spec, picks)
         if not getattr(state, "arrived", True):
             arrive = np.inf
         tracks.append(PartTrack(name, size, arrive,
                                 _pieces(tl, picks.get(name, []), np.asarray(state.pose),
                                         t_end)))
     return RunTimeline(robot, t, q, events, tuple(grip), tuple(tracks))
+
+
+def _arrival(spec: Any, picks: dict[str, list[tuple[str, float]]]) -> float:
+    """When a part appears (s): its ``arrive_at``, or ``arrive_delay`` after the first pick
+    of the part it follows (never, if that part was never picked); 0 without a cell."""
+    if spec is None:
+        return 0.0
+    if spec.arrive_after:
+        first = [t for kind, t in picks.get(spec.arrive_after, []) if kind == "pick"]
+        return first[0] + float(spec.arrive_delay) if first else float("inf")
+    return float(spec.arrive_at)
 
 
 def _pieces(tl: RunTimeline, marks: list[tuple[str, float]], final: np.ndarray,
