@@ -84,6 +84,24 @@ def print_json(obj: Any) -> None:
     print(json.dumps(obj, indent=2, default=default))
 
 
+def output_file(path: str | None, flag: str = "--plot") -> str | None:
+    """Check, before any work, that ``path`` can be written (its folder exists and is
+    writable); a clear error otherwise. ``None`` passes through."""
+    import os
+
+    if path is None:
+        return None
+    folder = os.path.dirname(os.path.abspath(path))
+    if os.path.isdir(path):
+        raise ParameterError(f"{flag}: expected a file name, got the folder {path!r}")
+    if not os.path.isdir(folder):
+        raise ParameterError(f"{flag}: cannot write {path!r}: folder {folder!r} does not exist")
+    if not os.access(folder, os.W_OK):
+        raise ParameterError(f"{flag}: cannot write {path!r}: folder {folder!r} is not "
+                             "writable")
+    return path
+
+
 def get_robot(name: str) -> Any:
     """A zoo robot by name, or a robot file by path (.yaml/.yml/.toml)."""
     import os

@@ -21,7 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from armkit.cli._common import add_unit_flags, get_robot, joints_in, joints_out, print_json
+from armkit.cli._common import (add_unit_flags, get_robot, joints_in, joints_out, output_file,
+                                print_json)
 
 
 def _rates_in(robot: Any, values: list[str] | None, args: argparse.Namespace,
@@ -105,6 +106,7 @@ def _simulate(args: argparse.Namespace) -> int:
     from armkit.errors import ParameterError
 
     robot = get_robot(args.robot)
+    output_file(args.plot)
     q0 = joints_in(robot, args.q0, args) if args.q0 else np.array(robot.poses["ready"])
     qd0 = _rates_in(robot, args.qd0, args, "--qd0")
     torque: Any = None

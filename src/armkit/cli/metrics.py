@@ -15,7 +15,7 @@ from typing import Any, Callable
 import numpy as np
 
 from armkit.cli._common import (add_unit_flags, get_robot, joints_in, joints_out, numbers,
-                                print_json)
+                                output_file, print_json)
 from armkit.errors import NoSolutionError, ParameterError
 
 
@@ -87,6 +87,7 @@ def _workspace(args: argparse.Namespace) -> int:
     from armkit.metrics import workspace
 
     robot = get_robot(args.robot)
+    output_file(args.plot)
     if args.samples < 1:
         raise ParameterError(f"--samples: expected a number >= 1, got {args.samples}")
     voxel = None if args.voxel is None else args.voxel * (1e-3 if args.mm else 1.0)
@@ -210,8 +211,8 @@ def _target_q(args: argparse.Namespace, robot: Any) -> np.ndarray:
                              "is not available in this installation; give --q instead") \
             from None
     if not res.ok:
-        raise NoSolutionError(f"no inverse-kinematics solution for the pose: {res.status}",
-                              res)
+        why = f"{res.status.name}: {res.message}" if res.message else res.status.name
+        raise NoSolutionError(f"--pose: no inverse-kinematics solution ({why})", res)
     return np.asarray(res.q, dtype=float)
 
 
@@ -219,6 +220,7 @@ def _repeatability(args: argparse.Namespace) -> int:
     from armkit.metrics import repeatability
 
     robot = get_robot(args.robot)
+    output_file(args.plot)
     q = _target_q(args, robot)
     enc = _bits(args, robot)
     sig = numbers(args.sigma, "--sigma")

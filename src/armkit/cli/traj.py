@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from armkit.cli._common import add_unit_flags, numbers, print_json
+from armkit.cli._common import add_unit_flags, numbers, output_file, print_json
 from armkit.errors import ParameterError
 
 
@@ -109,6 +109,7 @@ def _describe(traj: Any) -> dict[str, Any]:
 
 
 def _profile(args: argparse.Namespace) -> int:
+    output_file(args.plot)
     traj = _build(args)
     s = _samples(traj, args.dt)
     if args.plot:
@@ -136,6 +137,7 @@ def _line(args: argparse.Namespace) -> int:
     from armkit.trajectory.cartesian import cartesian_line
 
     robot = get_robot(args.robot)
+    output_file(args.plot)
     q0 = joints_in(robot, args.q0, args) if args.q0 else np.asarray(robot.pose("ready"))
     T0 = robot.fk(q0)
     T1 = T0.copy()
