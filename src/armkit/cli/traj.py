@@ -77,9 +77,20 @@ def _build(args: argparse.Namespace) -> Any:
 def _samples(traj: Any, dt: float | None) -> Any:
     if dt is None:
         dt = traj.duration / 10 if traj.duration > 0 else 1.0
+    _check_dt(dt, traj.duration)
+    return traj.sample(dt)
+
+
+MAX_SAMPLES = 1_000_000
+
+
+def _check_dt(dt: float, duration: float) -> None:
     if not (math.isfinite(dt) and dt > 0):
         raise ParameterError(f"--dt must be a positive number of seconds; got {dt}")
-    return traj.sample(dt)
+    if duration / dt > MAX_SAMPLES:
+        raise ParameterError(f"--dt {dt:g} s gives {duration / dt:.3g} samples over "
+                             f"{duration:g} s; expected at most {MAX_SAMPLES:,} (--dt >= "
+                             f"{duration / MAX_SAMPLES:.3g} s)")
 
 
 def _table(s: Any, names: tuple[str, ...] = ("q", "qd", "qdd")) -> str:
@@ -149,6 +160,8 @@ def _line(args: argparse.Namespace) -> int:
     T1[:3, 3] = to[:3] * L
     if to.size == 6:
         T1[:3, :3] = rpy2r(to[3:] * A)
+    if math.isfinite(args.duration) and args.duration > 0:
+        _check_dt(args.dt, args.duration)
     floor = None if args.floor is None else float(args.floor) * L
     plan = cartesian_line(robot, T0, T1, duration=args.duration, dt=args.dt, q0=q0,
                           profile=args.speed, floor=floor)
@@ -174,8 +187,10 @@ def _line(args: argparse.Namespace) -> int:
               f"{args.duration:g} s, max deviation {out['max_deviation']:.3g} {unit}")
         cols = ["t"] + [f"q{j + 1}" for j in range(robot.n)]
         print("  ".join(c.rjust(10) for c in cols))
-        for t, row in zip(out["t"], out["q"]):
-            print("  ".join(f"{x:10.6g}" for x in (t, *row)))
+        rows = np.column_stack([out["t"], out["q"]])
+        rows[np.abs(rows) < 1e-12 * max(1.0, float(np.abs(rows).max()))] = 0.0  # round-off
+        for row in rows:
+            print("  ".join(f"{x:10.6g}" for x in row))
     elif plan.failure is not None:
         f = plan.failure
         print(f"armkit: no solution: straight line fails at sample {f.sample} (t = "
