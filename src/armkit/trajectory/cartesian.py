@@ -166,9 +166,9 @@ def _times(duration: float, dt: Any) -> np.ndarray:
 
 def _fraction(profile: str, duration: float, t: np.ndarray) -> np.ndarray:
     if profile == "lspb":
-        return lspb(0.0, 1.0, duration)(t)[0]
+        return lspb(0.0, 1.0, duration)._eval(t, (0,))[0]     # the position only
     if profile == "quintic":
-        return quintic(0.0, 1.0, duration)(t)[0]
+        return quintic(0.0, 1.0, duration)._eval(t, (0,))[0]
     return t / duration
 
 
@@ -219,6 +219,26 @@ def _midpoints(traj: Trajectory) -> np.ndarray:
     for p in range(c.shape[1] - 2, -1, -1):
         out *= x
         out += c[:, p]
+    return out
+
+
+_CONST: dict[int, tuple[Any, tuple[np.ndarray, ...]]] = {}
+
+
+def _constants(robot: Any) -> tuple[np.ndarray, ...]:
+    """Per-robot arrays of the checks (cached): the revolute mask, the limits, the limits
+    widened by 1e-9, qd_max and where it is finite."""
+    hit = _CONST.get(id(robot))
+    if hit is not None and hit[0] is robot:
+        return hit[1]
+    lo = np.ascontiguousarray(robot.qlim[:, 0], dtype=np.float64)
+    hi = np.ascontiguousarray(robot.qlim[:, 1], dtype=np.float64)
+    qd = np.asarray(robot.qd_max, dtype=np.float64)
+    out = (np.array([lk.revolute for lk in robot.links]), lo, hi, lo - 1e-9, hi + 1e-9, qd,
+           np.isfinite(qd))
+    if len(_CONST) > 64:
+        _CONST.clear()
+    _CONST[id(robot)] = (robot, out)
     return out
 
 
@@ -281,7 +301,7 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
     if config is None:
         labels = robot.config_of(qs)
         config = labels if labels else None
-    rev = np.array([lk.revolute for lk in robot.links])
+    rev, lo, hi, lo_tol, hi_tol, qd_max, finite_qd = _constants(robot)
     one = branch_of(robot, config)      # labels naming one branch: solve only that one
     fast = solve_branch(one[0], one[1], poses, qs) if one is not None else None
     if fast is not None and fast[1].all():
@@ -293,18 +313,20 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
         q = _unwrap(rev, np.where(np.asarray(sol.ok)[:, None], sol.q, 0.0)
                     if first_bad < K else np.asarray(sol.q, dtype=np.float64))
     if first_bad > 0:                    # whole turns: sample 0 nearest the start joints
-        q = q + 2 * np.pi * np.round((qs - q[0]) / (2 * np.pi)) * rev
+        turns = np.round((qs - q[0]) / (2 * np.pi)) * rev
+        if turns.any():
+            q = q + 2 * np.pi * turns
     failure: tuple[int, PlanStatus, str] | None = None
     if first_bad < K:
         r = sol[first_bad]
         failure = (first_bad, _status_of(r), r.message or r.status.name)
     good = first_bad
     # joint limits after unwrapping
-    lo, hi = robot.qlim[:, 0], robot.qlim[:, 1]
-    out = np.flatnonzero(((q[:good] < lo - 1e-9) | (q[:good] > hi + 1e-9)).any(axis=1))
+    outside = (q[:good] < lo_tol) | (q[:good] > hi_tol)
+    out = np.flatnonzero(outside.any(axis=1)) if outside.any() else outside[:0, 0]
     if out.size:
         k = int(out[0])
-        j = int(np.flatnonzero((q[k] < lo - 1e-9) | (q[k] > hi + 1e-9))[0])
+        j = int(np.flatnonzero(outside[k])[0])
         failure = (k, PlanStatus.JOINT_LIMITS, (f"joint {j + 1} = {q[k, j]:.4g} is outside its "
                    f"limits [{lo[j]:.4g}, {hi[j]:.4g}] (continuing the start branch)"))
         good = k
@@ -313,8 +335,7 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
         dts = np.empty(good)
         dts[0] = max(t[0], t[1] - t[0] if K > 1 else 1.0)
         np.subtract(t[1:good], t[:good - 1], out=dts[1:])
-        qd_max = np.asarray(robot.qd_max, dtype=np.float64)
-        allow = np.where(np.isfinite(qd_max), qd_max * dts[:, None], max_step)
+        allow = np.where(finite_qd, qd_max * dts[:, None], max_step)
         step = np.empty((good, n))
         np.subtract(q[0], qs, out=step[0])
         np.subtract(q[1:good], q[:good - 1], out=step[1:])
@@ -401,6 +422,21 @@ def _pose(T: Any, name: str) -> np.ndarray:
     return check_transform(T, name)
 
 
+def _poses(T0: Any, T1: Any) -> tuple[np.ndarray, np.ndarray]:
+    """T0 and T1 checked as :func:`~armkit.spatial.check_transform` does (one test of
+    both; each on its own to name the one that fails)."""
+    from armkit.spatial import is_transform
+
+    try:
+        a, b = np.asarray(T0, dtype=np.float64), np.asarray(T1, dtype=np.float64)
+    except (TypeError, ValueError):
+        a = b = None
+    if a is not None and a.shape == (4, 4) and b.shape == (4, 4) and \
+            is_transform(np.stack([a, b]), tol=1e-6):
+        return a, b
+    return _pose(T0, "T0"), _pose(T1, "T1")
+
+
 def cartesian_line(robot: Any, T0: Any, T1: Any, *, duration: float, dt: float,
                    q0: Any = None, config: Any = None, profile: str = "lspb",
                    floor: float | None = None, self_collision: bool = True,
@@ -453,7 +489,7 @@ def cartesian_line(robot: Any, T0: Any, T1: Any, *, duration: float, dt: float,
     >>> np.allclose(puma.fk(plan.trajectory(1.0)[0]), T1)
     True
     """
-    A0, A1 = _pose(T0, "T0"), _pose(T1, "T1")
+    A0, A1 = _poses(T0, T1)
     return _plan(robot, _Line(A0[:3, 3], A1[:3, 3]), A0[:3, :3], A1[:3, :3], duration=duration,
                  dt=dt, q0=q0, config=config, profile=profile, floor=floor,
                  self_collision=self_collision, max_step=max_step,
@@ -481,7 +517,7 @@ def cartesian_arc(robot: Any, T0: Any, p_via: Any, T1: Any, *, duration: float, 
     >>> plan.ok, bool(plan.max_deviation < 1e-4)
     (True, True)
     """
-    A0, A1 = _pose(T0, "T0"), _pose(T1, "T1")
+    A0, A1 = _poses(T0, T1)
     pv = np.asarray(p_via, dtype=np.float64)
     if pv.shape == (4, 4):
         pv = _pose(pv, "p_via")[:3, 3]

@@ -133,12 +133,12 @@ def first_collision(robot: Any, q: np.ndarray, *, floor: float | None = 0.0,
     if frames.ndim != 4:
         raise ShapeError(f"q must be a batch of joint vectors (K, {robot.n}); got shape "
                          f"{q.shape}")
-    radii = _radii(robot, margin)
-    I, J = _free_pairs(robot, radii) if self_collision else (_NONE, _NONE)
+    radii, tp, I, J, reach = _setup(robot, margin)
+    if not self_collision:
+        I, J, reach = _NONE, _NONE, _NO_REACH
     use_floor = floor is not None
-    kind, k, i, v = first_contact(frames, _tool_point(robot), radii, use_floor,
-                                  float(floor) if use_floor else 0.0, I, J,
-                                  radii[I] + radii[J])
+    kind, k, i, v = first_contact(frames, tp, radii, use_floor,
+                                  float(floor) if use_floor else 0.0, I, J, reach)
     if kind == 1:
         what = "the tool" if i == radii.size - 1 else f"link {i + 1}"
         return Contact(k, "floor", f"{what} goes {floor - v:.3g} m below the floor "
@@ -150,7 +150,24 @@ def first_collision(robot: Any, q: np.ndarray, *, floor: float | None = 0.0,
     return None
 
 
-_NONE = np.zeros(0, dtype=np.intp)
+_NONE, _NO_REACH = np.zeros(0, dtype=np.intp), np.zeros(0)
+_SETUP: dict[tuple[int, float], tuple[Any, tuple[np.ndarray, ...]]] = {}
+
+
+def _setup(robot: Any, margin: float) -> tuple[np.ndarray, ...]:
+    """Radii, tool point, the checked pairs I, J and their reach (sums of radii), cached
+    per robot and margin."""
+    key = (id(robot), float(margin))
+    hit = _SETUP.get(key)
+    if hit is not None and hit[0] is robot:
+        return hit[1]
+    radii = _radii(robot, margin)
+    I, J = _free_pairs(robot, radii)
+    out = (radii, _tool_point(robot), I, J, radii[I] + radii[J])
+    if len(_SETUP) > 64:
+        _SETUP.clear()
+    _SETUP[key] = (robot, out)
+    return out
 
 
 def _radii(robot: Any, margin: float) -> np.ndarray:
