@@ -105,6 +105,28 @@ def _sincos(x):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
+def _dh_row(x, y, z, p, st, ct, ai, ca, sa, di, twist, modified):  # type: ignore
+    """One row (x, y, z, p) of the running 3x4 transform, times one link's A matrix: the
+    one statement of the elementary factors, in the order every kernel applies them.
+
+    standard DH: Rz(theta) Tz(d) Tx(a) Rx(alpha); modified DH: Rx(alpha) Tx(a) Rz(theta)
+    Tz(d). ``st, ct`` are sin and cos of theta (joint value and offset included), ``di``
+    is d (likewise), ``twist`` is False when alpha is zero (Rx is then skipped)."""
+    if modified:
+        if twist:
+            y, z = ca * y + sa * z, ca * z - sa * y
+        p += ai * x
+        x, y = ct * x + st * y, ct * y - st * x
+        p += di * z
+    else:
+        x, y = ct * x + st * y, ct * y - st * x
+        p += di * z + ai * x
+        if twist:
+            y, z = ca * y + sa * z, ca * z - sa * y
+    return x, y, z, p
+
+
+@njit(inline="always")
 def _chain(q, s, P):  # type: ignore[no-untyped-def]
     """T for the joint values q[s:s+n] (q flat); returns (finite, rows 0..2 of T as a
     12-tuple, row-major). armkit's one compiled fk chain (the IK kernels use it too).
@@ -143,31 +165,9 @@ def _chain(q, s, P):  # type: ignore[no-untyped-def]
         ca = P[j + 1]
         sa = P[j + 2]
         twist = sa != 0.0 or ca != 1.0
-        if modified:  # Rx(alpha) Tx(a) Rz(theta) Tz(d)
-            if twist:
-                y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
-                y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
-                y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
-            p0 += ai * x0
-            p1 += ai * x1
-            p2 += ai * x2
-            x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
-            x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
-            x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
-            p0 += di * z0
-            p1 += di * z1
-            p2 += di * z2
-        else:  # Rz(theta) Tz(d) Tx(a) Rx(alpha)
-            x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
-            x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
-            x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
-            p0 += di * z0 + ai * x0
-            p1 += di * z1 + ai * x1
-            p2 += di * z2 + ai * x2
-            if twist:
-                y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
-                y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
-                y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+        x0, y0, z0, p0 = _dh_row(x0, y0, z0, p0, st, ct, ai, ca, sa, di, twist, modified)
+        x1, y1, z1, p1 = _dh_row(x1, y1, z1, p1, st, ct, ai, ca, sa, di, twist, modified)
+        x2, y2, z2, p2 = _dh_row(x2, y2, z2, p2, st, ct, ai, ca, sa, di, twist, modified)
     if P[_TOOL_ID] < 0.5:
         t = _TOOL
         t00, t01, t02, t03 = P[t], P[t + 1], P[t + 2], P[t + 3]
@@ -223,31 +223,9 @@ def _block(W, m, n, P):  # type: ignore[no-untyped-def]
             x0, y0, z0, p0 = W[j], W[_B + j], W[2 * _B + j], W[3 * _B + j]
             x1, y1, z1, p1 = W[4 * _B + j], W[5 * _B + j], W[6 * _B + j], W[7 * _B + j]
             x2, y2, z2, p2 = W[8 * _B + j], W[9 * _B + j], W[10 * _B + j], W[11 * _B + j]
-            if modified:
-                if twist:
-                    y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
-                    y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
-                    y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
-                p0 += ai * x0
-                p1 += ai * x1
-                p2 += ai * x2
-                x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
-                x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
-                x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
-                p0 += di * z0
-                p1 += di * z1
-                p2 += di * z2
-            else:
-                x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
-                x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
-                x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
-                p0 += di * z0 + ai * x0
-                p1 += di * z1 + ai * x1
-                p2 += di * z2 + ai * x2
-                if twist:
-                    y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
-                    y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
-                    y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+            x0, y0, z0, p0 = _dh_row(x0, y0, z0, p0, st, ct, ai, ca, sa, di, twist, modified)
+            x1, y1, z1, p1 = _dh_row(x1, y1, z1, p1, st, ct, ai, ca, sa, di, twist, modified)
+            x2, y2, z2, p2 = _dh_row(x2, y2, z2, p2, st, ct, ai, ca, sa, di, twist, modified)
             W[j], W[_B + j], W[2 * _B + j], W[3 * _B + j] = x0, y0, z0, p0
             W[4 * _B + j], W[5 * _B + j], W[6 * _B + j], W[7 * _B + j] = x1, y1, z1, p1
             W[8 * _B + j], W[9 * _B + j], W[10 * _B + j], W[11 * _B + j] = x2, y2, z2, p2

@@ -1,14 +1,15 @@
 """Compiled kernel of ``link_poses`` (private): every link frame of a batch of joints.
 
 It walks the chain as :func:`armkit.kinematics._fk_kernels._chain` does (the same packed
-parameters, the same elementary factors in the same order, the same ``_sincos``), and
+parameters, the same link step ``_dh_row``, the same ``_sincos``), and
 stores the running transform after the base and after each link, so the last frame is
 bit-identical to fk without the tool. Imported on the first ``link_poses`` call only.
 """
 from __future__ import annotations
 
 from armkit._accel import njit
-from armkit.kinematics._fk_kernels import _BASE, _BASE_ID, _LINKS, _MOD, _N, _STRIDE, _sincos
+from armkit.kinematics._fk_kernels import (_BASE, _BASE_ID, _LINKS, _MOD, _N, _STRIDE, _dh_row,
+                                           _sincos)
 
 
 @njit
@@ -47,31 +48,12 @@ def link_frames(Q, P, out):  # type: ignore[no-untyped-def]
                 ca = P[j + 1]
                 sa = P[j + 2]
                 twist = sa != 0.0 or ca != 1.0
-                if modified:  # Rx(alpha) Tx(a) Rz(theta) Tz(d)
-                    if twist:
-                        y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
-                        y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
-                        y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
-                    p0 += ai * x0
-                    p1 += ai * x1
-                    p2 += ai * x2
-                    x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
-                    x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
-                    x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
-                    p0 += di * z0
-                    p1 += di * z1
-                    p2 += di * z2
-                else:  # Rz(theta) Tz(d) Tx(a) Rx(alpha)
-                    x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
-                    x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
-                    x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
-                    p0 += di * z0 + ai * x0
-                    p1 += di * z1 + ai * x1
-                    p2 += di * z2 + ai * x2
-                    if twist:
-                        y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
-                        y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
-                        y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+                x0, y0, z0, p0 = _dh_row(x0, y0, z0, p0, st, ct, ai, ca, sa, di, twist,
+                                         modified)
+                x1, y1, z1, p1 = _dh_row(x1, y1, z1, p1, st, ct, ai, ca, sa, di, twist,
+                                         modified)
+                x2, y2, z2, p2 = _dh_row(x2, y2, z2, p2, st, ct, ai, ca, sa, di, twist,
+                                         modified)
             m = s + 16 * i
             o[m], o[m + 1], o[m + 2], o[m + 3] = x0, y0, z0, p0
             o[m + 4], o[m + 5], o[m + 6], o[m + 7] = x1, y1, z1, p1
