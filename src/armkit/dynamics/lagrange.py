@@ -45,6 +45,15 @@ class Lagrange1DOF:
         """The equation of motion, printed as ``lhs = rhs`` in the notes' term order."""
         return _Printed(self.lhs, self.rhs, self.order)
 
+    def latex(self) -> str:
+        """LaTeX of the equation of motion, lhs = rhs."""
+        import sympy as sp
+
+        return sp.latex(self.lhs) + " = " + sp.latex(self.rhs)
+
+    def _repr_latex_(self) -> str:
+        return "$" + self.latex() + "$"
+
     def __str__(self) -> str:
         return "\n".join(self.steps + (f"=> {self.equation}",))
 
@@ -176,6 +185,15 @@ class LagrangeEOM:
             names[v] = sp.Symbol(f"{q}'")
             names[a] = sp.Symbol(f"{q}''")
         return e.subs(names)
+
+    def latex(self) -> str:
+        """LaTeX of tau = M(q) qdd + C(q, qd) qd + G(q) (+ friction), in the notes' shorthand."""
+        import sympy as sp
+
+        return r"\tau = " + sp.latex(self.shorthand(self.tau))
+
+    def _repr_latex_(self) -> str:
+        return "$" + self.latex() + "$"
 
     def __str__(self) -> str:
         lines = [f"{self.robot_name}: Lagrange equations of motion, L = K - P",

@@ -55,6 +55,9 @@ class SymbolicJacobian:
 
         return "J = " + sp.latex(self.J)
 
+    def _repr_latex_(self) -> str:
+        return "$" + self.latex() + "$"
+
     def __str__(self) -> str:
         from armkit.kinematics.symbolic import _table
 
