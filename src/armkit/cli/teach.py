@@ -19,8 +19,8 @@ import argparse
 import math
 import os
 import sys
-from collections.abc import Callable
-from typing import Any, TextIO
+from collections.abc import Callable, Iterable
+from typing import Any
 
 from armkit.errors import ArmkitInputError, CellError
 
@@ -99,7 +99,7 @@ def _run(p: Any, line: str, out: Callable[[str], None],
     return False, res.startswith("FAULT")
 
 
-def _script(p: Any, stream: TextIO, keep_going: bool, echo: bool) -> int:
+def _script(p: Any, stream: Iterable[str], keep_going: bool, echo: bool) -> int:
     faults = 0
     for k, line in enumerate(stream, 1):
         text = line.split(";", 1)[0].strip()
@@ -188,6 +188,16 @@ def cmd_teach(args: argparse.Namespace) -> int:
     from armkit.pendant import Pendant
 
     robot = get_robot(args.robot)
+    script = None
+    if args.script:
+        try:
+            with open(args.script, encoding="utf-8") as f:
+                script = f.read().splitlines(keepends=True)
+        except (OSError, UnicodeDecodeError) as e:
+            from armkit.errors import ParameterError
+
+            raise ParameterError(f"--script: cannot read {args.script!r} "
+                                 f"({getattr(e, 'strerror', None) or e})") from None
     if os.path.exists(args.cell) and not store.is_cell_file(args.cell):
         raise CellError(f"{args.cell} is not an armkit cell file; teaching writes to a "
                         f"SQLite cell: 'armkit cell import {args.cell} --cell cell.db', then "
@@ -197,9 +207,8 @@ def cmd_teach(args: argparse.Namespace) -> int:
         if args.start:
             r = p.move_to(args.start)
             print(("" if r.ok else "FAULT ") + r.message)
-        if args.script:
-            with open(args.script, encoding="utf-8") as f:
-                return _script(p, f, args.keep_going, args.echo)
+        if script is not None:
+            return _script(p, script, args.keep_going, args.echo)
         if not sys.stdin.isatty():
             return _script(p, sys.stdin, args.keep_going, args.echo)
         return _lines(p) if args.lines else _keys(p)
