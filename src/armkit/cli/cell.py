@@ -219,7 +219,11 @@ def cmd_runs(args: argparse.Namespace) -> int:
 
 def cmd_export(args: argparse.Namespace) -> int:
     with _open(args) as cell:
-        cell.export(args.directory)
+        try:
+            cell.export(args.directory)
+        except OSError as e:
+            raise CellError(f"export: cannot write into {args.directory!r} "
+                            f"({e.strerror or e})") from None
     files = sorted(os.path.relpath(os.path.join(d, f), args.directory)
                    for d, _, fs in os.walk(args.directory) for f in fs)
     if args.json:
