@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from armkit.errors import ValError
-from armkit.spatial import angvec2r, r2zyz, zyz2tr
+from armkit.spatial import angvec2r, r2zyz, trinv, zyz2tr
 from armkit.units import DEG, MM
 
 __all__ = [
@@ -159,16 +159,12 @@ def frame(p1: np.ndarray, p2: np.ndarray, p3: np.ndarray) -> np.ndarray:
 
 
 def inverse(T: np.ndarray) -> np.ndarray:
-    """``INVERSE(T)``.
+    """``INVERSE(T)`` (:func:`armkit.spatial.trinv`).
 
     >>> np.allclose(inverse(trans(1, 2, 3, 40, 50, 60)) @ trans(1, 2, 3, 40, 50, 60), np.eye(4))
     True
     """
-    R = T[:3, :3]
-    out = np.eye(4)
-    out[:3, :3] = R.T
-    out[:3, 3] = -R.T @ T[:3, 3]
-    return out
+    return trinv(T)
 
 
 def compose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
