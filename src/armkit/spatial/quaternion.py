@@ -10,6 +10,8 @@ True
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from armkit.errors import ParameterError
@@ -51,6 +53,8 @@ def r2q(R: object) -> np.ndarray:
     array([1., 0., 0., 0.])
     """
     m = as_array(R, "R", (3, 3))
+    if m.shape == (3, 3):
+        return np.array(_r2q_one(m.tolist()))
     t = np.stack([1 + m[..., 0, 0] + m[..., 1, 1] + m[..., 2, 2],
                   1 + m[..., 0, 0] - m[..., 1, 1] - m[..., 2, 2],
                   1 - m[..., 0, 0] + m[..., 1, 1] - m[..., 2, 2],
@@ -69,6 +73,27 @@ def r2q(R: object) -> np.ndarray:
     q = np.take_along_axis(cands, k[..., None, None], -2)[..., 0, :]
     q = np.where(q[..., :1] < 0, -q, q)
     return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def _r2q_one(m: list[list[float]]) -> tuple[float, float, float, float]:
+    """r2q of one rotation in plain floats (the same branch rule, no array overhead)."""
+    (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = m
+    t = (1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22,
+         1 - m00 - m11 + m22)
+    k = t.index(max(t))
+    s = 2.0 * math.sqrt(max(t[k], 1e-300))
+    if k == 0:
+        q = (s / 4, (m21 - m12) / s, (m02 - m20) / s, (m10 - m01) / s)
+    elif k == 1:
+        q = ((m21 - m12) / s, s / 4, (m01 + m10) / s, (m02 + m20) / s)
+    elif k == 2:
+        q = ((m02 - m20) / s, (m01 + m10) / s, s / 4, (m12 + m21) / s)
+    else:
+        q = ((m10 - m01) / s, (m02 + m20) / s, (m12 + m21) / s, s / 4)
+    if q[0] < 0:
+        q = (-q[0], -q[1], -q[2], -q[3])
+    nrm = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
+    return (q[0] / nrm, q[1] / nrm, q[2] / nrm, q[3] / nrm)
 
 
 def qmul(a: object, b: object) -> np.ndarray:
@@ -126,6 +151,12 @@ def r2angvec(R: object) -> tuple[np.ndarray, np.ndarray]:
     (0.5, array([0., 1., 0.]))
     """
     q = r2q(R)
+    if q.shape == (4,):                     # one rotation: plain floats
+        w, x, y, z = q.tolist()
+        n = math.sqrt(x * x + y * y + z * z)
+        if n > 1e-15:
+            return 2.0 * np.arctan2(n, w), np.array([x / n, y / n, z / n])
+        return 2.0 * np.arctan2(n, w), np.array([0.0, 0.0, 1.0])
     v = q[..., 1:]
     s = np.linalg.norm(v, axis=-1)
     angle = 2.0 * np.arctan2(s, q[..., 0])
