@@ -31,7 +31,7 @@ import numpy as np
 
 from armkit._accel import njit
 from armkit.errors import NonFiniteError, ShapeError
-from armkit.kinematics._fk_kernels import _sincos
+from armkit.kinematics._fk_kernels import _dh_row, _sincos
 
 _V = "float64[::1]"
 _M = "float64[:, ::1]"
@@ -327,35 +327,11 @@ def _crba(q, P, M, S):  # type: ignore[no-untyped-def]
             # joint axis: z of frame i-1 through its origin
             z0, z1, z2 = R02, R12, R22
             x0, x1, x2 = o0, o1, o2
-            # R <- R Rz(theta) Rx(alpha), column by column; o <- o + a x_new + d z_old
-            u0 = ct * R00 + st * R01
-            u1 = ct * R10 + st * R11
-            u2 = ct * R20 + st * R21
-            v0 = ct * R01 - st * R00
-            v1 = ct * R11 - st * R10
-            v2 = ct * R21 - st * R20
-            o0 += a * u0 + di * R02
-            o1 += a * u1 + di * R12
-            o2 += a * u2 + di * R22
-            R00, R10, R20 = u0, u1, u2
-            R01, R11, R21, R02, R12, R22 = (ca * v0 + sa * R02, ca * v1 + sa * R12,
-                                            ca * v2 + sa * R22, ca * R02 - sa * v0,
-                                            ca * R12 - sa * v1, ca * R22 - sa * v2)
-        else:
-            # R <- R Rx(alpha) Rz(theta); o <- o + a x_old + d z_new
-            v0 = ca * R01 + sa * R02
-            v1 = ca * R11 + sa * R12
-            v2 = ca * R21 + sa * R22
-            w0_ = ca * R02 - sa * R01
-            w1_ = ca * R12 - sa * R11
-            w2_ = ca * R22 - sa * R21
-            o0 += a * R00 + di * w0_
-            o1 += a * R10 + di * w1_
-            o2 += a * R20 + di * w2_
-            R00, R10, R20, R01, R11, R21 = (ct * R00 + st * v0, ct * R10 + st * v1,
-                                            ct * R20 + st * v2, ct * v0 - st * R00,
-                                            ct * v1 - st * R10, ct * v2 - st * R20)
-            R02, R12, R22 = w0_, w1_, w2_
+        # (R, o) <- (R, o) A_i, row by row: the fk kernels' one DH link step
+        twist = sa != 0.0 or ca != 1.0
+        R00, R01, R02, o0 = _dh_row(R00, R01, R02, o0, st, ct, a, ca, sa, di, twist, modified)
+        R10, R11, R12, o1 = _dh_row(R10, R11, R12, o1, st, ct, a, ca, sa, di, twist, modified)
+        R20, R21, R22, o2 = _dh_row(R20, R21, R22, o2, st, ct, a, ca, sa, di, twist, modified)
         if modified:
             z0, z1, z2 = R02, R12, R22
             x0, x1, x2 = o0, o1, o2
