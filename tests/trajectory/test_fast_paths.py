@@ -116,3 +116,32 @@ def test_plan_samples_and_deviation_read_from_the_pieces(profile):
     r = p - T0[:3, 3]
     d = np.linalg.norm(r - (r @ u)[:, None] * u, axis=1)
     np.testing.assert_allclose(plan.deviation, d, rtol=1e-6, atol=1e-15)
+
+
+def test_compiled_joint_checks_equal_the_numpy_steps():
+    from armkit.trajectory._plan_kernels import joint_checks
+    from armkit.trajectory.cartesian import _constants, _joint_checks, _unwrap
+
+    puma = armkit.models.get("puma560")
+    rev, lo, hi, lo_tol, hi_tol, qd_max, finite = _constants(puma)
+    rng = np.random.default_rng(5)
+    seen = set()
+    for trial in range(300):
+        K = int(rng.integers(1, 40))
+        t = np.arange(K) * 0.005
+        q = np.cumsum(rng.normal(0, [0.001, 0.3, 0.03][trial % 3], (K, 6)), axis=0)
+        q += rng.uniform(-0.5, 0.5, 6) + 2 * np.pi * (rng.random(6) < 0.1)
+        q[rng.random((K, 6)) < 0.02] += 2 * np.pi          # branch-cut jumps
+        qs = q[0] + rng.normal(0, 0.003, 6) - 2 * np.pi * (rng.random(6) < 0.1)
+        first_bad = int(rng.integers(0, K + 1))
+        out = np.empty_like(q)
+        got = joint_checks(q, qs, rev, lo_tol, hi_tol, t, qd_max, finite, 0.5, first_bad, out)
+        ref_q = _unwrap(rev, q)
+        if first_bad > 0:
+            turns = np.round((qs - ref_q[0]) / (2 * np.pi)) * rev
+            ref_q = ref_q + 2 * np.pi * turns
+        want = _joint_checks(ref_q, qs, lo_tol, hi_tol, t, qd_max, finite, 0.5, first_bad)
+        assert tuple(int(x) for x in got) == want
+        np.testing.assert_array_equal(out, ref_q)
+        seen.add((want[1] >= 0, want[2] >= 0))
+    assert seen == {(False, False), (True, False), (False, True), (True, True)}

@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from armkit import _accel
 from armkit.errors import ParameterError, PlanningError, ShapeError
 from armkit.trajectory import _checks
 from armkit.trajectory._branch_ik import branch_of, solve_branch
@@ -222,6 +223,34 @@ def _midpoints(traj: Trajectory) -> np.ndarray:
     return out
 
 
+def _joint_checks(q: np.ndarray, qs: np.ndarray, lo_tol: np.ndarray, hi_tol: np.ndarray,
+                  t: np.ndarray, qd_max: np.ndarray, finite_qd: np.ndarray, max_step: float,
+                  good: int) -> tuple[int, int, int, int]:
+    """The limit and step checks of ``_plan_kernels.joint_checks`` in numpy (the path
+    without numba): (good, limit joint or -1, step sample or -1, step joint or -1)."""
+    jl = ks = js = -1
+    outside = (q[:good] < lo_tol) | (q[:good] > hi_tol)
+    rows = np.flatnonzero(outside.any(axis=1))
+    if rows.size:
+        good = int(rows[0])
+        jl = int(np.flatnonzero(outside[good])[0])
+    if good > 0:
+        K = t.size
+        dts = np.empty(good)
+        dts[0] = max(t[0], t[1] - t[0] if K > 1 else 1.0)
+        np.subtract(t[1:good], t[:good - 1], out=dts[1:])
+        allow = np.where(finite_qd, qd_max * dts[:, None], max_step)
+        step = np.empty((good, q.shape[1]))
+        np.subtract(q[0], qs, out=step[0])
+        np.subtract(q[1:good], q[:good - 1], out=step[1:])
+        np.abs(step, out=step)
+        over = np.flatnonzero((step > allow * (1 + 1e-9) + 1e-12).any(axis=1))
+        if over.size:
+            ks = int(over[0])
+            js = int(np.argmax(step[ks] / allow[ks]))
+    return good, jl, ks, js
+
+
 _CONST: dict[int, tuple[Any, tuple[np.ndarray, ...]]] = {}
 
 
@@ -304,55 +333,49 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
     rev, lo, hi, lo_tol, hi_tol, qd_max, finite_qd = _constants(robot)
     one = branch_of(robot, config)      # labels naming one branch: solve only that one
     fast = solve_branch(one[0], one[1], poses, qs) if one is not None else None
+    failure: tuple[int, PlanStatus, str] | None = None
     if fast is not None and fast[1].all():
-        first_bad, q = K, _unwrap(rev, fast[0])
+        first_bad, q_ik = K, fast[0]
     else:                                # the general path (and every failure's message)
         sol = robot.ik(poses, q0=qs, config=config)
         bad = np.flatnonzero(~np.asarray(sol.ok))
         first_bad = int(bad[0]) if bad.size else K
-        q = _unwrap(rev, np.where(np.asarray(sol.ok)[:, None], sol.q, 0.0)
-                    if first_bad < K else np.asarray(sol.q, dtype=np.float64))
-    if first_bad > 0:                    # whole turns: sample 0 nearest the start joints
-        turns = np.round((qs - q[0]) / (2 * np.pi)) * rev
-        if turns.any():
-            q = q + 2 * np.pi * turns
-    failure: tuple[int, PlanStatus, str] | None = None
-    if first_bad < K:
-        r = sol[first_bad]
-        failure = (first_bad, _status_of(r), r.message or r.status.name)
-    good = first_bad
-    # joint limits after unwrapping
-    outside = (q[:good] < lo_tol) | (q[:good] > hi_tol)
-    out = np.flatnonzero(outside.any(axis=1)) if outside.any() else outside[:0, 0]
-    if out.size:
-        k = int(out[0])
-        j = int(np.flatnonzero(outside[k])[0])
-        failure = (k, PlanStatus.JOINT_LIMITS, (f"joint {j + 1} = {q[k, j]:.4g} is outside its "
-                   f"limits [{lo[j]:.4g}, {hi[j]:.4g}] (continuing the start branch)"))
+        q_ik = np.where(np.asarray(sol.ok)[:, None], sol.q, 0.0) if first_bad < K else \
+            np.asarray(sol.q, dtype=np.float64)
+        if first_bad < K:
+            r = sol[first_bad]
+            failure = (first_bad, _status_of(r), r.message or r.status.name)
+    if _accel.ENABLED:                   # unwrap, limits and steps in one compiled pass
+        from armkit.trajectory._plan_kernels import joint_checks
+
+        q = np.empty_like(q_ik)
+        good, jl, k_step, j_step = joint_checks(np.ascontiguousarray(q_ik), qs, rev, lo_tol,
+                                                hi_tol, t, qd_max, finite_qd,
+                                                float(max_step), first_bad, q)
+    else:
+        q = _unwrap(rev, q_ik)
+        if first_bad > 0:                # whole turns: sample 0 nearest the start joints
+            turns = np.round((qs - q[0]) / (2 * np.pi)) * rev
+            if turns.any():
+                q = q + 2 * np.pi * turns
+        good, jl, k_step, j_step = _joint_checks(q, qs, lo_tol, hi_tol, t, qd_max,
+                                                 finite_qd, max_step, first_bad)
+    if jl >= 0:
+        failure = (good, PlanStatus.JOINT_LIMITS, (f"joint {jl + 1} = {q[good, jl]:.4g} is "
+                   f"outside its limits [{lo[jl]:.4g}, {hi[jl]:.4g}] (continuing the start "
+                   f"branch)"))
+    if k_step >= 0:
+        k, j = k_step, j_step
+        dtk = max(t[0], t[1] - t[0] if K > 1 else 1.0) if k == 0 else t[k] - t[k - 1]
+        stepk = abs(q[k, j] - (qs[j] if k == 0 else q[k - 1, j]))
+        sv = float(np.linalg.svd(robot.jacobian(q[k]), compute_uv=False)[-1])
+        near = sv < 1e-3
+        status = PlanStatus.SINGULARITY if near else PlanStatus.JOINT_STEP
+        failure = (k, status, f"joint {j + 1} would have to move {stepk:.4g} in "
+                   f"{dtk:.4g} s ({stepk / dtk:.4g}/s; limit {qd_max[j]:.4g}/s)"
+                   + (f": near a singularity (smallest singular value of J {sv:.2g})"
+                      if near else f" (smallest singular value of J {sv:.2g})"))
         good = k
-    # joint steps against the speed limits (and the start joints)
-    if good > 0:
-        dts = np.empty(good)
-        dts[0] = max(t[0], t[1] - t[0] if K > 1 else 1.0)
-        np.subtract(t[1:good], t[:good - 1], out=dts[1:])
-        allow = np.where(finite_qd, qd_max * dts[:, None], max_step)
-        step = np.empty((good, n))
-        np.subtract(q[0], qs, out=step[0])
-        np.subtract(q[1:good], q[:good - 1], out=step[1:])
-        np.abs(step, out=step)
-        over = np.flatnonzero((step > allow * (1 + 1e-9) + 1e-12).any(axis=1))
-        if over.size:
-            k = int(over[0])
-            j = int(np.argmax(step[k] / allow[k]))
-            sv = float(np.linalg.svd(robot.jacobian(q[k]), compute_uv=False)[-1])
-            near = sv < 1e-3
-            status = PlanStatus.SINGULARITY if near else PlanStatus.JOINT_STEP
-            rate = step[k, j] / dts[k]
-            failure = (k, status, f"joint {j + 1} would have to move {step[k, j]:.4g} in "
-                       f"{dts[k]:.4g} s ({rate:.4g}/s; limit {qd_max[j]:.4g}/s)"
-                       + (f": near a singularity (smallest singular value of J {sv:.2g})"
-                          if near else f" (smallest singular value of J {sv:.2g})"))
-            good = k
     # collisions
     if good > 0 and (floor is not None or self_collision):
         hit = first_collision(robot, q[:good], floor=floor, self_collision=self_collision)
