@@ -8,11 +8,10 @@ d, theta, offset, prismatic flag, lower limit, upper limit, revolute flag; ``BT`
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from armkit._accel import njit
+from armkit.kinematics._fk_kernels import _dh_row, _sincos
 
 
 @njit
@@ -27,7 +26,6 @@ def fk_jac(q, P, BT, modified, T, J):  # type: ignore
         p[i] = BT[0, i, 3]
     z = np.empty((n, 3))
     o = np.empty((n, 3))
-    Rn = np.empty((3, 3))
     for i in range(n):
         qi = q[i]
         if P[6, i] > 0.5:
@@ -36,28 +34,16 @@ def fk_jac(q, P, BT, modified, T, J):  # type: ignore
         else:
             th = P[4, i] + qi + P[5, i]
             di = P[3, i]
-        ct, st = math.cos(th), math.sin(th)
+        st, ct = _sincos(th)
         cai, sai, ai = P[1, i], P[2, i], P[0, i]
         if not modified:
             for m in range(3):
                 z[i, m] = R[m, 2]
                 o[i, m] = p[m]
-            m00, m01, m02, m03 = ct, -st * cai, st * sai, ai * ct
-            m10, m11, m12, m13 = st, ct * cai, -ct * sai, ai * st
-            m20, m21, m22, m23 = 0.0, sai, cai, di
-        else:
-            m00, m01, m02, m03 = ct, -st, 0.0, ai
-            m10, m11, m12, m13 = st * cai, ct * cai, -sai, -sai * di
-            m20, m21, m22, m23 = st * sai, ct * sai, cai, cai * di
-        for r in range(3):
-            x0, x1, x2 = R[r, 0], R[r, 1], R[r, 2]
-            Rn[r, 0] = x0 * m00 + x1 * m10 + x2 * m20
-            Rn[r, 1] = x0 * m01 + x1 * m11 + x2 * m21
-            Rn[r, 2] = x0 * m02 + x1 * m12 + x2 * m22
-            p[r] += x0 * m03 + x1 * m13 + x2 * m23
-        for r in range(3):
-            for c in range(3):
-                R[r, c] = Rn[r, c]
+        twist = sai != 0.0 or cai != 1.0
+        for r in range(3):  # (R, p) <- (R, p) A_i by the fk kernels' one DH link step
+            R[r, 0], R[r, 1], R[r, 2], p[r] = _dh_row(R[r, 0], R[r, 1], R[r, 2], p[r], st, ct,
+                                                      ai, cai, sai, di, twist, modified)
         if modified:
             for m in range(3):
                 z[i, m] = R[m, 2]
