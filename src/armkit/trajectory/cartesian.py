@@ -448,15 +448,17 @@ def _pose(T: Any, name: str) -> np.ndarray:
 def _poses(T0: Any, T1: Any) -> tuple[np.ndarray, np.ndarray]:
     """T0 and T1 checked as :func:`~armkit.spatial.check_transform` does (one test of
     both; each on its own to name the one that fails)."""
-    from armkit.spatial import is_transform
-
     try:
         a, b = np.asarray(T0, dtype=np.float64), np.asarray(T1, dtype=np.float64)
     except (TypeError, ValueError):
         a = b = None
-    if a is not None and a.shape == (4, 4) and b.shape == (4, 4) and \
-            is_transform(np.stack([a, b]), tol=1e-6):
-        return a, b
+    if a is not None and a.shape == (4, 4) and b.shape == (4, 4) and _accel.ENABLED:
+        from armkit.kinematics.ik._verify import first_bad_transform
+
+        # finite, last row and R^T R within 1e-7, det > 0: then |det - 1| < 1e-6 too, so
+        # check_transform (tol 1e-6) accepts both; anything else goes to check_transform
+        if first_bad_transform(np.stack([a, b]), 1e-7) < 0:
+            return a, b
     return _pose(T0, "T0"), _pose(T1, "T1")
 
 
