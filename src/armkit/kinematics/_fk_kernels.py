@@ -127,6 +127,24 @@ def _dh_row(x, y, z, p, st, ct, ai, ca, sa, di, twist, modified):  # type: ignor
 
 
 @njit(inline="always")
+def _link(P, i, qi):  # type: ignore[no-untyped-def]
+    """Link i's factors at joint value qi from the packed vector: (st, ct, a, cos alpha,
+    sin alpha, d, twist) as :func:`_dh_row` takes them (the joint value and offset added
+    to theta or to d)."""
+    j = _LINKS + _STRIDE * i
+    if P[j + 6] > 0.5:  # prismatic
+        th = P[j + 4]
+        di = P[j + 3] + qi + P[j + 5]
+    else:
+        th = P[j + 4] + qi + P[j + 5]
+        di = P[j + 3]
+    st, ct = _sincos(th)
+    ca = P[j + 1]
+    sa = P[j + 2]
+    return st, ct, P[j], ca, sa, di, sa != 0.0 or ca != 1.0
+
+
+@njit(inline="always")
 def _chain(q, s, P):  # type: ignore[no-untyped-def]
     """T for the joint values q[s:s+n] (q flat); returns (finite, rows 0..2 of T as a
     12-tuple, row-major). armkit's one compiled fk chain (the IK kernels use it too).
@@ -150,21 +168,10 @@ def _chain(q, s, P):  # type: ignore[no-untyped-def]
         x2, y2, z2, p2 = P[b + 8], P[b + 9], P[b + 10], P[b + 11]
     finite = True
     for i in range(n):
-        j = _LINKS + _STRIDE * i
         qi = q[s + i]
         if qi - qi != 0.0:  # NaN or infinity
             finite = False
-        if P[j + 6] > 0.5:  # prismatic
-            th = P[j + 4]
-            di = P[j + 3] + qi + P[j + 5]
-        else:
-            th = P[j + 4] + qi + P[j + 5]
-            di = P[j + 3]
-        st, ct = _sincos(th)
-        ai = P[j]
-        ca = P[j + 1]
-        sa = P[j + 2]
-        twist = sa != 0.0 or ca != 1.0
+        st, ct, ai, ca, sa, di, twist = _link(P, i, qi)
         x0, y0, z0, p0 = _dh_row(x0, y0, z0, p0, st, ct, ai, ca, sa, di, twist, modified)
         x1, y1, z1, p1 = _dh_row(x1, y1, z1, p1, st, ct, ai, ca, sa, di, twist, modified)
         x2, y2, z2, p2 = _dh_row(x2, y2, z2, p2, st, ct, ai, ca, sa, di, twist, modified)

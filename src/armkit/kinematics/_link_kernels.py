@@ -1,15 +1,13 @@
 """Compiled kernel of ``link_poses`` (private): every link frame of a batch of joints.
 
 It walks the chain as :func:`armkit.kinematics._fk_kernels._chain` does (the same packed
-parameters, the same link step ``_dh_row``, the same ``_sincos``), and
-stores the running transform after the base and after each link, so the last frame is
-bit-identical to fk without the tool. Imported on the first ``link_poses`` call only.
+parameters, the same ``_link`` and ``_dh_row``), and stores the running transform after
+the base and after each link, so the last frame is bit-identical to fk without the tool. Imported on the first ``link_poses`` call only.
 """
 from __future__ import annotations
 
 from armkit._accel import njit
-from armkit.kinematics._fk_kernels import (_BASE, _BASE_ID, _LINKS, _MOD, _N, _STRIDE, _dh_row,
-                                           _sincos)
+from armkit.kinematics._fk_kernels import _BASE, _BASE_ID, _MOD, _N, _dh_row, _link
 
 
 @njit
@@ -33,21 +31,10 @@ def link_frames(Q, P, out):  # type: ignore[no-untyped-def]
         s = k * (n + 1) * 16
         for i in range(n + 1):
             if i > 0:
-                j = _LINKS + _STRIDE * (i - 1)
                 qi = Q[k, i - 1]
                 if qi - qi != 0.0:  # NaN or infinity
                     return 1
-                if P[j + 6] > 0.5:  # prismatic
-                    th = P[j + 4]
-                    di = P[j + 3] + qi + P[j + 5]
-                else:
-                    th = P[j + 4] + qi + P[j + 5]
-                    di = P[j + 3]
-                st, ct = _sincos(th)
-                ai = P[j]
-                ca = P[j + 1]
-                sa = P[j + 2]
-                twist = sa != 0.0 or ca != 1.0
+                st, ct, ai, ca, sa, di, twist = _link(P, i - 1, qi)
                 x0, y0, z0, p0 = _dh_row(x0, y0, z0, p0, st, ct, ai, ca, sa, di, twist,
                                          modified)
                 x1, y1, z1, p1 = _dh_row(x1, y1, z1, p1, st, ct, ai, ca, sa, di, twist,
