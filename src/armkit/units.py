@@ -14,8 +14,8 @@ checks the names it accepts against these tables and raises its own error (a rob
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from types import MappingProxyType
-from typing import Mapping
 
 __all__ = ["ANGLE", "DEG", "LENGTH", "MM"]
 

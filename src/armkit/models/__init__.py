@@ -77,7 +77,7 @@ def is_robot_file(name: str | os.PathLike[str]) -> bool:
         os.altsep is not None and os.altsep in s)
 
 
-def resolve(name: str | os.PathLike[str]) -> "Robot":
+def resolve(name: str | os.PathLike[str]) -> Robot:
     """The robot a user names: a robot file (see :func:`is_robot_file`), else the zoo
     robot of that name. What ``--robot`` and a cell's ``robot:`` accept.
 
