@@ -70,6 +70,19 @@ def pose_out(T: np.ndarray, args: argparse.Namespace) -> dict[str, Any]:
             "zyz": (r2zyz(T[:3, :3]) * A).tolist(), "matrix": M.tolist()}
 
 
+def shown(values: Any, rel: float = 1e-12) -> np.ndarray:
+    """Values for display: round-off (below ``rel`` times the largest magnitude, at least
+    ``rel``) printed as 0, and no ``-0``. JSON output keeps the raw values.
+
+    >>> shown([1.0, -2.7e-17, -0.0]).tolist()
+    [1.0, 0.0, 0.0]
+    """
+    a = np.array(values, dtype=float)
+    big = float(np.abs(a[np.isfinite(a)]).max(initial=0.0))
+    a[np.abs(a) < rel * max(1.0, big)] = 0.0
+    return a + 0.0                                   # -0.0 + 0.0 is +0.0
+
+
 def print_json(obj: Any) -> None:
     """Print ``obj`` as JSON (numpy arrays and scalars converted)."""
     def default(o: Any) -> Any:

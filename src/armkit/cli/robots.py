@@ -5,7 +5,8 @@ import argparse
 import math
 from typing import Any
 
-from armkit.cli._common import (add_unit_flags, get_robot, joints_in, pose_out, print_json)
+from armkit.cli._common import (add_unit_flags, get_robot, joints_in, pose_out, print_json,
+                                shown)
 
 
 def _robots(args: argparse.Namespace) -> int:
@@ -65,12 +66,15 @@ def _fk(args: argparse.Namespace) -> int:
         return 0
     L = "mm" if args.mm else "m"
     A = "deg" if args.deg else "rad"
+    M = shown(out["matrix"])
+    cells = [[f"{v:.6f}" for v in row] for row in M]
+    w = max(len(c) for row in cells for c in row)
     print(f"T_base_tool of {robot.name}:")
-    for row in out["matrix"]:
-        print("  [" + "  ".join(f"{v:10.6f}" for v in row) + " ]")
-    print(f"position ({L}): " + ", ".join(f"{v:.6f}" for v in out["position"]))
-    print(f"RPY ({A}):      " + ", ".join(f"{v:.6f}" for v in out["rpy"]))
-    print(f"ZYZ o,a,t ({A}): " + ", ".join(f"{v:.6f}" for v in out["zyz"]))
+    for row in cells:
+        print("  [ " + "  ".join(c.rjust(w) for c in row) + " ]")
+    for label, key in ((f"position ({L})", "position"), (f"RPY ({A})", "rpy"),
+                       (f"ZYZ o,a,t ({A})", "zyz")):
+        print(f"{label + ':':<17}" + ", ".join(f"{v:.6f}" for v in shown(out[key])))
     if not out["within_limits"]:
         print("note: q is outside the joint limits")
     return 0
