@@ -21,8 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from armkit.cli._common import (add_unit_flags, get_robot, joints_in, joints_out, output_file,
-                                print_json)
+from armkit.cli._common import (add_unit_flags, get_robot, joints_in, joints_out, numbers,
+                                output_file, print_json, shown)
 
 
 def _rates_in(robot: Any, values: list[str] | None, args: argparse.Namespace,
@@ -41,7 +41,11 @@ def _bad(msg: str) -> np.ndarray:
 
 def _fmt(M: np.ndarray) -> str:
     return "\n".join("  [" + " ".join(f"{x:11.5g}" for x in row) + " ]"
-                     for row in np.atleast_2d(M))
+                     for row in np.atleast_2d(shown(M)))
+
+
+def _vec(v: np.ndarray) -> str:
+    return " ".join(f"{x:.6g}" for x in shown(v))
 
 
 def _jacobian(args: argparse.Namespace) -> int:
@@ -64,7 +68,7 @@ def _jacobian(args: argparse.Namespace) -> int:
               f"(m/s and rad/s per unit joint rate)")
         print(_fmt(J))
         print(f"task rows: {' '.join(rep.rows)}")
-        print("singular values: " + " ".join(f"{s:.6g}" for s in rep.sigma))
+        print("singular values: " + _vec(rep.sigma))
         print(f"manipulability (Yoshikawa): {rep.manipulability:.6g}")
         print(f"condition number: {rep.condition:.6g}")
         print(str(rep))
@@ -78,7 +82,7 @@ def _dynamics(args: argparse.Namespace) -> int:
     qdd = _rates_in(robot, args.qdd, args, "--qdd")
     kw: dict[str, Any] = {}
     if args.payload:
-        kw["payload"] = float(args.payload)
+        kw["payload"] = float(numbers([args.payload], "--payload")[0])
     tau = robot.inverse_dynamics(q, qd, qdd, **kw)
     M = robot.mass_matrix(q, **kw)
     g = robot.gravity_torque(q, **kw)
@@ -91,8 +95,8 @@ def _dynamics(args: argparse.Namespace) -> int:
         return 0
     print(f"{robot.name}: inverse dynamics (Newton-Euler, motor inertia and friction "
           f"included){' with a ' + args.payload + ' kg payload' if args.payload else ''}")
-    print("tau = " + " ".join(f"{x:.6g}" for x in tau) + "   (N m / N)")
-    print("gravity torque = " + " ".join(f"{x:.6g}" for x in g))
+    print("tau = " + _vec(tau) + "   (N m / N)")
+    print("gravity torque = " + _vec(g) + "   (N m / N)")
     print("M(q) =")
     print(_fmt(M))
     print("C(q, qd) =")
