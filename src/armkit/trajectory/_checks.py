@@ -18,7 +18,9 @@ def joints(q0: Any, qf: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             f"q0 and qf must have the same shape (one entry per joint); got q0 of shape "
             f"{a.shape} and qf of shape {b.shape}")
     h = b - a
-    if not math.isfinite(float(h.sum())):    # NaN or infinity anywhere in a or b shows here
+    # NaN or infinity anywhere in a or b shows in the sum (a plain-float sum for a few
+    # joints: cheaper than the array reduction)
+    if not math.isfinite(sum(h.tolist()) if h.ndim == 1 and h.size <= 64 else float(h.sum())):
         raise NonFiniteError(f"q0 and qf must be finite; got q0={a.tolist()}, qf={b.tolist()}")
     return a, b, h
 

@@ -203,7 +203,7 @@ class Trajectory:
         V[0] = 1.0
         x = V[1]
         flat = ta.reshape(-1)
-        dur = self.duration
+        dur = self._duration
         # sorted times (the usual case) are checked once: NaN makes the check fail, and
         # times already inside [0, duration] need no clamping
         srt = S > 1 and S <= 16 and (K < 2 or bool((flat[1:] >= flat[:-1]).all()))

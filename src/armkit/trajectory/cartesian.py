@@ -184,9 +184,9 @@ def _joint_trajectory(t: np.ndarray, q: np.ndarray, profile: str) -> Trajectory:
         c[:, 0] = q[:-1]
         c[:, 1] = (q[1:] - q[:-1]) / h[:, None]
         return _make(t.copy(), c, (q.shape[1],), "cartesian")
-    # what via(q, t, mode="spline") builds (the samples are known finite and increasing)
+    # what via(q, t, mode="spline") builds (the samples are finite and increasing)
     return _make(t.copy(), _hermite(q, spline_velocities(q, t), h), (q.shape[1],),
-                 "cartesian")
+                 "cartesian", clean=float(h.min()) > 1e-12 * max(1.0, float(t[-1])))
 
 
 def _at_knots(traj: Trajectory, t: np.ndarray) -> Samples:

@@ -10,6 +10,7 @@ from armkit.trajectory import _checks
 from armkit.trajectory._core import Trajectory, _from_joint_pieces, _joint_label, _scaled
 
 SYNC_MODES = ("normalized", "time", "none")
+_ZEROS33 = np.zeros((3, 3))
 
 
 def _speed(value: Any, shape: tuple[int, ...], sign: np.ndarray, name: str) -> np.ndarray:
@@ -109,8 +110,12 @@ def lspb(q0: Any, qf: Any, tf: float, *, velocity: Any = None,
         # default cruise speed 1.5 |h| / T: t_b = T/3 for every joint, one shared shape
         w0, t0 = 1.5 / T, T / 3.0
         half = 0.5 * w0 / t0
-        s = np.array([[0.0, 0.0, half], [0.5 * w0 * t0, w0, 0.0],
-                      [1.0 - 0.5 * w0 * t0, w0, -half]])
+        s = _ZEROS33.copy()
+        s[0, 2] = half
+        s[1, 0] = s[2, 0] = 0.5 * w0 * t0
+        s[2, 0] = 1.0 - s[2, 0]
+        s[1, 1] = s[2, 1] = w0
+        s[2, 2] = -half
 
         def blend_of() -> Any:
             tb = np.where(h != 0, t0, 0.0)
