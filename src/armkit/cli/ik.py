@@ -28,6 +28,14 @@ def _target(args: argparse.Namespace) -> tuple[Any, bool]:
     return rpy2tr(rpy, p), v.size == 6
 
 
+_ORDER = ("LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP")
+
+
+def _labels(config: Any) -> list[str]:
+    """Configuration labels shoulder, elbow, wrist (the order --config is written in)."""
+    return sorted(config, key=lambda c: (_ORDER.index(c) if c in _ORDER else len(_ORDER), c))
+
+
 def _row(robot: Any, r: Any, args: argparse.Namespace) -> dict[str, Any]:
     return {"ok": r.ok, "status": r.status.name,
             "q": None if r.q is None else joints_out(robot, r.q, args),
@@ -80,7 +88,7 @@ def _ik(args: argparse.Namespace) -> int:
     unit_a = "deg" if args.deg else "rad"
     unit_l = "mm" if args.mm else "m"
     for r in results:
-        cfg = " ".join(sorted(r.config)) or "-"
+        cfg = " ".join(_labels(r.config)) or "-"
         print(f"{r.status.name:<13} ok={r.ok!s:<5} config={cfg}")
         if r.q is not None:
             vals = joints_out(robot, r.q, args)
