@@ -83,6 +83,15 @@ def shown(values: Any, rel: float = 1e-12) -> np.ndarray:
     return a + 0.0                                   # -0.0 + 0.0 is +0.0
 
 
+def help_text(doc: str | None) -> str:
+    """A module docstring as ``--help`` text: reST inline-literal marks dropped.
+
+    >>> help_text("``armkit cell``: the store")
+    'armkit cell: the store'
+    """
+    return (doc or "").replace("``", "")
+
+
 def print_json(obj: Any) -> None:
     """Print ``obj`` as JSON (numpy arrays and scalars converted)."""
     def default(o: Any) -> Any:

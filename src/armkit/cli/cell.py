@@ -1,6 +1,6 @@
 """``armkit cell``: the work-cell store (one SQLite file per cell, default ./armkit.db).
 
-    armkit cell init [--robot NAME] [--units mm,deg]     create a cell
+    armkit cell init [--robot NAME] [--units mm,deg]    create a cell
     armkit cell show                                    what is in it
     armkit cell points [--deg] [--mm]                   taught locations
     armkit cell paths | programs [NAME [--version V]] | runs [ID]
@@ -18,7 +18,7 @@ import os
 import sys
 from typing import Any
 
-from armkit.cli._common import add_unit_flags, print_json
+from armkit.cli._common import add_unit_flags, help_text, print_json
 from armkit.errors import CellError, UnknownNameError
 
 EXIT_OK, EXIT_BAD = 0, 2
@@ -253,7 +253,7 @@ def cmd_import(args: argparse.Namespace) -> int:
 def register(subparsers: Any) -> None:
     """Add the ``cell`` sub-command and its actions."""
     p = subparsers.add_parser("cell", help="the work-cell store (locations, programs, runs)",
-                              description=__doc__,
+                              description=help_text(__doc__),
                               formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="action", metavar="ACTION", parser_class=type(p))
     p.set_defaults(func=lambda a: (p.print_help(), EXIT_BAD)[1])

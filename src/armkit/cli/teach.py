@@ -216,8 +216,10 @@ def cmd_teach(args: argparse.Namespace) -> int:
 
 def register(subparsers: Any) -> None:
     """Add the ``teach`` sub-command."""
+    from armkit.cli._common import help_text
+
     p = subparsers.add_parser("teach", help="teach pendant: jog, HERE, record, edit, play back",
-                              description=__doc__,
+                              description=help_text(__doc__),
                               formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("robot", help="zoo name or robot file")
     p.add_argument("--cell", default="armkit.db", help="the cell file (default ./armkit.db; "

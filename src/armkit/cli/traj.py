@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from armkit.cli._common import add_unit_flags, numbers, output_file, print_json
+from armkit.cli._common import add_unit_flags, help_text, numbers, output_file, print_json
 from armkit.errors import ParameterError
 
 
@@ -202,30 +202,37 @@ def register(subparsers: Any) -> None:
     """Add the ``traj`` sub-command."""
     p = subparsers.add_parser(
         "traj", help="plan a trajectory (cubic, quintic, lspb, trapezoid, scurve, via, line)",
-        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+        description=help_text(__doc__), formatter_class=argparse.RawDescriptionHelpFormatter)
     kinds = p.add_subparsers(dest="profile", metavar="PROFILE", parser_class=type(p))
+    unitless = (" Positions come out in the unit they go in (degrees in, degrees out); times "
+                "in seconds.")
+
+    def add(name: str, help_: str, more: str = unitless) -> argparse.ArgumentParser:
+        return kinds.add_parser(name, help=help_,
+                                description=help_[0].upper() + help_[1:] + "." + more)
     p.set_defaults(func=lambda a: (p.print_help(), 2)[1])
 
-    c = kinds.add_parser("cubic", help="third-order polynomial (notes 4.1)")
+    c = add("cubic", "third-order polynomial (notes 4.1)",
+            unitless + " Example 5.1 of the notes: armkit traj cubic --q0 30 --qf 75 --tf 5")
     _ends(c)
     c.add_argument("--v0", nargs="+", default=["0"], help="start velocity (default 0)")
     c.add_argument("--vf", nargs="+", default=["0"], help="end velocity (default 0)")
     _common(c)
 
-    q = kinds.add_parser("quintic", help="fifth-order polynomial (notes 4.2)")
+    q = add("quintic", "fifth-order polynomial (notes 4.2)")
     _ends(q)
     for name in ("v0", "vf", "a0", "af"):
         q.add_argument(f"--{name}", nargs="+", default=["0"], help=f"{name} (default 0)")
     _common(q)
 
-    lp = kinds.add_parser("lspb", help="linear segment with parabolic blends (notes 4.3)")
+    lp = add("lspb", "linear segment with parabolic blends (notes 4.3)")
     _ends(lp)
     g = lp.add_mutually_exclusive_group()
     g.add_argument("--velocity", nargs="+", help="cruise speed (default 1.5 |qf - q0| / tf)")
     g.add_argument("--acceleration", nargs="+", help="blend acceleration")
     _common(lp)
 
-    tz = kinds.add_parser("trapezoid", help="minimum-time trapezoid/triangle under limits")
+    tz = add("trapezoid", "minimum-time trapezoid/triangle under limits")
     _ends(tz, tf=False)
     tz.add_argument("--vmax", nargs="+", required=True, help="velocity limit(s)")
     tz.add_argument("--amax", nargs="+", help="acceleration limit(s) (default: unlimited)")
@@ -235,7 +242,7 @@ def register(subparsers: Any) -> None:
                          "each joint at its own maximum rate")
     _common(tz)
 
-    sc = kinds.add_parser("scurve", help="jerk-limited minimum-time S-curve")
+    sc = add("scurve", "jerk-limited minimum-time S-curve")
     _ends(sc, tf=False)
     for name, what in (("vmax", "velocity"), ("amax", "acceleration"), ("jmax", "jerk")):
         sc.add_argument(f"--{name}", nargs="+", required=True, help=f"{what} limit(s)")
@@ -243,7 +250,7 @@ def register(subparsers: Any) -> None:
                     help="normalized (default), time or none, as for trapezoid")
     _common(sc)
 
-    v = kinds.add_parser("via", help="cubic pieces through via points")
+    v = add("via", "cubic pieces through via points")
     v.add_argument("--points", nargs="+", required=True,
                    help="positions at the knots (M values, or M x n joint by joint per knot)")
     v.add_argument("--times", nargs="+", required=True, help="absolute knot times (s)")
@@ -254,7 +261,9 @@ def register(subparsers: Any) -> None:
     for sp in (c, q, lp, tz, sc, v):
         sp.set_defaults(func=_profile)
 
-    ln = kinds.add_parser("line", help="Cartesian straight line for a robot (IK per sample)")
+    ln = add("line", "Cartesian straight line for a robot (IK per sample)",
+             " Lengths in metres unless --mm, angles in radians unless --deg; exit 1 when a "
+             "sample has no solution.")
     ln.add_argument("robot", help="zoo name or robot file")
     ln.add_argument("--q0", nargs="+", metavar="Q", help="start joints (default: ready pose)")
     ln.add_argument("--to", nargs="+", required=True, metavar="V",
