@@ -139,6 +139,8 @@ def _profile(args: argparse.Namespace) -> int:
     if traj.segments == 1:
         print(f"coefficients c0..c{traj.order}: {np.round(traj.coefficients, 6).tolist()}")
     print(_table(s))
+    if args.plot:
+        print(f"plot written to {args.plot}")
     return 0
 
 
@@ -191,6 +193,8 @@ def _line(args: argparse.Namespace) -> int:
         rows[np.abs(rows) < 1e-12 * max(1.0, float(np.abs(rows).max()))] = 0.0  # round-off
         for row in rows:
             print("  ".join(f"{x:10.6g}" for x in row))
+        if args.plot:
+            print(f"plot written to {args.plot}")
     elif plan.failure is not None:
         f = plan.failure
         print(f"armkit: no solution: straight line fails at sample {f.sample} (t = "
