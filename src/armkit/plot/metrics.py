@@ -26,9 +26,13 @@ def _save(fig: Any, path: object) -> None:
 
 def _arrow(ax: Any, p0: tuple[float, float], p1: tuple[float, float], text: str,
            color: str) -> None:
+    """A double arrow with its label; a vertical arrow's label runs along it (upright text
+    beside a neighbouring arrow would be covered by that one's label)."""
     ax.annotate("", xy=p1, xytext=p0, arrowprops=dict(arrowstyle="<->", color=color, lw=1.2))
+    upright = p0[0] == p1[0]
     ax.text((p0[0] + p1[0]) / 2, (p0[1] + p1[1]) / 2, text, color=color, fontsize=8,
-            ha="center", va="bottom", backgroundcolor="white")
+            ha="center", va="center" if upright else "bottom", rotation=90 if upright else 0,
+            backgroundcolor="white")
 
 
 def plot_envelope(ws: "WorkspaceResult", *, analytic: "AnalyticEnvelope | None" = None,
@@ -62,13 +66,14 @@ def plot_envelope(ws: "WorkspaceResult", *, analytic: "AnalyticEnvelope | None" 
     rh, rl = ws.reach_horizontal * f, ws.r_min * f
     zh, zl = ws.reach_vertical * f, ws.z_min * f
     pad = 0.06 * max(rh, zh - min(zl, 0.0), 1e-9)
-    _arrow(side, (0.0, zh + 2 * pad), (rh, zh + 2 * pad), f"horizontal reach {rh:.4g}",
+    _arrow(side, (0.0, zh + 2 * pad), (rh, zh + 2 * pad), f"horizontal reach {rh:.4g} {unit}",
            "tab:red")
-    _arrow(side, (rl, zl - pad), (rh, zl - pad), f"horizontal stroke {rh - rl:.4g}", "tab:green")
-    _arrow(side, (rh + 2 * pad, 0.0), (rh + 2 * pad, zh), f"vertical\nreach\n{zh:.4g}",
+    _arrow(side, (rl, zl - pad), (rh, zl - pad), f"horizontal stroke {rh - rl:.4g} {unit}",
+           "tab:green")
+    _arrow(side, (rh + 2 * pad, 0.0), (rh + 2 * pad, zh), f"vertical reach {zh:.4g} {unit}",
            "tab:red")
     _arrow(side, (rh + 4.5 * pad, zl), (rh + 4.5 * pad, zh),
-           f"vertical\nstroke\n{zh - zl:.4g}", "tab:green")
+           f"vertical stroke {zh - zl:.4g} {unit}", "tab:green")
     if analytic is not None:
         _outline(side, analytic, f)
     side.set_xlim(min(0.0, rl) - pad, rh + 6 * pad)
@@ -137,7 +142,7 @@ def plot_repeatability(res: "RepeatabilityResult", *, path: object = None,
     xy = (res.points - res.A) @ E.T * f
     d = (res.D - res.A) @ E.T * f
     m = (res.mean - res.A) @ E.T * f
-    fig: Any = figure(figsize=(6.5, 6))
+    fig: Any = figure(figsize=(8.5, 6))
     ax = fig.add_subplot(1, 1, 1)
     ax.scatter(xy[:, 0], xy[:, 1], s=4, alpha=0.5, color="tab:blue", label="attained R")
     ax.plot([0], [0], "x", color="tab:green", ms=10, mew=2, label="achievable A")
@@ -152,7 +157,7 @@ def plot_repeatability(res: "RepeatabilityResult", *, path: object = None,
     ax.set_xlabel(f"along D -> A ({unit})")
     ax.set_ylabel(f"across ({unit})")
     ax.set_title(f"{res.robot}: repeatability ({res.trials} visits)")
-    ax.legend(fontsize=8, loc="best")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))  # clear of D, A
     ax.text(0.02, 0.02, f"accuracy {res.accuracy * f:.3g} {unit}", transform=ax.transAxes,
             fontsize=8)
     _save(fig, path)
