@@ -139,6 +139,8 @@ def test_jacobian_compiled_and_numpy_paths_agree(name, monkeypatch):
     from armkit import _accel
     from armkit.kinematics.jacobian import jacobian
 
+    if not _accel.ENABLED:
+        pytest.skip("numba is disabled (ARMKIT_NO_NUMBA): only the numpy path exists")
     r = models.get(name)
     rng = np.random.default_rng(3)
     Q = rng.uniform(r.qlim[:, 0], r.qlim[:, 1], (5, r.n))
