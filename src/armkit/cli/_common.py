@@ -92,18 +92,40 @@ def help_text(doc: str | None) -> str:
     return (doc or "").replace("``", "")
 
 
+def _plain(o: Any) -> Any:
+    """``o`` as plain JSON values: numpy arrays and scalars converted, NaN and infinities
+    as ``null`` (strict JSON has no NaN or Infinity)."""
+    if isinstance(o, dict):
+        return {k: _plain(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [_plain(v) for v in o]
+    if isinstance(o, np.ndarray):
+        return _plain(o.tolist())
+    if isinstance(o, (np.floating, np.integer, np.bool_)):
+        o = o.item()
+    if isinstance(o, float) and not math.isfinite(o):
+        return None
+    return o
+
+
 def print_json(obj: Any) -> None:
-    """Print ``obj`` as JSON (numpy arrays and scalars converted)."""
+    """Print ``obj`` as strict JSON: numpy arrays and scalars converted, NaN and infinities
+    as ``null``.
+
+    >>> print_json({"residual": np.array([0.5, np.inf])})
+    {
+      "residual": [
+        0.5,
+        null
+      ]
+    }
+    """
     def default(o: Any) -> Any:
-        if isinstance(o, np.ndarray):
-            return o.tolist()
-        if isinstance(o, (np.floating, np.integer, np.bool_)):
-            return o.item()
         if isinstance(o, (set, frozenset)):
-            return sorted(o)
+            return sorted(_plain(v) for v in o)
         return str(o)
 
-    print(json.dumps(obj, indent=2, default=default))
+    print(json.dumps(_plain(obj), indent=2, default=default, allow_nan=False))
 
 
 def output_file(path: str | None, flag: str = "--plot") -> str | None:
