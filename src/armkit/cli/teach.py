@@ -107,10 +107,13 @@ def _script(p: Any, stream: Iterable[str], keep_going: bool, echo: bool) -> int:
             break
         if echo and text:
             print(f"> {text}")
-        bad, fault = _run(p, line, print, lambda s: print(s, file=sys.stderr))
+        said: list[str] = []
+        bad, fault = _run(p, line, print, said.append)
         faults += fault
         if bad:
-            print(f"armkit teach: line {k}: stopped at a bad command", file=sys.stderr)
+            why = said[0].removeprefix("error: ") if said else "bad command"
+            then = "skipped" if keep_going else "stopped here; --keep-going goes on"
+            print(f"error: line {k}: {why} ({then})", file=sys.stderr)
             if not keep_going:
                 return EXIT_BAD
     sys.stdout.flush()
