@@ -32,9 +32,11 @@ def _show(args: argparse.Namespace) -> int:
                                  angle="deg" if args.deg else "rad"))
         return 0
     print(robot.describe(deg=True))
-    ready = ", ".join(f"{math.degrees(x) if lk.revolute else x:g}"
+    L = 1e3 if args.mm else 1.0
+    ready = ", ".join(f"{math.degrees(x) if lk.revolute else x * L:g}"
                       for x, lk in zip(robot.pose("ready"), robot.links))
-    print(f"ready pose: [{ready}] (deg for revolute joints, m for prismatic)")
+    print(f"ready pose: [{ready}] (deg for revolute joints, {'mm' if args.mm else 'm'} for "
+          "prismatic)")
     return 0
 
 
@@ -88,7 +90,10 @@ def register(sub: Any) -> None:
     p.set_defaults(func=_robots)
 
     p = sub.add_parser("show", help="show a robot's DH table and limits",
-                       description="Show a robot's DH table, limits and ready pose.")
+                       description="Show a robot's DH table, limits and ready pose. The "
+                       "table gives angles in degrees and lengths in metres; --mm gives the "
+                       "ready pose's prismatic joints in mm, and --deg / --mm set the units "
+                       "of --json.")
     p.add_argument("robot", help="zoo name or robot file (.yaml/.toml)")
     add_unit_flags(p)
     p.set_defaults(func=_show)
