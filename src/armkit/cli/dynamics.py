@@ -153,7 +153,8 @@ def register(sub: Any) -> None:
                        "lost at a singularity.")
     p.add_argument("robot", help="zoo name or robot file")
     p.add_argument("q", nargs="+", help="joint values")
-    p.add_argument("--frame", choices=("base", "tool"), default="base")
+    p.add_argument("--frame", choices=("base", "tool"), default="base",
+                   help="express J in the base frame (default) or the tool frame")
     p.add_argument("--task", default="all",
                    help='rows that matter, e.g. "vx vy" for a planar arm (default all)')
     p.add_argument("--strict", action="store_true", help="exit 1 at a singularity")
@@ -180,7 +181,9 @@ def register(sub: Any) -> None:
     p.add_argument("--qd0", nargs="+", default=None, help="initial joint rates (default 0)")
     p.add_argument("--t-end", type=float, default=1.0, help="duration, s (default 1)")
     p.add_argument("--dt", type=float, default=1e-3, help="sample/RK4 step, s (default 1e-3)")
-    p.add_argument("--method", choices=("rk4", "adaptive"), default="rk4")
+    p.add_argument("--method", choices=("rk4", "adaptive"), default="rk4",
+                   help="fixed-step RK4 at --dt (default) or adaptive solve_ivp sampled at "
+                   "--dt")
     p.add_argument("--hold", action="store_true", help="apply the gravity torque of q0")
     p.add_argument("--target", nargs="+", default=None, help="PD + gravity set point")
     p.add_argument("--kp", type=float, default=100.0, help="PD proportional gain")

@@ -304,7 +304,7 @@ def register(sub: Any) -> None:
     _encoder_flags(p)
     p.add_argument("--samples", type=int, default=20_000,
                    help="configurations sampled for the tool-point resolution (20000)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0, help="random seed (0)")
     add_unit_flags(p)
     p.set_defaults(func=_resolution)
 
@@ -324,7 +324,7 @@ def register(sub: Any) -> None:
     p.add_argument("--link-sigma", type=float, default=0.0,
                    help="standard deviation of link-length errors (m or mm), drawn once")
     p.add_argument("--trials", type=int, default=30, help="visits (30, as ISO 9283)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0, help="random seed (0)")
     p.add_argument("--plot", metavar="OUT.png", help="plot the attained points around D and A")
     add_unit_flags(p)
     p.set_defaults(func=_repeatability)
