@@ -59,13 +59,14 @@ def simulation(run: Any, *, joints: Sequence[int] | None = None, torque: bool = 
             ax.plot(run.t, data[:, j], label=f"joint {j + 1}")
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
-    np.atleast_1d(axes)[0].legend(loc="best", fontsize="small")
+    np.atleast_1d(axes)[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                                  fontsize="small")      # beside the curves, not over them
     np.atleast_1d(axes)[-1].set_xlabel("t (s)")
     status = "" if run.ok else f" [{run.status.value}]"
     fig.suptitle((title or f"simulation ({run.method})") + status)
     fig.tight_layout()
     if path:
-        fig.savefig(path)
+        fig.savefig(path, bbox_inches="tight")
     return fig
 
 
