@@ -37,7 +37,7 @@ def forward() -> None:
     print(f"  q (deg) = {np.degrees(q).round(1).tolist()}")
     print("  T_base_tool =")
     for row in T:
-        print("    " + "  ".join(f"{v:9.4f}" for v in row))
+        print("    " + "  ".join(f"{v:9.5f}" for v in row))
     section("3. Table 11.4's cylindrical robot, symbolically (armkit fk --symbolic)")
     try:
         print("\n".join("  " + ln for ln in str(models.get("cylindrical3").fk_symbolic())
@@ -51,8 +51,9 @@ def inverse() -> None:
     puma = models.get("puma560")
     q_true = np.radians([10, 40, -150, 20, 30, 40])
     T = puma.fk(q_true)
+    order = ["LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP"]  # shoulder, elbow, wrist
     for sol in puma.ik_all(T):
-        label = " ".join(sorted(sol.config))
+        label = " ".join(sorted(sol.config, key=order.index))
         mark = "ok " if sol.ok else "-- "
         print(f"  {mark}{label:<22} q (deg) = {np.degrees(sol.q).round(2).tolist()}"
               f"  {sol.status.name}")

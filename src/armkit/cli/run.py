@@ -144,8 +144,11 @@ def save_run(cell: str, s: Any, result: Any, program: str, text: str) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    from armkit.cli._common import output_file
     from armkit.val.session import Session, is_store_path, read_source
 
+    output_file(args.plot)                 # a bad output path is bad input, found before the run
+    output_file(getattr(args, "animate", None), "--animate")
     try:
         s = Session(args.robot, args.cell, speed=args.speed,
                     max_instructions=args.max_instructions)
@@ -172,6 +175,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     run_id = save_run(args.cell, s, result, name, text) if is_store_path(args.cell) else None
     if args.plot:
         plot_run(result, s.robot, args.plot)
+        print(f"armkit run: plot written to {args.plot}", file=sys.stderr)
     if args.animate:
         from armkit.plot.animate import animate_run
 
