@@ -170,7 +170,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     except ValError as e:
         if args.json:
             print_json({"ok": False, "status": "error", "error": _error_json(e)})
-        print(f"armkit run: {args.program}: {e}", file=sys.stderr)
+        print(f"armkit: error: {args.program}: {e}", file=sys.stderr)
         return EXIT_BAD
     run_id = save_run(args.cell, s, result, name, text) if is_store_path(args.cell) else None
     if args.plot:
@@ -191,7 +191,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             print(f"saved as run {run_id} of {name} in {args.cell}")
     if not result.ok:
         if not args.json:
-            print(f"armkit run: fault: {result.error}", file=sys.stderr)
+            print(f"armkit: fault: {result.error}", file=sys.stderr)
         return EXIT_FAULT
     return EXIT_OK
 
