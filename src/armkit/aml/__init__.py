@@ -23,8 +23,6 @@ The pieces: :mod:`~armkit.aml.lexer`, :mod:`~armkit.aml.parser` (syntax tree
 from __future__ import annotations
 
 import dataclasses
-import os
-from pathlib import Path
 from typing import Any
 
 from armkit.errors import AmlError, ValError
@@ -40,16 +38,9 @@ def read_source(source: Any) -> str:
     >>> read_source("MOVE(J1, 10);")
     'MOVE(J1, 10);'
     """
-    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
-                                          and source.lower().endswith(".aml")):
-        try:
-            return Path(source).read_text(encoding="utf-8")
-        except OSError as exc:
-            raise AmlError(f"cannot read program file {str(source)!r}: {exc.strerror}") \
-                from None
-    if not isinstance(source, str):
-        raise AmlError(f"an AML program is text or a .aml path, got {type(source).__name__}")
-    return source
+    from armkit.val.session import read_source as _read
+
+    return _read(source, suffix=".aml", language="AML", error=AmlError)
 
 
 def parse(source: str) -> Any:

@@ -147,13 +147,7 @@ def output_file(path: str | None, flag: str = "--plot") -> str | None:
 
 
 def get_robot(name: str) -> Any:
-    """A zoo robot by name, or a robot file by path (.yaml/.yml/.toml)."""
-    import os
+    """A zoo robot by name, or a robot file by path (``armkit.models.resolve``)."""
+    from armkit.models import resolve
 
-    if name.lower().endswith((".yaml", ".yml", ".toml")) or os.sep in name:
-        from armkit.model.files import load_robot
-
-        return load_robot(name)
-    from armkit.models import get
-
-    return get(name)
+    return resolve(name)

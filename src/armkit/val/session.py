@@ -33,16 +33,9 @@ def resolve_robot(robot: Any, cell: Any = None) -> Any:
     if robot is None:
         robot = getattr(cell, "robot", None) or "puma560"
     if isinstance(robot, (str, os.PathLike)):
-        from armkit import models
+        from armkit.models import resolve
 
-        name = str(robot)
-        if name in models.names():
-            return models.get(name)
-        if Path(name).suffix.lower() in (".yaml", ".yml", ".toml") or Path(name).exists():
-            from armkit import load_robot
-
-            return load_robot(name)
-        return models.get(name)     # raises UnknownNameError listing the zoo
+        return resolve(robot)       # a robot file, else a zoo name (the error lists the zoo)
     return robot
 
 
@@ -83,21 +76,25 @@ def resolve_cell(cell: Any) -> Any:
     return load_cell(cell)
 
 
-def read_source(source: Any) -> str:
-    """Program text from a string or a ``.val`` path.
+def read_source(source: Any, *, suffix: str = ".val", language: str = "VAL",
+                error: type[ValError] = ValError) -> str:
+    """Program text from a string or a path ending in ``suffix`` (AML uses this too,
+    with ``.aml`` and ``AmlError``).
 
     >>> read_source("MOVE P")
     'MOVE P'
     """
     if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
-                                          and source.lower().endswith(".val")):
+                                          and source.lower().endswith(suffix)):
         try:
             return Path(source).read_text(encoding="utf-8")
         except OSError as exc:
-            raise ValError(f"cannot read program file {str(source)!r}: {exc.strerror}") \
+            raise error(f"cannot read program file {str(source)!r}: {exc.strerror}") \
                 from None
     if not isinstance(source, str):
-        raise ValError(f"a VAL program is text or a .val path, got {type(source).__name__}")
+        article = "an" if language[0] in "AEIOU" else "a"
+        raise error(f"{article} {language} program is text or a {suffix} path, got "
+                    f"{type(source).__name__}")
     return source
 
 
