@@ -72,6 +72,7 @@ nav:
       - Trajectories: api/trajectory.md
       - Performance metrics: api/metrics.md
       - Simulated controller: api/controller.md
+      - Program runtime: api/program.md
       - VAL: api/val.md
       - AML: api/aml.md
       - Work-cell store: api/store.md

@@ -27,14 +27,18 @@ RANK = {
     "trajectory": 5,
     "metrics": 6,
     "controller": 7,
-    "val": 8, "aml": 8,
-    "pendant": 9,
+    "program": 8, "pendant": 8,
+    "val": 9, "aml": 9,
     "cli": 10, "plot": 10,
 }
+#: layers of the same rank that still may not import each other (STYLE.md: the front ends
+#: "never import each other")
+PEERS_APART = {frozenset({"val", "aml"}), frozenset({"program", "pendant"})}
 #: the SQLite work cell sits beside the middle: it imports only these ...
 STORE_MAY_IMPORT = {"errors", "units", "spatial", "model", "models", "store"}
-#: ... and only these layers and the ones above them use it (STYLE.md: val, aml and cli)
-STORE_USERS_FROM = RANK["val"]
+#: ... and only these layers and the ones above them use it (STYLE.md: program, pendant,
+#: the languages and cli)
+STORE_USERS_FROM = RANK["program"]
 #: names the package root ``armkit`` resolves lazily (``from armkit import Robot``)
 ROOT_LAZY = {"Robot": "model", "load_robot": "model", "simulate": "dynamics"}
 
@@ -148,7 +152,20 @@ def test_no_import_goes_up_a_layer(path: Path) -> None:
         elif layer == "store":
             ok = RANK[own] >= STORE_USERS_FROM
         else:
-            ok = RANK[layer] <= RANK[own]
+            ok = RANK[layer] <= RANK[own] and frozenset({own, layer}) not in PEERS_APART
         if not ok:
             bad.append(f"line {line}: {target}")
     assert not bad, f"{name} ({own}) imports from a layer above its own: {sorted(bad)}"
+
+
+@pytest.mark.parametrize("pair", sorted(tuple(sorted(p)) for p in PEERS_APART))
+def test_peers_never_import_each_other(pair: tuple[str, str]) -> None:
+    """The front ends val and aml are peers on the program runtime (and program and pendant
+    are peers on the controller): neither imports the other, docstrings included."""
+    for own, other in (pair, pair[::-1]):
+        for path in sorted((SRC / own).rglob("*.py")):
+            found = sorted(m for m, _ in imports_of(path) if _layer(m) == other)
+            assert not found, f"{path.relative_to(SRC)} imports {found}"
+            text = path.read_text(encoding="utf-8")
+            assert f"armkit.{other}" not in text, \
+                f"{path.relative_to(SRC)} names armkit.{other}"

@@ -16,7 +16,45 @@ True
 """
 from __future__ import annotations
 
+from enum import Enum
 from typing import Any
+
+
+class FaultKind(str, Enum):
+    """What kind of run-time fault stopped a motion or a program.
+
+    A ``str``-valued enum: each member equals (and prints, and JSON-encodes as) its value,
+    so ``result.error.kind == "unreachable"`` holds and ``--json`` shows the plain string.
+    The controller raises :class:`ControllerFault` with one of these; a program's run-time
+    error (a division by zero, the instruction budget) is ``ERROR``; an error found by the
+    checks before any motion is ``CHECK``.
+
+    >>> FaultKind.UNREACHABLE == "unreachable", FaultKind("joint_limit")
+    (True, 'joint_limit')
+    >>> import json; json.dumps({"kind": FaultKind.TIMEOUT}), f"{FaultKind.FLOOR}"
+    ('{"kind": "timeout"}', 'floor')
+    """
+
+    UNREACHABLE = "unreachable"     # no joint solution for a target
+    JOINT_LIMIT = "joint_limit"     # a joint would leave its limits
+    SINGULAR = "singular"           # a straight line through a singularity
+    FLOOR = "floor"                 # the tool or a link would go below the floor
+    SPEED = "speed"                 # the commanded speed exceeds the rated one
+    CONFIG = "config"               # a motion would have to change the configuration
+    TIMEOUT = "timeout"             # a WAIT ran out of time
+    TIME_BUDGET = "time_budget"     # the simulated-time budget ran out
+    FAULT = "fault"                 # a controller fault of no more specific kind
+    ERROR = "error"                 # a run-time error of the program
+    CHECK = "check"                 # found by the checks before any motion
+
+    def __str__(self) -> str:
+        return str(self.value)
+
+    def __repr__(self) -> str:
+        return repr(self.value)
+
+    def __format__(self, spec: str) -> str:
+        return format(str(self.value), spec)
 
 
 class ArmkitError(Exception):
@@ -78,14 +116,20 @@ class ValError(ArmkitInputError):
         1-based position of the fault in the source (0 when unknown).
     reason : str
         The cause, without the position.
+    kind : FaultKind
+        ``CHECK`` for an error found before any motion; for a run-time fault, what the
+        controller reported (``"unreachable"``, ``"joint_limit"``, ...) or ``ERROR`` for a
+        run-time error of the program itself.
     """
 
     def __init__(self, reason: str, line: int = 0, column: int = 0, *,
-                 program: str | None = None) -> None:
+                 program: str | None = None,
+                 kind: FaultKind | str = FaultKind.CHECK) -> None:
         self.reason = reason
         self.line = int(line)
         self.column = int(column)
         self.program = program
+        self.kind = FaultKind(kind)
         where = f"line {self.line}, col {self.column}: " if self.line else ""
         super().__init__(f"{where}{reason}")
 
@@ -127,17 +171,18 @@ class RunFailedError(NoSolutionError):
 
 class ControllerFault(ArmkitError):
     """A run-time fault inside the simulated controller (unreachable, limit, collision,
-    timeout). The interpreter turns it into a failed ``RunResult``; users rarely see it."""
+    timeout; ``kind`` is a :class:`FaultKind`). The program machine turns it into a failed
+    ``RunResult``; users rarely see it."""
 
-    def __init__(self, reason: str, kind: str = "fault") -> None:
+    def __init__(self, reason: str, kind: FaultKind | str = FaultKind.FAULT) -> None:
         super().__init__(reason)
         self.reason = reason
-        self.kind = kind
+        self.kind = FaultKind(kind)
 
 
 __all__ = [
     "ArmkitError", "ArmkitInputError", "ShapeError", "NonFiniteError", "UnknownNameError",
     "ParameterError", "DHTableError", "RobotFileError", "NoClosedFormError",
     "TrajectoryError", "ValError", "AmlError", "CellError", "NoSolutionError",
-    "IKFailedError", "PlanningError", "RunFailedError", "ControllerFault",
+    "IKFailedError", "PlanningError", "RunFailedError", "ControllerFault", "FaultKind",
 ]

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from armkit import aml
 from armkit.errors import AmlError
-from armkit.val.result import RunResult
+from armkit.program.result import RunResult
 
 ROOT = Path(__file__).resolve().parents[2]
 CELL = str(ROOT / "examples" / "cells" / "peg_in_hole.yaml")

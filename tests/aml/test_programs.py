@@ -96,7 +96,7 @@ def test_cli_exit_codes_for_aml_errors(tmp_path: Path) -> None:
 
 def test_docs_show_the_runs_and_every_built_in(examples: Path) -> None:
     from armkit.aml.builtins import FUNCTIONS, STATEMENTS
-    from armkit.val.locations import describe
+    from armkit.program.locations import describe
 
     doc = (examples.parent / "docs" / "aml.md").read_text()
     for prog, cell in (("peg_in_hole", "peg_in_hole"),

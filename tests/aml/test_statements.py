@@ -9,8 +9,8 @@ import pytest
 from armkit import aml
 from armkit.models import get
 from armkit.spatial import rpy2r
-from armkit.val import isa
-from armkit.val.interpreter import Machine
+from armkit.program import isa
+from armkit.program.machine import Machine
 
 PUMA = get("puma560")
 READY_DEG = np.degrees(PUMA.poses["ready"])

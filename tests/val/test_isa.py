@@ -5,9 +5,9 @@ import numpy as np
 
 from armkit.controller import Controller
 from armkit.models import get
-from armkit.val import isa
-from armkit.val.checker import check_unit
-from armkit.val.interpreter import Machine, Status
+from armkit.program import isa
+from armkit.program.checker import check_unit
+from armkit.program.machine import Machine, Status
 
 
 def test_hand_built_unit_runs_on_the_machine() -> None:

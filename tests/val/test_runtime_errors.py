@@ -70,7 +70,7 @@ def test_session_errors(tmp_path: Path) -> None:
 
 
 def test_ppoint_with_the_wrong_joint_count_at_run_time() -> None:
-    from armkit.val.locations import ppoint
+    from armkit.program.locations import ppoint
 
     with pytest.raises(ValError, match="needs 6 joint values, got 2"):
         ppoint([1, 2], "RRRRRR")

@@ -4,7 +4,8 @@ from __future__ import annotations
 import pytest
 
 from armkit.errors import ValError
-from armkit.val import ast, isa
+from armkit.program import isa
+from armkit.val import ast
 from armkit.val.compiler import compile_module
 from armkit.val.lexer import tokenize
 from armkit.val.parser import parse, parse_expression, parse_statement

@@ -1,15 +1,17 @@
-"""AML (IBM's A Manufacturing Language): a second robot language on the same engine as VAL.
+"""AML (IBM's A Manufacturing Language): a second robot language on the program runtime.
 
 ``run(source)`` parses, compiles and checks an AML program (any error found before motion
 raises :class:`armkit.errors.AmlError` with line and column), then runs it on the
-:class:`armkit.val.interpreter.Machine` that runs VAL, against the same simulated
-:class:`armkit.controller.Controller`, and returns the same :class:`armkit.val.RunResult`
-(a run-time fault is in ``result.error``, an ``AmlError``).
+language-neutral :class:`armkit.program.machine.Machine`, against the simulated
+:class:`armkit.controller.Controller`, and returns a
+:class:`armkit.program.result.RunResult` (a run-time fault is in ``result.error``, an
+``AmlError``).
 
 The pieces: :mod:`~armkit.aml.lexer`, :mod:`~armkit.aml.parser` (syntax tree
 :mod:`~armkit.aml.ast`), :mod:`~armkit.aml.compiler` (with :mod:`~armkit.aml.types` and
-:mod:`~armkit.aml.builtins`) to the instruction set :mod:`armkit.val.isa`. Force sensing is
-:mod:`armkit.controller.force`. The language is documented in ``docs/aml.md``.
+:mod:`~armkit.aml.builtins`) to the instruction set :mod:`armkit.program.isa`; the session
+is :class:`armkit.program.session.Session`. Force sensing is :mod:`armkit.program.force`
+on :mod:`armkit.controller.force`. The language is documented in ``docs/aml.md``.
 
 >>> import armkit.aml
 >>> r = armkit.aml.run('''
@@ -26,8 +28,8 @@ import dataclasses
 from typing import Any
 
 from armkit.errors import AmlError, ValError
-from armkit.val.interpreter import DEFAULT_MAX_INSTRUCTIONS
-from armkit.val.result import RunResult
+from armkit.program.machine import DEFAULT_MAX_INSTRUCTIONS
+from armkit.program.result import RunResult
 
 __all__ = ["AmlError", "RunResult", "check", "parse", "read_source", "run", "run_in"]
 
@@ -38,7 +40,7 @@ def read_source(source: Any) -> str:
     >>> read_source("MOVE(J1, 10);")
     'MOVE(J1, 10);'
     """
-    from armkit.val.session import read_source as _read
+    from armkit.program.session import read_source as _read
 
     return _read(source, suffix=".aml", language="AML", error=AmlError)
 
@@ -57,15 +59,11 @@ def parse(source: str) -> Any:
 def _aml(err: ValError) -> AmlError:
     if isinstance(err, AmlError):
         return err
-    e = AmlError(err.reason, err.line, err.column, program=err.program)
-    if hasattr(err, "kind"):
-        e.kind = err.kind  # type: ignore[attr-defined]
-    return e
+    return AmlError(err.reason, err.line, err.column, program=err.program, kind=err.kind)
 
 
 def _compile(session: Any, text: str) -> Any:
     from armkit.aml.compiler import assigned, compile_program
-    from armkit.val.checker import check_unit
 
     robot = session.robot
     frames = {k for k, v in session.locations.items() if not k.startswith("#")}
@@ -73,8 +71,7 @@ def _compile(session: Any, text: str) -> Any:
                            robot_name=getattr(robot, "name", ""), locations=frames)
     nums, locs = assigned(unit)
     try:
-        check_unit(unit, locations=set(session.locations) | locs, reals=nums, robot=robot,
-                   max_gap=session.ctl.cell.gripper.max_gap)
+        session.check_unit(unit, locations=locs, reals=nums)
     except ValError as err:
         raise _aml(err) from None
     return unit
@@ -82,14 +79,14 @@ def _compile(session: Any, text: str) -> Any:
 
 def check(source: Any, *, robot: Any = None, cell: Any = None) -> Any:
     """Parse, compile and check an AML program without running it; returns the compiled
-    :class:`armkit.val.isa.Unit`.
+    :class:`armkit.program.isa.Unit`.
 
     >>> check("MOVE(J7, 10);")
     Traceback (most recent call last):
     ...
     armkit.errors.AmlError: line 1, col 6: MOVE: joint 7 does not exist (puma560 has joints 1 to 6); to move to a position, write MOVE(<X, Y, Z>, <x, y, z>)
     """
-    from armkit.val.session import Session
+    from armkit.program.session import Session
 
     return _compile(Session(robot, cell), read_source(source))
 
@@ -97,7 +94,7 @@ def check(source: Any, *, robot: Any = None, cell: Any = None) -> Any:
 def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.0,
         cycles: int = 1, sample_dt: float = 0.01, max_time: float = 3600.0,
         max_instructions: int = DEFAULT_MAX_INSTRUCTIONS) -> RunResult:
-    """Check and run an AML program; the same contract as :func:`armkit.val.run`.
+    """Check and run an AML program; the same contract as VAL's ``run``.
 
     Parameters
     ----------
@@ -135,7 +132,7 @@ def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.
     >>> r.ok, r.error.line, r.error.kind, type(r.error).__name__
     (False, 1, 'joint_limit', 'AmlError')
     """
-    from armkit.val.session import Session
+    from armkit.program.session import Session
 
     s = Session(robot, cell, speed=speed, sample_dt=sample_dt, max_time=max_time,
                 max_instructions=max_instructions)
@@ -143,19 +140,17 @@ def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.
 
 
 def run_in(session: Any, source: Any, *, cycles: int = 1) -> RunResult:
-    """Check and run an AML program in a :class:`armkit.val.Session` (its controller,
-    locations and variables), as :func:`run` does; ``armkit run`` uses it for ``.aml``.
+    """Check and run an AML program in a :class:`armkit.program.session.Session` (its
+    controller, locations and variables; a front end's session built on it will do), as
+    :func:`run` does; ``armkit run`` uses it for ``.aml``. The run leaves no force monitor
+    armed.
 
-    >>> from armkit.val.session import Session
+    >>> from armkit.program.session import Session
     >>> s = Session()
     >>> run_in(s, "DMOVE(J1, 5);").ok, run_in(s, "DMOVE(J1, 5);").instructions
     (True, 1)
     """
-    session.unit = _compile(session, read_source(source))
-    try:
-        result = session.execute(None, cycles)
-    finally:
-        session.ctl.guard = None
+    result = session.run_unit(_compile(session, read_source(source)), None, cycles)
     if result.error is not None:
         result = dataclasses.replace(result, error=_aml(result.error))
     return result

@@ -2,7 +2,7 @@
 and ``col`` (1-based, where its first token starts).
 
 These nodes describe AML's *syntax*; :mod:`armkit.aml.compiler` turns them into the
-language-neutral instruction set :mod:`armkit.val.isa` that VAL compiles to.
+language-neutral instruction set :mod:`armkit.program.isa` that VAL compiles to.
 
 >>> from armkit.aml.parser import parse
 >>> s = parse("MOVE(GRIPPER, 40);").body[0]

@@ -1,4 +1,4 @@
-"""AML's built-in statements and functions, compiled to :mod:`armkit.val.isa`.
+"""AML's built-in statements and functions, compiled to :mod:`armkit.program.isa`.
 
 Statements: ``MOVE``, ``DMOVE``, ``DELAY``, ``SPEED``, ``DISPLAY``. Functions: ``FRAME``,
 ``EULER ROT``, ``DOT``, ``INVERSE``, ``XYZ``, ``MONITOR``, ``APPLY``, ``QMONITOR``,
@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 from armkit.aml import ast as A
 from armkit.aml.types import FRAME, MON, NUM, STR, V, Var, type_name
 from armkit.controller.force import SENSORS
-from armkit.val import isa
+from armkit.program import isa
 
 if TYPE_CHECKING:
     from armkit.aml.compiler import Compiler

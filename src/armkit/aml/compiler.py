@@ -1,6 +1,6 @@
-"""The AML compiler: syntax tree -> the instruction set of :mod:`armkit.val.isa`.
+"""The AML compiler: syntax tree -> the instruction set of :mod:`armkit.program.isa`.
 
-The same instructions VAL compiles to, run by the same :class:`armkit.val.interpreter.
+The same instructions VAL compiles to, run by the same :class:`armkit.program.machine.
 Machine` on the same controller. Types are static (:mod:`armkit.aml.types`): each variable
 keeps the type of its first value, each subroutine the types of its first call. What the
 compiler finds (an undefined name, a wrong type, a joint the robot lacks, a wrong number of
@@ -32,7 +32,7 @@ from armkit.aml import ast as A
 from armkit.aml import builtins as B
 from armkit.aml.types import FRAME, MON, NUM, STR, SUB, V, Var, kind_of, type_name
 from armkit.errors import AmlError
-from armkit.val import isa
+from armkit.program import isa
 
 __all__ = ["Compiler", "assigned", "compile_program"]
 
@@ -500,7 +500,7 @@ def _uses(v: V, slots: set[str]) -> bool:
         return v.slot in slots
     if v.expr is None:
         return False
-    from armkit.val.checker import expressions
+    from armkit.program.checker import expressions
 
     return any(isinstance(x, (isa.Real, isa.Loc)) and x.name in slots
                for x in expressions(v.expr))
@@ -508,7 +508,7 @@ def _uses(v: V, slots: set[str]) -> bool:
 
 def compile_program(prog: A.Program, *, n_joints: int | None = None, robot_name: str = "",
                     locations: Iterable[str] = ()) -> isa.Unit:
-    """Compile a parsed AML program to an :class:`armkit.val.isa.Unit` (routine ``MAIN``
+    """Compile a parsed AML program to an :class:`armkit.program.isa.Unit` (routine ``MAIN``
     and one routine per subroutine that is called).
 
     Raises
@@ -532,7 +532,7 @@ def compile_program(prog: A.Program, *, n_joints: int | None = None, robot_name:
 
 def assigned(unit: isa.Unit) -> tuple[set[str], set[str]]:
     """Names of the numeric variables and of the locations that ``unit``'s instructions
-    assign (for :func:`armkit.val.checker.check_unit`).
+    assign (for :func:`armkit.program.checker.check_unit`).
 
     >>> from armkit.aml.parser import parse
     >>> assigned(compile_program(parse("N: NEW 1; F: NEW FRAME(<0, 0, 1>);")))

@@ -17,7 +17,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
-from armkit.val import isa
+from armkit.program import isa
 
 __all__ = ["FRAME", "MON", "NUM", "STR", "SUB", "V", "Var", "kind_of", "leaf_slots",
            "type_name"]

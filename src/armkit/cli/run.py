@@ -30,7 +30,7 @@ EXIT_OK, EXIT_FAULT, EXIT_BAD = 0, 1, 2
 
 
 def _pose_json(T: np.ndarray) -> dict[str, Any]:
-    from armkit.val.locations import decompose
+    from armkit.program.locations import decompose
 
     d = decompose(np.asarray(T)) + 0.0
     return {"x": d[0], "y": d[1], "z": d[2], "o": d[3], "a": d[4], "t": d[5],
@@ -41,7 +41,7 @@ def _error_json(e: ValError | None) -> Any:
     if e is None:
         return None
     return {"line": e.line, "column": e.column, "reason": e.reason,
-            "kind": getattr(e, "kind", "check"), "program": e.program, "message": str(e)}
+            "kind": e.kind, "program": e.program, "message": str(e)}
 
 
 def result_json(result: Any, robot: Any) -> dict[str, Any]:
@@ -53,7 +53,7 @@ def result_json(result: Any, robot: Any) -> dict[str, Any]:
     >>> d["ok"], [round(v, 6) for v in d["joints_deg"][:2]]
     (True, [30.0, 90.0])
     """
-    from armkit.val.locations import joints_user
+    from armkit.program.locations import joints_user
 
     g = result.gripper
     return {
@@ -110,7 +110,7 @@ def _stored_program(cell: Any, name: str) -> str | None:
     """The source of program ``name`` stored in the SQLite cell, or None."""
     import os
 
-    from armkit.val.session import is_store_path
+    from armkit.program.session import is_store_path
 
     if cell is None or os.path.exists(name) or not is_store_path(cell):
         return None
@@ -145,7 +145,8 @@ def save_run(cell: str, s: Any, result: Any, program: str, text: str) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     from armkit.cli._common import output_file
-    from armkit.val.session import Session, is_store_path, read_source
+    from armkit.program.session import is_store_path, read_source
+    from armkit.val.session import Session
 
     output_file(args.plot)                 # a bad output path is bad input, found before the run
     output_file(getattr(args, "animate", None), "--animate")

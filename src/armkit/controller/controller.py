@@ -23,6 +23,7 @@ from armkit.controller._checks import (
     _transform,
 )
 from armkit.controller.cell import Cell, load_cell
+from armkit.controller.faults import ik_fault_kind
 from armkit.controller.gripper import Gripper, GripperAction, GripperState
 from armkit.controller.io import Signals
 from armkit.controller.motion import (
@@ -37,7 +38,14 @@ from armkit.controller.motion import (
 from armkit.controller.parts import Parts, PartState
 from armkit.controller.reactions import Reaction, Watches
 from armkit.controller.record import Event, Recorder, SampleRecord
-from armkit.errors import ControllerFault, NonFiniteError, ParameterError, ShapeError
+from armkit.controller.targets import JointTarget, as_target
+from armkit.errors import (
+    ControllerFault,
+    FaultKind,
+    NonFiniteError,
+    ParameterError,
+    ShapeError,
+)
 from armkit.spatial import check_transform, pose_error
 from armkit.trajectory import Trajectory
 
@@ -344,7 +352,9 @@ class Controller:
 
         Parameters
         ----------
-        target : ndarray (4, 4) pose, ("pose", T), ("joints", q) or q (n,)
+        target : JointTarget, PoseTarget, ndarray (4, 4) pose or q (n,)
+            (:mod:`armkit.controller.targets`; also the pairs ``("pose", T)`` and
+            ``("joints", q)``)
             A transformation is solved by ``robot.ik`` near the current joints (in the
             requested configuration, if any); a precision point is used as it is.
         via : same forms, optional
@@ -399,7 +409,7 @@ class Controller:
                 raise self._fault(f"a straight-line motion cannot change the configuration "
                                   f"({' '.join(sorted(current))} -> "
                                   f"{' '.join(sorted(self._config_request))}); use a joint "
-                                  f"motion (MOVE) first", "config")
+                                  f"motion (MOVE) first", FaultKind.CONFIG)
         frac = self._check_speed()
         dist, ang = (float(np.linalg.norm(e)) for e in pose_error(T0, T1))
         v = (self._tool_speed if self._tool_speed is not None
@@ -483,7 +493,7 @@ class Controller:
         frac = sp / 100.0 * self._monitor / 100.0
         if frac > 1.0 + 1e-12:
             raise self._fault(f"DRIVE at {sp:g}% x monitor {self._monitor:g}% exceeds joint "
-                              f"{joint}'s rated speed", "speed")
+                              f"{joint}'s rated speed", FaultKind.SPEED)
         q1 = self._q.copy()
         q1[j] += float(change)
         check_limits(self.robot.qlim, q1[None], "DRIVE")
@@ -501,7 +511,7 @@ class Controller:
         >>> ctl.q.round(4).tolist()
         [0.0, 1.5708, -1.5708, 0.0, 0.0, 0.0]
         """
-        self.move(("joints", self.robot.poses["ready"]))
+        self.move(JointTarget(self.robot.poses["ready"]))
 
     @_logs_faults
     def delay(self, seconds: float) -> None:
@@ -661,14 +671,42 @@ class Controller:
         """
         return self._signals.input(self._port(n), self.time)
 
+    def set_input(self, n: int, on: bool, *, at: float | None = None) -> None:
+        """(+) Input ``n`` turns ``on`` (True) or off at simulated time ``at`` (default: now),
+        set from outside the cell's script (an operator, the studio): a WAIT for it
+        proceeds then, a REACT watching it fires then. From the first such change on, the
+        input follows only these changes. ``at`` may not lie before the present.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560"))
+        >>> ctl.set_input(12, True, at=2.5); ctl.wait_input(12), ctl.time
+        (True, 2.5)
+        """
+        port = self._port(n)
+        t = self.time if at is None else float(at)
+        if not (math.isfinite(t) and t >= self.time - 1e-9):
+            raise ParameterError(f"input {port}: a change at {at!r} s lies before the "
+                                 f"present ({self.time:g} s); simulated time does not run "
+                                 "backwards")
+        self._signals.set_input(port, bool(on), max(t, self.time))
+        self._log(f"input {port} set {'on' if on else 'off'} at {t:.2f} s")
+        self._watches.scan_now(self.time)
+        self._watches.deliver()
+
     @_logs_faults
-    def wait_input(self, n: int, on: bool = True, *, timeout: float | None = None) -> bool:
+    def wait_input(self, n: int, on: bool = True, *, timeout: float | None = None,
+                   until: float | None = None, since: float | None = None) -> bool | None:
         """Advance simulated time until input ``n`` is ``on`` (True) or off (False).
 
         Returns True when it is (at once if it already is), False when a watched input
         interrupted the wait (see :meth:`watch`). After ``timeout`` seconds (default: the
         cell's ``wait_timeout``) time stands at the deadline and ``ControllerFault`` of kind
         ``"timeout"`` is raised; at the time budget, kind ``"time_budget"``.
+
+        ``until`` (+, s of simulated time) stops the wait there, without a fault, when it
+        would last longer: then time stands at ``until`` (rounded up to a tick) and the
+        result is None; call again with ``since``, the time the wait began, to go on
+        waiting (the timeout counts from ``since``). A resumable program machine uses this.
 
         >>> from armkit.models import get
         >>> ctl = Controller(get("puma560"), {"inputs": {12: [{"at": 2.0, "on": True}]}})
@@ -678,6 +716,8 @@ class Controller:
         Traceback (most recent call last):
         ...
         armkit.errors.ControllerFault: WAIT: input 13 did not turn on within 1.5 s (simulated)
+        >>> ctl.wait_input(13, until=4.0), ctl.time
+        (None, 4.0)
         """
         port = self._port(n)
         want = bool(on)
@@ -687,14 +727,19 @@ class Controller:
         if not (limit >= 0):
             raise ParameterError(f"WAIT: timeout must be >= 0 (s), got {timeout!r}")
         t0 = self.time
+        waited = 0 if since is None else max(0, self._tick - int(round(since / self._dt)))
         k_max = self._max_ticks - self._tick
-        by_timeout = math.isfinite(limit) and self._ticks(limit) <= k_max
-        k_limit = self._ticks(limit) if by_timeout else k_max
+        by_timeout = math.isfinite(limit) and self._ticks(limit) - waited <= k_max
+        k_limit = max(0, self._ticks(limit) - waited) if by_timeout else k_max
         when = self._signals.first_state(port, want, t0, t0 + k_limit * self._dt)
         k_reach = None if when is None else min(self._tick_after(when - t0), k_limit)
         k = k_limit if k_reach is None else k_reach
         state = "on" if want else "off"
         stop = self._watches.first_trigger(self._tick, k)
+        k_until = None if until is None else self._ticks(float(until) - t0)
+        if k_until is not None and k_until < k and (stop is None or stop > k_until):
+            self._hold(k_until)
+            return None
         if stop is not None and (k_reach is None or stop < k_reach):
             self._hold(stop)
             self._log(f"wait for input {port} {state}: interrupted by a reaction")
@@ -702,14 +747,15 @@ class Controller:
             return False
         self._hold(k)
         if k_reach is not None:
-            self._log(f"input {port} {state} after {k * self._dt:.2f} s of waiting")
+            self._log(f"input {port} {state} after {(waited + k) * self._dt:.2f} s of "
+                      "waiting")
             self._watches.deliver()
             return True
         if by_timeout:
             raise self._fault(f"WAIT: input {port} did not turn {state} within "
-                              f"{limit:g} s (simulated)", "timeout")
+                              f"{limit:g} s (simulated)", FaultKind.TIMEOUT)
         raise self._fault(f"WAIT: input {port} did not turn {state} before the time budget "
-                          f"of {self.max_time:g} s ran out", "time_budget")
+                          f"of {self.max_time:g} s ran out", FaultKind.TIME_BUDGET)
 
     def watch(self, n: int, callback: Callable[[Reaction], Any] | None = None, *,
               on: bool = True, immediate: bool = False) -> None:
@@ -766,7 +812,7 @@ class Controller:
     def _log(self, message: str) -> None:
         self.log.append(Event(self.time, self._line, self._instruction, message))
 
-    def _fault(self, reason: str, kind: str) -> ControllerFault:
+    def _fault(self, reason: str, kind: FaultKind) -> ControllerFault:
         return ControllerFault(reason, kind)
 
     def _joints(self, q: object, name: str) -> np.ndarray:
@@ -824,7 +870,7 @@ class Controller:
         if frac > 1.0 + 1e-12:
             raise self._fault(f"speed {self._program_speed:g}% x monitor {self._monitor:g}% "
                               f"= {frac * 100:g}% of the rated joint speed; at most 100%",
-                              "speed")
+                              FaultKind.SPEED)
         return frac
 
     def _limits(self) -> tuple[np.ndarray, np.ndarray]:
@@ -834,31 +880,19 @@ class Controller:
 
     def _target(self, target: object, what: str) -> tuple[np.ndarray, bool]:
         """Joint vector for a motion target; True when it used the configuration request."""
-        kind, value = "pose", target
-        if isinstance(target, tuple) and len(target) == 2 and isinstance(target[0], str):
-            kind, value = target
-        try:
-            arr = np.asarray(value, dtype=np.float64)
-        except (TypeError, ValueError):
-            raise ShapeError(f"{what}: expected a (4, 4) pose or {self.robot.n} joint "
-                             f"values, got {value!r}") from None
-        if kind == "joints" or (kind == "pose" and arr.ndim == 1):
-            q = self._joints(arr, f"{what} target")
+        t = as_target(target, what, self.robot.n)
+        if isinstance(t, JointTarget):
+            q = self._joints(t.q, f"{what} target")
             check_limits(self.robot.qlim, q[None], f"{what} to the precision point")
             return q, False
-        if kind != "pose":
-            raise ParameterError(f"{what}: target kind must be 'pose' or 'joints', got "
-                                 f"{kind!r}")
-        T = _transform(arr, f"{what} target")
+        T = _transform(t.T, f"{what} target")
         request = self._config_request or None
         res = self._arm.ik(T, q0=self._q, config=request)
         if not res.ok:
             status = getattr(res.status, "name", str(res.status))
-            kind_ = {"OUT_OF_REACH": "unreachable", "JOINT_LIMITS": "joint_limit",
-                     "SINGULAR": "singular"}.get(status, "unreachable")
             cfg = f" in configuration {' '.join(sorted(request))}" if request else ""
             raise self._fault(f"{what}: {self._where(T)} cannot be reached{cfg}: "
-                              f"{res.message or status}", kind_)
+                              f"{res.message or status}", ik_fault_kind(res.status))
         return np.asarray(res.q, dtype=np.float64), bool(request)
 
     def _brake(self) -> np.ndarray:
@@ -874,7 +908,8 @@ class Controller:
     def _budget(self, ticks: int, what: str) -> None:
         if self._tick + ticks > self._max_ticks:
             raise self._fault(f"{what} would end at {(self._tick + ticks) * self._dt:.2f} s, "
-                              f"past the time budget of {self.max_time:g} s", "time_budget")
+                              f"past the time budget of {self.max_time:g} s",
+                              FaultKind.TIME_BUDGET)
 
     def _run(self, m: Motion, what: str, *, consume_request: bool = False) -> None:
         """Check a planned motion, then perform it (gripper action, samples, reactions)."""

@@ -39,6 +39,7 @@ class Signals:
         self.outputs: dict[int, bool] = {}
         self._times: dict[int, list[float]] = {}     # output n: change times
         self._states: dict[int, list[bool]] = {}     # output n: state from that time on
+        self._set: dict[int, list[tuple[float, bool]]] = {}  # input n: changes set from outside
 
     # ------------------------------------------------------------------ outputs
     def set_output(self, n: int, on: bool, t: float) -> None:
@@ -61,8 +62,34 @@ class Signals:
         return self._states[n][i] if i >= 0 else False
 
     # ------------------------------------------------------------------ inputs
+    def set_input(self, n: int, on: bool, t: float) -> None:
+        """Input ``n`` turns ``on`` (True) or off at time ``t``, set from outside the cell's
+        script (an operator, the studio). From the first such change on, the input follows
+        only the changes set this way; before it, its script.
+
+        >>> from armkit.controller.parts import Parts
+        >>> sig = Signals({12: InputSpec("schedule", events=((1.0, True),))},
+        ...               Parts((), {}, angle_tol=0.2))
+        >>> sig.set_input(12, False, 2.0); sig.set_input(12, True, 3.0)
+        >>> [sig.input(12, t) for t in (0.5, 1.5, 2.5, 3.5)], sig.changes(12, 0.0, 5.0)
+        ([False, True, False, True], [1.0, 2.0, 3.0])
+        """
+        changes = self._set.setdefault(n, [])
+        bisect.insort(changes, (float(t), bool(on)), key=lambda c: c[0])
+
     def input(self, n: int, t: float) -> bool:
         """State of input ``n`` at time ``t`` (changes take effect at their own time)."""
+        set_ = self._set.get(n)
+        if set_ and set_[0][0] <= t + 1e-12:
+            state = set_[0][1]
+            for when, on in set_:
+                if when > t + 1e-12:
+                    break
+                state = on
+            return state
+        return self._scripted(n, t)
+
+    def _scripted(self, n: int, t: float) -> bool:
         spec = self.specs.get(n)
         if spec is None:
             return False
@@ -83,6 +110,14 @@ class Signals:
         For a sensor input this assumes no part is picked or put down in the window (the
         controller does those only at the current time).
         """
+        set_ = self._set.get(n)
+        if set_:
+            first = set_[0][0]
+            own = [c for c in self._scripted_changes(n, t0, min(t1, first)) if c < first]
+            return own + [w for w, _ in set_ if t0 < w <= t1]
+        return self._scripted_changes(n, t0, t1)
+
+    def _scripted_changes(self, n: int, t0: float, t1: float) -> list[float]:
         spec = self.specs.get(n)
         if spec is None or t1 <= t0:
             return []

@@ -13,7 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from armkit.errors import ControllerFault
+from armkit.controller.faults import plan_fault_kind
+from armkit.errors import ControllerFault, FaultKind
 from armkit.trajectory import Trajectory, trapezoid, trapezoid_time, via
 
 LIMIT_TOL = 1e-9      # rad or m: slack on joint-limit checks (rounding of targets)
@@ -91,7 +92,8 @@ class Motion:
 def _too_long(duration: float, max_duration: float) -> None:
     if duration > max_duration:
         raise ControllerFault(f"the motion would take {duration:.4g} s, more than the "
-                              f"{max_duration:.4g} s left of the time budget", "time_budget")
+                              f"{max_duration:.4g} s left of the time budget",
+                              FaultKind.TIME_BUDGET)
 
 
 def sample(traj: Trajectory, duration: float, dt: float, kind: str, q0: np.ndarray,
@@ -260,16 +262,15 @@ def line_motion(arm: Any, T0: np.ndarray, T1: np.ndarray, q0: np.ndarray, *, dur
     if not plan.ok or plan.trajectory is None:
         failure = plan.failure
         reason = getattr(failure, "reason", None) or str(failure)
-        kind = {"SINGULARITY": "singular", "JOINT_LIMITS": "joint_limit",
-                "JOINT_STEP": "singular"}.get(status, "unreachable")
-        if kind != "singular":
+        kind = plan_fault_kind(plan.status)
+        if kind != FaultKind.SINGULAR:
             current = frozenset(arm.config_of(q0))
             other = arm.ik(T1, q0=q0)
             if other.ok and frozenset(other.config) != current:
                 raise ControllerFault(
                     f"the straight line to {where} would need a change of configuration "
                     f"({' '.join(sorted(current))} -> {' '.join(sorted(other.config))}): "
-                    f"{reason}", "config")
+                    f"{reason}", FaultKind.CONFIG)
         raise ControllerFault(f"straight line to {where}: {reason}", kind)
     m = timed_motion(plan.trajectory, vmax, amax, dt, "straight", q0,
                      max_duration=max_duration)
@@ -295,7 +296,7 @@ def check_limits(qlim: np.ndarray, q: np.ndarray, what: str) -> None:
         raise ControllerFault(
             f"{what}: joint {j + 1} would reach {v:.4g} ({math.degrees(v):.1f} deg), outside "
             f"[{qlim[j, 0]:.4g}, {qlim[j, 1]:.4g}] ({math.degrees(qlim[j, 1]):.1f} deg)",
-            "joint_limit")
+            FaultKind.JOINT_LIMIT)
 
 
 _SUBCHAINS: weakref.WeakKeyDictionary[Any, list[Any]] = weakref.WeakKeyDictionary()
@@ -363,7 +364,7 @@ def check_floor(arm: Any, q: np.ndarray, floor_z: float, what: str,
             name, z = f"the origin of link {j + 1}", float(z_links[k, j])
         raise ControllerFault(
             f"{what}: {name} would go down to z = {z * 1e3:.1f} mm, at or below the floor "
-            f"(z = {floor_z * 1e3:.1f} mm)", "floor")
+            f"(z = {floor_z * 1e3:.1f} mm)", FaultKind.FLOOR)
     if load is not None:
         part, grip, half = load
         P = T @ grip
@@ -372,7 +373,7 @@ def check_floor(arm: Any, q: np.ndarray, floor_z: float, what: str,
         if lowest[k] < floor_z - 1e-9:
             raise ControllerFault(
                 f"{what}: the carried part {part} would go down to z = {lowest[k] * 1e3:.1f} "
-                f"mm, below the floor (z = {floor_z * 1e3:.1f} mm)", "floor")
+                f"mm, below the floor (z = {floor_z * 1e3:.1f} mm)", FaultKind.FLOOR)
 
 
 __all__ = [

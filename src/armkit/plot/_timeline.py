@@ -104,7 +104,7 @@ class RunTimeline:
 
 
 def _robot_for(result: Any, robot: Any, cell: Any) -> Any:
-    from armkit.val.session import resolve_robot
+    from armkit.program.session import resolve_robot
 
     robot = resolve_robot(robot if robot is not None else getattr(result, "robot", None),
                           cell)
@@ -130,7 +130,7 @@ def run_timeline(result: Any, *, robot: Any = None, cell: Any = None) -> RunTime
     """
     loaded = None
     if cell is not None:
-        from armkit.val.session import resolve_cell
+        from armkit.program.session import resolve_cell
 
         loaded = resolve_cell(cell)
     robot = _robot_for(result, robot, loaded)

@@ -7,10 +7,11 @@
 
 The pieces, in order: :mod:`~armkit.val.lexer`, :mod:`~armkit.val.parser` (syntax tree
 :mod:`~armkit.val.ast`), :mod:`~armkit.val.compiler` (to the language-neutral instruction
-set :mod:`~armkit.val.isa`), :mod:`~armkit.val.checker`, :mod:`~armkit.val.interpreter`
-(with :mod:`~armkit.val.evaluate` and :mod:`~armkit.val.locations`), :mod:`~armkit.val.
-session`, :mod:`~armkit.val.result`, :mod:`~armkit.val.monitor` (the REPL). The language is
-documented in ``docs/val.md``.
+set :mod:`armkit.program.isa`), :mod:`~armkit.val.checker`, :mod:`~armkit.val.session`
+and :mod:`~armkit.val.monitor` (the REPL). The runtime they share with AML is
+:mod:`armkit.program` (the machine, the evaluator, location values, the neutral checks,
+the session's neutral part, :class:`RunResult`). The language is documented in
+``docs/val.md``.
 
 >>> import armkit.val
 >>> r = armkit.val.run('''
@@ -26,8 +27,8 @@ from __future__ import annotations
 from typing import Any
 
 from armkit.errors import ValError
-from armkit.val.interpreter import DEFAULT_MAX_INSTRUCTIONS, Status
-from armkit.val.result import RunResult
+from armkit.program.machine import DEFAULT_MAX_INSTRUCTIONS, Status
+from armkit.program.result import RunResult
 
 __all__ = ["RunResult", "Session", "Status", "ValError", "check", "parse", "run"]
 

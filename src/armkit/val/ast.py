@@ -2,7 +2,7 @@
 (1-based, where its first token starts).
 
 These nodes describe VAL's *syntax*. What the interpreter runs is the language-neutral
-instruction set of :mod:`armkit.val.isa`, produced from this tree by
+instruction set of :mod:`armkit.program.isa`, produced from this tree by
 :mod:`armkit.val.compiler`.
 
 >>> from armkit.val.parser import parse

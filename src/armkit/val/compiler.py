@@ -1,5 +1,5 @@
 """Compile the VAL syntax tree (:mod:`armkit.val.ast`) into the language-neutral
-instruction set (:mod:`armkit.val.isa`).
+instruction set (:mod:`armkit.program.isa`).
 
 Here each expression gets its type from its context: a location (MOVE's target, SET's
 value, ...) or a number (distances, speeds, conditions). Mismatches, undefined labels and
@@ -17,7 +17,8 @@ from __future__ import annotations
 import dataclasses
 
 from armkit.errors import ValError
-from armkit.val import ast, isa
+from armkit.program import isa
+from armkit.val import ast
 
 __all__ = ["compile_module", "compile_statements", "location_names"]
 

@@ -43,11 +43,12 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import ArmkitError, ValError
-from armkit.val import locations as L
-from armkit.val.interpreter import Status
+from armkit.program import locations as L
+from armkit.program.machine import Status
+from armkit.program.result import RunResult
+from armkit.program.session import is_store_path
 from armkit.val.monitor_cell import CellCommands
-from armkit.val.result import RunResult
-from armkit.val.session import Session, _has_directive, is_store_path
+from armkit.val.session import Session, _has_directive
 
 __all__ = ["Monitor", "store_text"]
 
@@ -326,8 +327,8 @@ class Monitor(CellCommands):
                 return f"error: restoring locations: {r.error}"
             names.remove("LOCATIONS")
             self.session.sources.pop("LOCATIONS", None)
-            self.session.unit = type(self.session.unit)(
-                self.session.unit.routines, names[0] if names else "LOCATIONS")
+            self.session.load_unit(type(self.session.unit)(
+                self.session.unit.routines, names[0] if names else "LOCATIONS"))
         return f"loaded {', '.join(names) or 'locations'}"
 
     def c_help(self, rest: str) -> str:

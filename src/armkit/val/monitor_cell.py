@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import UnknownNameError
-from armkit.val import locations as L
+from armkit.program import locations as L
 from armkit.val.session import Session, _has_directive
 
 __all__ = ["CellCommands"]

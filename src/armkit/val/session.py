@@ -1,105 +1,32 @@
 """A VAL session: one controller, its locations and variables, the loaded programs.
 
 :func:`armkit.val.run` uses a session for one program; the monitor (``armkit val``) keeps
-one open between commands. Locations and variables persist across runs.
+one open between commands. Locations and variables persist across runs. The neutral part
+(robot and cell, the machine, running and resuming, the result) is
+:class:`armkit.program.session.Session`; this adds VAL's source: parsing, the program
+texts, the monitor's ``DO``.
 """
 from __future__ import annotations
 
-import os
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from armkit.errors import ValError
-from armkit.val import isa
-from armkit.val import locations as L
-from armkit.val.checker import check_unit
+from armkit.program import isa
+from armkit.program import session as _neutral
+from armkit.program.machine import DEFAULT_MAX_INSTRUCTIONS
+from armkit.program.result import RunResult
+from armkit.program.session import read_source
 from armkit.val.compiler import compile_module, compile_statements
-from armkit.val.interpreter import DEFAULT_MAX_INSTRUCTIONS, Machine, Outcome, Status
 from armkit.val.parser import parse, parse_statement
-from armkit.val.result import RunResult
 
-__all__ = ["Session", "is_store_path", "read_source", "resolve_cell", "resolve_robot"]
-
-
-def resolve_robot(robot: Any, cell: Any = None) -> Any:
-    """A Robot from None (the cell's robot, else the PUMA 560), a zoo name, a robot file
-    path or a Robot.
-
-    >>> resolve_robot(None).name
-    'puma560'
-    """
-    if robot is None:
-        robot = getattr(cell, "robot", None) or "puma560"
-    if isinstance(robot, (str, os.PathLike)):
-        from armkit.models import resolve
-
-        return resolve(robot)       # a robot file, else a zoo name (the error lists the zoo)
-    return robot
+__all__ = ["Session"]
 
 
-def is_store_path(cell: Any) -> bool:
-    """True when ``cell`` is the path of a work-cell store (an armkit SQLite cell file).
-
-    >>> is_store_path("examples/cells/pick_and_place.yaml"), is_store_path(None)
-    (False, False)
-    """
-    if not isinstance(cell, (str, os.PathLike)) or "\n" in str(cell) or str(cell).lower(
-            ).endswith((".yaml", ".yml")) or not Path(cell).is_file():
-        return False
-    from armkit import store
-
-    return store.is_cell_file(cell)
-
-
-def resolve_cell(cell: Any) -> Any:
-    """A loaded Cell from None, a YAML path or text, a mapping, a Cell, a work-cell store
-    (an object with a ``to_cell()`` method, such as ``armkit.store.open(path)``) or the path
-    of a store's file.
-
-    >>> resolve_cell({"locations": {"P": [500, 0, 300, 0, 180, 0]}}).location("p").kind
-    'pose'
-    """
-    from armkit.controller import load_cell
-
-    if cell is None:
-        return None
-    if is_store_path(cell):                    # a work-cell store (SQLite)
-        from armkit import store
-
-        with store.open(cell, create=False) as st:
-            return load_cell(st.to_cell())
-    to_cell = getattr(cell, "to_cell", None)
-    if callable(to_cell):
-        cell = to_cell()
-    return load_cell(cell)
-
-
-def read_source(source: Any, *, suffix: str = ".val", language: str = "VAL",
-                error: type[ValError] = ValError) -> str:
-    """Program text from a string or a path ending in ``suffix`` (AML uses this too,
-    with ``.aml`` and ``AmlError``).
-
-    >>> read_source("MOVE P")
-    'MOVE P'
-    """
-    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
-                                          and source.lower().endswith(suffix)):
-        try:
-            return Path(source).read_text(encoding="utf-8")
-        except OSError as exc:
-            raise error(f"cannot read program file {str(source)!r}: {exc.strerror}") \
-                from None
-    if not isinstance(source, str):
-        article = "an" if language[0] in "AEIOU" else "a"
-        raise error(f"{article} {language} program is text or a {suffix} path, got "
-                    f"{type(source).__name__}")
-    return source
-
-
-class Session:
-    """A controller with VAL's state.
+class Session(_neutral.Session):
+    """A controller with VAL's state (:class:`armkit.program.session.Session`, plus the
+    VAL source of the loaded programs).
 
     Parameters
     ----------
@@ -127,53 +54,9 @@ class Session:
     def __init__(self, robot: Any = None, cell: Any = None, *, speed: float = 100.0,
                  sample_dt: float = 0.01, max_time: float = 3600.0,
                  max_instructions: int = DEFAULT_MAX_INSTRUCTIONS) -> None:
-        from armkit.controller import Controller
-
-        paths: list[Any] = []
-        if is_store_path(cell):
-            from armkit import store
-
-            with store.open(cell, create=False) as st:
-                c, rob, paths = self._from_store(st, robot)
-        elif callable(getattr(cell, "to_cell", None)) and callable(getattr(cell, "paths", None)):
-            c, rob, paths = self._from_store(cell, robot)
-        else:
-            c, rob = resolve_cell(cell), robot
-        self.robot = resolve_robot(rob, c)
-        self.ctl = Controller(self.robot, c, speed=speed, sample_dt=sample_dt,
-                              max_time=max_time)
-        self.locations: dict[str, L.Value] = {}
-        for k, v in self.ctl.locations.items():
-            self.locations[k] = (L.PrecisionPoint(np.asarray(v, dtype=float))
-                                 if k.startswith("#") or np.ndim(v) == 1 else np.asarray(v))
-        self.add_paths(paths)
-        self.reals: dict[str, float] = {}
-        self.unit = isa.Unit({}, "")
+        super().__init__(robot, cell, speed=speed, sample_dt=sample_dt, max_time=max_time,
+                         max_instructions=max_instructions)
         self.sources: dict[str, str] = {}
-        self.max_instructions = int(max_instructions)
-        self.machine: Machine | None = None
-        self.typed: list[tuple[float, int, str]] = []
-        self.last: Outcome | None = None
-
-    @staticmethod
-    def _from_store(st: Any, robot: Any) -> tuple[Any, Any, list[Any]]:
-        """(Cell, robot, paths) of an open work-cell store."""
-        from armkit.controller import load_cell
-
-        if robot is None and st.robot_name is not None:
-            robot = st.robot()
-        return load_cell(st.to_cell()), robot, list(st.paths())
-
-    def add_paths(self, paths: Any) -> None:
-        """Add a work-cell store's paths (``armkit.store.Path`` records, whose points name
-        locations already in the session) as VAL paths; a point that names no location
-        of the session is left out."""
-        for p in paths:
-            pts = [self.locations[pp.location.upper()] for pp in p.points
-                   if pp.location.upper() in self.locations]
-            pts = [v for v in pts if not isinstance(v, L.Path)]
-            if pts:
-                self.locations[p.name.upper()] = L.Path(tuple(pts))
 
     def program_source(self, name: str) -> str:
         """The text of loaded program ``name`` as one ``.PROGRAM`` block (what the monitor
@@ -196,8 +79,7 @@ class Session:
         module = parse(text)
         unit = compile_module(module, set(self.locations))
         merged = isa.Unit({**self.unit.routines, **unit.routines}, unit.main_name)
-        check_unit(merged, locations=self.locations, reals=self.reals, robot=self.robot,
-                   max_gap=self.ctl.cell.gripper.max_gap)
+        self.check_unit(merged, reals=self.reals)
         return merged, [p.name for p in module.programs]
 
     def check(self, source: Any) -> isa.Unit:
@@ -214,18 +96,12 @@ class Session:
         """
         text = read_source(source)
         unit, names = self._compile(text)
-        self.unit = unit
+        self.load_unit(unit)
         for name in names:
             self.sources[name] = _program_text(text, name)
         return names
 
     # ------------------------------------------------------------------------- running
-    def _machine(self, unit: isa.Unit) -> Machine:
-        m = Machine(self.ctl, unit, locations=self.locations, reals=self.reals,
-                    max_instructions=self.max_instructions)
-        self.machine = m
-        return m
-
     def execute(self, name: str | None = None, cycles: int = 1) -> RunResult:
         """Run program ``name`` (default: the last loaded main program) ``cycles`` times.
 
@@ -235,11 +111,7 @@ class Session:
         >>> s.execute(cycles=3).variables["N"]
         3.0
         """
-        if not self.unit.routines:
-            raise ValError("no program loaded")
-        m = self._machine(self.unit)
-        self.last = m.run(name, cycles)
-        return self.result()
+        return super().execute(name, cycles)
 
     def proceed(self) -> RunResult:
         """Continue a program stopped at PAUSE.
@@ -249,10 +121,7 @@ class Session:
         >>> s.execute().status.value, s.proceed().variables["X"]
         ('paused', 2.0)
         """
-        if self.machine is None or self.last is None or self.last.status != Status.PAUSED:
-            raise ValError("PROCEED: no program is paused")
-        self.last = self.machine.resume()
-        return self.result()
+        return super().proceed()
 
     def do(self, line: str) -> RunResult:
         """Run one instruction now (the monitor's ``DO``).
@@ -265,48 +134,10 @@ class Session:
             raise ValError("DO needs an instruction")
         routine = compile_statements(stmts, set(self.locations))
         unit = isa.Unit({**self.unit.routines, "DO": routine}, "DO")
-        check_unit(unit, locations=self.locations, reals=self.reals, robot=self.robot,
-                   max_gap=self.ctl.cell.gripper.max_gap)
-        m = self._machine(unit)
+        self.check_unit(unit, reals=self.reals)
+        m = self.machine_for(unit)
         self.last = m.run("DO")
         return self.result()
-
-    def set_speed(self, percent: float) -> None:
-        """The monitor speed (percent).
-
-        >>> s = Session(); s.set_speed(50); s.ctl.monitor_speed
-        50.0
-        """
-        self.ctl.set_monitor_speed(percent)
-
-    # -------------------------------------------------------------------------- result
-    def result(self) -> RunResult:
-        """The session's state as a :class:`RunResult` (of the last run).
-
-        >>> Session().result().ok
-        True
-        """
-        ctl = self.ctl
-        out = self.last or Outcome(Status.COMPLETED)
-        typed = list(self.machine.typed) if self.machine is not None else []
-        locs: dict[str, Any] = {}
-        for k, v in self.locations.items():
-            if isinstance(v, L.PrecisionPoint):
-                locs[k] = v.q.copy()
-            elif isinstance(v, L.Path):
-                locs[k] = tuple(p.q.copy() if isinstance(p, L.PrecisionPoint) else np.array(p, copy=True)
-                                for p in v.points)
-            else:
-                locs[k] = np.array(v, copy=True)
-        snap = ctl.snapshot()
-        return RunResult(
-            ok=out.status != Status.FAULT, status=out.status, error=out.error,
-            q=snap["q"], pose=snap["pose"], time=float(snap["time"]),
-            gripper=snap["gripper"], outputs=dict(snap["outputs"]), log=list(ctl.log),
-            trajectory=ctl.samples, locations=locs, parts=dict(snap["parts"]),
-            typed=typed, variables={k: v for k, v in self.reals.items()
-                                    if not k.startswith("%")},
-            instructions=out.instructions, config=tuple(snap["config"]))
 
 
 def _program_text(text: str, name: str) -> str:

@@ -1,4 +1,4 @@
-"""The record of a VAL run: :class:`RunResult`."""
+"""The record of a run (VAL or AML): :class:`RunResult`."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -7,7 +7,7 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import RunFailedError, ValError
-from armkit.val.interpreter import Status
+from armkit.program.machine import Status
 
 __all__ = ["RunResult", "Status"]
 
@@ -88,7 +88,7 @@ class RunResult:
         >>> print(armkit.val.run("DELAY 1.5").summary().splitlines()[0])
         completed in 1.50 s (simulated), 1 instructions
         """
-        from armkit.val.locations import describe
+        from armkit.program.locations import describe
 
         head = (f"{self.status.value} in {self.time:.2f} s (simulated), "
                 f"{self.instructions} instructions")

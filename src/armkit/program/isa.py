@@ -1,17 +1,17 @@
-"""The executable instruction set: what :mod:`armkit.val.interpreter` runs.
+"""The executable instruction set: what :mod:`armkit.program.machine` runs.
 
-It is language-neutral: VAL compiles to it (:mod:`armkit.val.compiler`) and a second
-language (AML) can compile to the same instructions and reuse the interpreter. Values in
-the instructions stay in the *user's* units (mm, degrees, percent, seconds); the
-interpreter converts to SI when it talks to the controller.
+It is language-neutral: VAL compiles to it (:mod:`armkit.val.compiler`) and so does AML
+(:mod:`armkit.aml.compiler`); both run on the same machine. Values in the instructions
+stay in the *user's* units (mm, degrees, percent, seconds); the machine converts to SI
+when it talks to the controller.
 
 Expressions (:class:`Const`, :class:`Real`, :class:`Loc`, :class:`Fn`, :class:`Op`) are
 small trees; instructions are frozen records. A :class:`Routine` is a flat instruction list
 with its labels and named blocks; a :class:`Unit` is a set of routines.
 
 For a new language: compile its syntax to a :class:`Unit` of these instructions, check it
-with :func:`armkit.val.checker.check_unit`, run it with
-:class:`armkit.val.interpreter.Machine`. A new kind of instruction is a frozen dataclass
+with :func:`armkit.program.checker.check_unit`, run it with
+:class:`armkit.program.machine.Machine`. A new kind of instruction is a frozen dataclass
 here plus an ``x_<ClassName>`` method on ``Machine`` (the dispatch finds it by name).
 
 >>> r = Routine("MAIN", (Delay(1, 1, "DELAY 2", Const(1, 7, 2.0)),), {}, {})

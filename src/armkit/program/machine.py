@@ -1,12 +1,27 @@
-"""The interpreter: runs the instruction set (:mod:`armkit.val.isa`) against a simulated
+"""The machine: runs the instruction set (:mod:`armkit.program.isa`) against a simulated
 controller (:class:`armkit.controller.Controller`).
 
 It owns the program state (variables, locations, the call stack, REACT watches, the
 instruction budget) and converts the user's units (mm, degrees) to SI for the controller.
 A run-time problem (a :class:`~armkit.errors.ControllerFault`, or a run-time error such as
-a division by zero) stops the program where it happened: :meth:`Machine.run` returns an
-:class:`Outcome` with the :class:`~armkit.errors.ValError` (line, column, reason), and the
-controller keeps the state up to the fault.
+a division by zero) stops the program where it happened: the :class:`Outcome` holds the
+:class:`~armkit.errors.ValError` (line, column, reason, :class:`~armkit.errors.FaultKind`),
+and the controller keeps the state up to the fault. The force-sensing instructions are in
+:mod:`armkit.program.force`.
+
+The machine is resumable. After :meth:`Machine.start`, :meth:`~Machine.resume` runs on
+until the program ends, a ``PAUSE``, a fault, or one of the stops it is given:
+
+* :meth:`~Machine.run_until` ``(t)`` stops at the first instruction boundary at or after
+  simulated time ``t`` (a motion or a DELAY runs whole; a WAIT for an input stops at ``t``
+  and goes on waiting when resumed);
+* :meth:`~Machine.step` runs one instruction;
+* :meth:`~Machine.pause` (from a callback or another thread) stops at the next boundary;
+* :meth:`~Machine.set_input` changes an input at a given simulated time (a WAIT for it
+  proceeds then).
+
+Each stop returns an :class:`Outcome` with status PAUSED; ``resume()`` continues, and the
+pieces add up to the same run as one :meth:`~Machine.run` (today's run to completion).
 """
 from __future__ import annotations
 
@@ -18,11 +33,13 @@ from typing import Any
 
 import numpy as np
 
-from armkit.errors import ArmkitInputError, ControllerFault, ValError
+from armkit.controller.targets import JointTarget, PoseTarget
+from armkit.errors import ArmkitInputError, ControllerFault, FaultKind, ValError
+from armkit.program import isa
+from armkit.program import locations as L
+from armkit.program.evaluate import Evaluator
+from armkit.program.force import ForceSensing
 from armkit.spatial import rotz
-from armkit.val import isa
-from armkit.val import locations as L
-from armkit.val.evaluate import Evaluator
 
 __all__ = ["DEFAULT_MAX_INSTRUCTIONS", "Machine", "Outcome", "Status"]
 
@@ -33,19 +50,26 @@ _CONFIG_GROUPS = {"LEFTY": 0, "RIGHTY": 0, "ABOVE": 1, "BELOW": 1, "FLIP": 2, "N
 
 
 class Status(enum.Enum):
-    """How a run ended."""
+    """How a run ended (or stopped)."""
 
     COMPLETED = "completed"   # ran to its end (or STOP/HALT)
-    PAUSED = "paused"         # at a PAUSE; PROCEED continues
+    PAUSED = "paused"         # at a PAUSE, or stopped by run_until/step/pause; resume goes on
     FAULT = "fault"           # a run-time fault; ``error`` says where and why
 
 
 @dataclass(frozen=True)
 class Outcome:
+    """Where a run (or a piece of one) ended.
+
+    ``paused_by`` says what stopped a PAUSED run: ``"PAUSE"`` (the instruction),
+    ``"until"`` (the time of :meth:`Machine.run_until`), ``"step"`` or ``"pause"``.
+    """
+
     status: Status
     error: ValError | None = None
     cycles: int = 0
     instructions: int = 0
+    paused_by: str = ""
 
 
 class _Pause(Exception):
@@ -79,7 +103,7 @@ def _sane(T: np.ndarray) -> np.ndarray:
     p = T[:3, 3]
     if not (np.isfinite(T).all() and float(np.max(np.abs(p))) < FAR):
         raise ControllerFault(f"a target {float(np.max(np.abs(p))) * 1e3:.3g} mm from the "
-                              "origin cannot be reached", "unreachable")
+                              "origin cannot be reached", FaultKind.UNREACHABLE)
     return T
 
 
@@ -121,13 +145,16 @@ class Machine:
         self.cycles_done = 0
         self.current: isa.Instr | None = None
         self._cycle_routine = unit.main_name
-        self.monitors: dict[str, Any] = {}      # AML force monitors (armkit.controller.force)
-        self.armed: tuple[Any, ...] = ()
-        self._sensors: Any = None
+        self.force = ForceSensing(ctl, self.ev)   # AML's monitors (armkit.program.force)
+        self.outcome: Outcome | None = None
+        self._until: float | None = None       # the time horizon of the current resume
+        self._wait: tuple[Any, int | None, float] | None = None   # a WAIT cut at it
+        self._pause_requested = False
         self._dispatch: dict[type, Callable[[Any], None]] = {
             getattr(isa, k): getattr(self, "x_" + k) for k in dir(isa)
             if isinstance(getattr(isa, k), type) and issubclass(getattr(isa, k), isa.Instr)
             and hasattr(self, "x_" + k)}
+        self._dispatch.update(self.force.handlers(self._goto))
 
     # ------------------------------------------------------------- services for Evaluator
     def here(self) -> np.ndarray:
@@ -157,7 +184,7 @@ class Machine:
     # ------------------------------------------------------------------------- running
     def start(self, name: str | None = None, cycles: int = 1) -> None:
         """Prepare to run routine ``name`` (default: the main one) ``cycles`` times
-        (a negative number: until HALT or the budget)."""
+        (a negative number: until HALT or the budget); :meth:`resume` then runs it."""
         name = (name or self.unit.main_name).upper()
         if name not in self.unit.routines:
             raise ValError(f"no program {name}; known: {', '.join(self.unit.routines)}")
@@ -168,9 +195,12 @@ class Machine:
         self.cycles_left = int(cycles)
         self.cycles_done = 0
         self.count = 0
+        self.outcome = None
+        self._wait = None
+        self._pause_requested = False
 
     def run(self, name: str | None = None, cycles: int = 1) -> Outcome:
-        """Run to the end, a PAUSE or a fault.
+        """Run to the end, a PAUSE or a fault: :meth:`start`, then :meth:`resume`.
 
         >>> from armkit.controller import Controller
         >>> from armkit.models import get
@@ -184,67 +214,157 @@ class Machine:
         self.start(name, cycles)
         return self.resume()
 
-    def resume(self) -> Outcome:
-        """Continue after a PAUSE (the monitor's PROCEED)."""
-        if self.routine is None:
-            return Outcome(Status.COMPLETED, None, self.cycles_done, self.count)
-        ctl, dispatch, budget = self.ctl, self._dispatch, self.max_instructions
-        while True:
-            try:
-                code = self.routine.code
-                while True:
-                    if self.pc >= len(code):
-                        self._end_of_routine()
-                        code = self.routine.code
-                        continue
-                    ins = code[self.pc]
-                    self.current = ins
-                    self.pc += 1
-                    self.count += 1
-                    if self.count > budget:
-                        raise ValError(f"instruction budget of {budget} exceeded: a runaway "
-                                       "loop? (raise max_instructions if the program needs "
-                                       "more)", ins.line, ins.col)
-                    ctl.context(ins.line, ins.text)
-                    dispatch[type(ins)](ins)
-                    if self.reacts:
-                        self._check_reacts()
-                    code = self.routine.code
-            except _EndCycle:
-                self.cycles_done += 1
-                if self.cycles_left > 0:
-                    self.cycles_left -= 1
-                if self.cycles_left == 0:
-                    self.routine = None
-                    return Outcome(Status.COMPLETED, None, self.cycles_done, self.count)
-                self.routine = self.unit.routines[self._cycle_routine]
-                self.pc, self.stack = 0, []
-            except _Halt:
-                self.cycles_done += 1
-                self.routine = None
-                return Outcome(Status.COMPLETED, None, self.cycles_done, self.count)
-            except _Pause:
-                return Outcome(Status.PAUSED, None, self.cycles_done, self.count)
-            except ControllerFault as f:
-                return self._fault(f"{f.reason}", f.kind)
-            except ValError as err:
-                return self._fault(err.reason, "error", err)
-            except ArmkitInputError as err:   # a bad value reached the controller
-                return self._fault(str(err), "error")
-            except (ArithmeticError, ValueError) as err:  # e.g. math domain errors
-                return self._fault(f"run-time error: {err}", "error")
+    @property
+    def done(self) -> bool:
+        """True when there is nothing to resume (the program ended, faulted, or never
+        started)."""
+        return self.routine is None
 
-    def _fault(self, reason: str, kind: str, err: ValError | None = None) -> Outcome:
+    def run_until(self, t: float) -> Outcome:
+        """Run on until simulated time ``t`` (s): stop at the first instruction boundary
+        at or after it (PAUSED, ``paused_by="until"``), or earlier at the end, a PAUSE or
+        a fault. A motion or a DELAY runs whole; a WAIT for an input stops at ``t`` and
+        goes on waiting (its timeout counted from its start) when resumed.
+
+        >>> from armkit.controller import Controller
+        >>> from armkit.models import get
+        >>> from armkit.val.checker import check_source
+        >>> m = Machine(Controller(get("puma560")), check_source("DELAY 1\\nDELAY 1\\nDELAY 1"))
+        >>> m.start(); out = m.run_until(1.5)
+        >>> out.status.value, out.paused_by, out.instructions, m.ctl.time
+        ('paused', 'until', 2, 2.0)
+        >>> m.resume().status.value, m.ctl.time
+        ('completed', 3.0)
+        """
+        return self.resume(until=float(t))
+
+    def step(self) -> Outcome:
+        """Run one instruction (and what follows it without one: the end of a routine, a
+        REACT's call); PAUSED (``paused_by="step"``) unless the program ended or faulted.
+
+        >>> from armkit.controller import Controller
+        >>> from armkit.models import get
+        >>> from armkit.val.checker import check_source
+        >>> m = Machine(Controller(get("puma560")), check_source("N = 1\\nN = N + 1"))
+        >>> m.start(); m.step().instructions, m.reals["N"]
+        (1, 1.0)
+        >>> m.step().status.value, m.reals["N"]
+        ('completed', 2.0)
+        """
+        return self.resume(steps=1)
+
+    def pause(self) -> None:
+        """Ask the machine to stop at the next instruction boundary (PAUSED,
+        ``paused_by="pause"``); safe to call from a controller callback or another thread.
+        If it is not running, the next :meth:`resume` stops before its first instruction.
+        """
+        self._pause_requested = True
+
+    def set_input(self, port: int, on: bool, *, at: float | None = None) -> None:
+        """Input ``port`` turns ``on`` or off at simulated time ``at`` (default: now; not
+        before the present): :meth:`armkit.controller.Controller.set_input`. A WAIT for it
+        proceeds at that time.
+
+        >>> from armkit.controller import Controller
+        >>> from armkit.models import get
+        >>> from armkit.val.checker import check_source
+        >>> m = Machine(Controller(get("puma560")), check_source("WAIT SIG(12)\\nDELAY 1"))
+        >>> m.start(); m.run_until(1.0).paused_by, m.ctl.time
+        ('until', 1.0)
+        >>> m.set_input(12, True, at=2.5); m.resume().status.value, m.ctl.time
+        ('completed', 3.5)
+        """
+        self.ctl.set_input(port, on, at=at)
+
+    def resume(self, *, until: float | None = None, steps: int | None = None) -> Outcome:
+        """Continue (after :meth:`start`, a PAUSE or any stop) until the end, a PAUSE, a
+        fault, simulated time ``until`` (see :meth:`run_until`) or ``steps`` instructions
+        (see :meth:`step`). The monitor's PROCEED is ``resume()``."""
+        if self.routine is None:
+            return self.outcome or Outcome(Status.COMPLETED, None, self.cycles_done,
+                                           self.count)
+        ctl, dispatch, budget = self.ctl, self._dispatch, self.max_instructions
+        horizon = math.inf if until is None else until - 1e-9
+        left = -1 if steps is None else int(steps)
+        self._until = until
+        try:
+            while True:
+                try:
+                    code = self.routine.code
+                    while True:
+                        if self.pc >= len(code):
+                            self._end_of_routine()
+                            code = self.routine.code
+                            continue
+                        if self._pause_requested or left == 0 or ctl.time >= horizon:
+                            return self._stopped(until, left)
+                        ins = code[self.pc]
+                        self.current = ins
+                        self.pc += 1
+                        self.count += 1
+                        if left > 0:
+                            left -= 1
+                        if self.count > budget:
+                            raise ValError(f"instruction budget of {budget} exceeded: a "
+                                           "runaway loop? (raise max_instructions if the "
+                                           "program needs more)", ins.line, ins.col)
+                        ctl.context(ins.line, ins.text)
+                        dispatch[type(ins)](ins)
+                        if self.reacts:
+                            self._check_reacts()
+                        code = self.routine.code
+                except _EndCycle:
+                    self.cycles_done += 1
+                    if self.cycles_left > 0:
+                        self.cycles_left -= 1
+                    if self.cycles_left == 0:
+                        return self._end(Outcome(Status.COMPLETED, None, self.cycles_done,
+                                                 self.count))
+                    self.routine = self.unit.routines[self._cycle_routine]
+                    self.pc, self.stack = 0, []
+                except _Halt:
+                    self.cycles_done += 1
+                    return self._end(Outcome(Status.COMPLETED, None, self.cycles_done,
+                                             self.count))
+                except _Pause:
+                    return Outcome(Status.PAUSED, None, self.cycles_done, self.count,
+                                   "PAUSE")
+                except ControllerFault as f:
+                    return self._fault(f"{f.reason}", f.kind)
+                except ValError as err:
+                    return self._fault(err.reason, FaultKind.ERROR, err)
+                except ArmkitInputError as err:   # a bad value reached the controller
+                    return self._fault(str(err), FaultKind.ERROR)
+                except (ArithmeticError, ValueError) as err:  # e.g. math domain errors
+                    return self._fault(f"run-time error: {err}", FaultKind.ERROR)
+        finally:
+            self._until = None
+
+    def _stopped(self, until: float | None, left: int) -> Outcome:
+        if self._pause_requested:
+            self._pause_requested = False
+            by = "pause"
+        else:
+            by = "step" if left == 0 else "until"
+        return Outcome(Status.PAUSED, None, self.cycles_done, self.count, by)
+
+    def _end(self, out: Outcome) -> Outcome:
+        self.routine = None
+        self.outcome = out
+        return out
+
+    def _goto(self, target: int) -> None:
+        self.pc = target
+
+    def _fault(self, reason: str, kind: FaultKind, err: ValError | None = None) -> Outcome:
         ins = self.current
         if err is not None and err.line:
             line, col = err.line, err.column
         else:
             line, col = (ins.line, ins.col) if ins else (0, 0)
         routine = self.routine.name if self.routine else None
-        e = ValError(reason, line, col, program=routine)
-        e.kind = kind  # type: ignore[attr-defined]
-        self.routine = None
-        return Outcome(Status.FAULT, e, self.cycles_done, self.count)
+        e = ValError(reason, line, col, program=routine, kind=kind)
+        return self._end(Outcome(Status.FAULT, e, self.cycles_done, self.count))
 
     def _end_of_routine(self) -> None:
         if self.stack:
@@ -266,10 +386,10 @@ class Machine:
     def target_of(self, v: L.Value) -> Any:
         """A controller move target from a location value."""
         if isinstance(v, L.PrecisionPoint):
-            return ("joints", v.q)
+            return JointTarget(v.q)
         if isinstance(v, L.Path):
             raise ValError("expected one location, got a path")
-        return _sane(v)
+        return PoseTarget(_sane(v))
 
     def _seq(self, e: isa.Expr) -> tuple[L.Value, ...]:
         v = self.ev.loc(e)
@@ -294,13 +414,13 @@ class Machine:
         for p in points:
             if i.approach is not None:
                 T = self.pose_of(p.q) if isinstance(p, L.PrecisionPoint) else p
-                tgt: Any = _sane(L.approach(np.asarray(T), self.ev.num(i.approach)))
+                tgt: Any = PoseTarget(_sane(L.approach(np.asarray(T),
+                                                       self.ev.num(i.approach))))
             else:
                 tgt = self.target_of(p)
             if i.straight:
-                if isinstance(tgt, tuple):
-                    tgt = self.pose_of(tgt[1])
-                ctl.move_straight(tgt)
+                ctl.move_straight(tgt.T if isinstance(tgt, PoseTarget) else
+                                  self.pose_of(tgt.q))
             elif via is not None:
                 ctl.move(tgt, via=via)
             else:
@@ -308,7 +428,10 @@ class Machine:
 
     def x_Depart(self, i: isa.Depart) -> None:
         T = _sane(L.depart(np.asarray(self.ctl.pose), self.ev.num(i.distance)))
-        (self.ctl.move_straight if i.straight else self.ctl.move)(T)
+        if i.straight:
+            self.ctl.move_straight(T)
+        else:
+            self.ctl.move(PoseTarget(T))
 
     def x_Translate(self, i: isa.Translate) -> None:
         d = [self.ev.num(e) for e in i.offsets]
@@ -339,7 +462,7 @@ class Machine:
         self.ctl.ready()
 
     def x_Align(self, i: isa.Align) -> None:
-        self.ctl.move(L.align(np.asarray(self.ctl.pose)))
+        self.ctl.move(PoseTarget(L.align(np.asarray(self.ctl.pose))))
 
     def x_Delay(self, i: isa.Delay) -> None:
         s = self.ev.num(i.seconds)
@@ -425,17 +548,38 @@ class Machine:
         for ch, on in self._items(i.items):
             self.ctl.signal(ch, on)
 
+    def _cut_wait(self, port: int | None, since: float) -> None:
+        """The WAIT now running reached the time horizon of :meth:`run_until`: run it
+        again when resumed (not counted twice), waiting on since ``since``."""
+        self._wait = (self.current, port, since)
+        self.pc -= 1
+        self.count -= 1
+
+    def _waited_since(self, port: int | None) -> float | None:
+        """When the WAIT now running began waiting on ``port``, if a horizon cut it."""
+        w = self._wait
+        if w is not None and w[0] is self.current and w[1] == port:
+            self._wait = None
+            return w[2]
+        return None
+
     def x_WaitSignals(self, i: isa.WaitSignals) -> None:
         items = self._items(i.items)
         for _ in range(1000):
             for ch, on in items:
-                if not self.ctl.wait_input(ch, on):   # a REACT interrupted the wait:
+                since = self._waited_since(ch)
+                t0 = self.ctl.time if since is None else since
+                got = self.ctl.wait_input(ch, on, until=self._until, since=since)
+                if got is None:                       # the horizon of run_until
+                    self._cut_wait(ch, t0)
+                    return
+                if not got:                           # a REACT interrupted the wait:
                     self.pc -= 1                      # wait again after its routine
                     return
             if all(bool(self.ctl.input(ch)) == on for ch, on in items):
                 return
         raise ControllerFault("WAIT: the inputs never held their states together",
-                              "timeout")
+                              FaultKind.TIMEOUT)
 
     def x_WaitUntil(self, i: isa.WaitUntil) -> None:
         c = i.cond
@@ -445,11 +589,16 @@ class Machine:
         cell = getattr(self.ctl, "cell", None)
         timeout = float(getattr(cell, "wait_timeout", 60.0) or 60.0)
         dt = float(getattr(self.ctl, "sample_dt", 0.01) or 0.01)
-        t0 = self.ctl.time
+        since = self._waited_since(None)
+        t0 = self.ctl.time if since is None else since
+        horizon = math.inf if self._until is None else self._until - 1e-9
         while not self.ev.truth(c):
             if self.ctl.time - t0 >= timeout:
                 raise ControllerFault(f"WAIT: the condition did not come true within "
-                                      f"{timeout:g} s", "timeout")
+                                      f"{timeout:g} s", FaultKind.TIMEOUT)
+            if self.ctl.time >= horizon:
+                self._cut_wait(None, t0)
+                return
             self.ctl.delay(dt)
 
     def x_React(self, i: isa.React) -> None:
@@ -578,104 +727,36 @@ class Machine:
         pass
 
     # ------------------------------------------------- AML instructions (armkit.aml)
-    def sensors(self) -> Any:
-        """The force sensors (:class:`armkit.controller.force.Sensors`) of the controller."""
-        if self._sensors is None:
-            from armkit.controller.force import Sensors
-
-            self._sensors = Sensors(self.ctl)
-        return self._sensors
-
     def x_MoveJointsTo(self, i: isa.MoveJointsTo) -> None:
         scale = L.joint_scale(self.joint_types)
         q = np.array(self.ctl.q, dtype=float)
         for j, e in zip(i.joints, i.values):
             jj = self._joint(j, e)
             q[jj - 1] = self.ev.num(e) * scale[jj - 1]
-        self.ctl.move(("joints", q))
-
-    def x_MoveFingers(self, i: isa.MoveFingers) -> None:
-        s = self.sensors()
-        gap = self.ev.num(i.gap) + (s.finger_gap() / L.MM if i.relative else 0.0)
-        top = self.ctl.cell.gripper.max_gap / L.MM
-        if not -1e-9 <= gap <= top + 1e-9:
-            raise ValError(f"the fingers open from 0 to {top:g} mm, asked for {gap:g} mm",
-                           i.gap.line, i.gap.col)
-        s.move_fingers(gap * L.MM, self.armed)
-
-    def x_SetMonitor(self, i: isa.SetMonitor) -> None:
-        from armkit.controller.force import SENSORS, Monitor
-
-        codes = []
-        for e in i.sensors:
-            v = self.ev.num(e)
-            if v not in SENSORS.values():
-                raise ValError(f"MONITOR: expected a force sensor ({', '.join(SENSORS)}), got "
-                               f"{v:g}", e.line, e.col)
-            codes.append(int(v))
-        test = self.ev.num(i.test)
-        if test not in (1.0, 2.0):
-            raise ValError(f"MONITOR: the test is 1 (trip outside [low, high]) or 2 (inside), "
-                           f"got {test:g}", i.test.line, i.test.col)
-        lo, hi = self.ev.num(i.low), self.ev.num(i.high)
-        if lo > hi:
-            raise ValError(f"MONITOR: the low limit {lo:g} N is above the high limit {hi:g} N",
-                           i.low.line, i.low.col)
-        self.monitors[i.name] = Monitor(tuple(codes), int(test), lo, hi)
-
-    def _monitor(self, name: str, i: isa.Instr) -> Any:
-        try:
-            return self.monitors[name]
-        except KeyError:
-            raise ValError(f"monitor {name.split('.')[-1]} has no value yet", i.line,
-                           i.col) from None
-
-    def x_CopyMonitor(self, i: isa.CopyMonitor) -> None:
-        self.monitors[i.name] = self._monitor(i.source, i)
-
-    def x_ArmMonitors(self, i: isa.ArmMonitors) -> None:
-        mons = tuple(self._monitor(n, i) for n in i.monitors)
-        for m in mons:
-            m.tripped = False
-        s = self.sensors()
-        if s.trips_now(mons):
-            self.pc = i.target
-            return
-        self.armed = mons
-        self.ctl.guard = s.guard(mons)
-
-    def x_DisarmMonitors(self, i: isa.DisarmMonitors) -> None:
-        self.armed = ()
-        self.ctl.guard = None
+        self.ctl.move(JointTarget(q))
 
     def x_Query(self, i: isa.Query) -> None:
         w = i.what
         if w == "MONITOR":
-            v = 1.0 if self._monitor(str(i.arg), i).tripped else 0.0
+            v = 1.0 if self.force.monitor(str(i.arg), i).tripped else 0.0
         elif w == "JOINT":
             j = int(i.arg)  # type: ignore[arg-type]
             self._joint(j, isa.Const(i.line, i.col, float(j)))
             v = float(L.joints_user(self.ctl.q, self.joint_types)[j - 1])
         elif w == "GRIPPER":
-            v = self.sensors().finger_gap() / L.MM
+            v = self.force.finger_gap_mm()
         elif w in ("X", "Y", "Z"):
             v = float(np.asarray(self.ctl.pose)["XYZ".index(w), 3]) / L.MM
         elif w == "SENSOR":
             assert isinstance(i.arg, isa.Expr)
-            from armkit.controller.force import SENSORS
-
-            n = self.ev.num(i.arg)
-            if n not in SENSORS.values():
-                raise ValError(f"expected a force sensor ({', '.join(SENSORS)}), got {n:g}",
-                               i.arg.line, i.arg.col)
-            v = self.sensors().read(int(n))
+            v = self.force.read(i.arg)
         else:
             raise ValError(f"unknown query {w}", i.line, i.col)
         self.reals[i.name] = v
 
     def _store(self, kind: str) -> dict[str, Any]:
         return self.reals if kind == "num" else (self.locations if kind == "loc"
-                                                 else self.monitors)
+                                                 else self.force.monitors)
 
     def _arg(self, kind: str, e: isa.Expr, i: isa.Instr) -> Any:
         if kind == "num":
@@ -683,7 +764,7 @@ class Machine:
         if kind == "loc":
             return self.ev.loc(e)
         assert isinstance(e, isa.Const)
-        return self._monitor(str(e.value), i)
+        return self.force.monitor(str(e.value), i)
 
     def x_CallSub(self, i: isa.CallSub) -> None:
         vals = [self._arg(k, e, i) for k, e in zip(i.kinds, i.args)]

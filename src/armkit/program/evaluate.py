@@ -1,10 +1,10 @@
-"""Evaluation of instruction-set expressions (:mod:`armkit.val.isa`) for the interpreter.
+"""Evaluation of instruction-set expressions (:mod:`armkit.program.isa`) for the machine.
 
 Numbers are floats (a comparison gives 1.0 or 0.0; any non-zero value is true); angles of
 SIN, COS, TAN and ATAN2 are in degrees; DX, DY, DZ and DISTANCE give mm. Location values
-are described in :mod:`armkit.val.locations`.
+are described in :mod:`armkit.program.locations`.
 
->>> from armkit.val import isa
+>>> from armkit.program import isa
 >>> ev = Evaluator(reals={"N": 3.0}, locations={}, machine=None)
 >>> ev.num(isa.Op(1, 1, "*", (isa.Real(1, 1, "N"), isa.Fn(1, 5, "COS", (isa.Const(1, 9, 60.0),)))))
 1.5
@@ -19,8 +19,8 @@ import numpy as np
 
 from armkit.errors import ValError
 from armkit.units import DEG as _DEG
-from armkit.val import isa
-from armkit.val import locations as L
+from armkit.program import isa
+from armkit.program import locations as L
 
 __all__ = ["Evaluator"]
 

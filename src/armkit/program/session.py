@@ -1,0 +1,317 @@
+"""The language-neutral session: one controller in its cell, the locations and variables,
+the compiled programs loaded, the machine that runs them, and the result of a run.
+
+A front end builds on it: VAL's :class:`armkit.val.session.Session` adds parsing, the
+monitor's ``DO`` and the program texts; AML compiles a unit and runs it with
+:meth:`Session.run_unit`. Locations and variables persist across runs. A run is
+resumable (:meth:`Session.start`, :meth:`~Session.run_until`, :meth:`~Session.step`,
+:meth:`~Session.pause`, :meth:`~Session.set_input`, :meth:`~Session.proceed`), on
+:class:`armkit.program.machine.Machine`.
+
+>>> from armkit.program import isa
+>>> s = Session()
+>>> r = isa.Routine("MAIN", (isa.Delay(1, 1, "DELAY 2", isa.Const(1, 7, 2.0)),), {}, {})
+>>> s.run_unit(isa.Unit({"MAIN": r}, "MAIN")).time
+2.0
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from armkit.errors import ValError
+from armkit.program import isa
+from armkit.program import locations as L
+from armkit.program.checker import check_unit
+from armkit.program.machine import DEFAULT_MAX_INSTRUCTIONS, Machine, Outcome, Status
+from armkit.program.result import RunResult
+
+__all__ = ["Session", "is_store_path", "read_source", "resolve_cell", "resolve_robot"]
+
+
+def resolve_robot(robot: Any, cell: Any = None) -> Any:
+    """A Robot from None (the cell's robot, else the PUMA 560), a zoo name, a robot file
+    path or a Robot.
+
+    >>> resolve_robot(None).name
+    'puma560'
+    """
+    if robot is None:
+        robot = getattr(cell, "robot", None) or "puma560"
+    if isinstance(robot, (str, os.PathLike)):
+        from armkit.models import resolve
+
+        return resolve(robot)       # a robot file, else a zoo name (the error lists the zoo)
+    return robot
+
+
+def is_store_path(cell: Any) -> bool:
+    """True when ``cell`` is the path of a work-cell store (an armkit SQLite cell file).
+
+    >>> is_store_path("examples/cells/pick_and_place.yaml"), is_store_path(None)
+    (False, False)
+    """
+    if not isinstance(cell, (str, os.PathLike)) or "\n" in str(cell) or str(cell).lower(
+            ).endswith((".yaml", ".yml")) or not Path(cell).is_file():
+        return False
+    from armkit import store
+
+    return store.is_cell_file(cell)
+
+
+def resolve_cell(cell: Any) -> Any:
+    """A loaded Cell from None, a YAML path or text, a mapping, a Cell, a work-cell store
+    (an object with a ``to_cell()`` method, such as ``armkit.store.open(path)``) or the path
+    of a store's file.
+
+    >>> resolve_cell({"locations": {"P": [500, 0, 300, 0, 180, 0]}}).location("p").kind
+    'pose'
+    """
+    from armkit.controller import load_cell
+
+    if cell is None:
+        return None
+    if is_store_path(cell):                    # a work-cell store (SQLite)
+        from armkit import store
+
+        with store.open(cell, create=False) as st:
+            return load_cell(st.to_cell())
+    to_cell = getattr(cell, "to_cell", None)
+    if callable(to_cell):
+        cell = to_cell()
+    return load_cell(cell)
+
+
+def read_source(source: Any, *, suffix: str = ".val", language: str = "VAL",
+                error: type[ValError] = ValError) -> str:
+    """Program text from a string or a path ending in ``suffix`` (VAL's default; AML reads
+    with ``.aml`` and ``AmlError``).
+
+    >>> read_source("MOVE P")
+    'MOVE P'
+    """
+    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
+                                          and source.lower().endswith(suffix)):
+        try:
+            return Path(source).read_text(encoding="utf-8")
+        except OSError as exc:
+            raise error(f"cannot read program file {str(source)!r}: {exc.strerror}") \
+                from None
+    if not isinstance(source, str):
+        article = "an" if language[0] in "AEIOU" else "a"
+        raise error(f"{article} {language} program is text or a {suffix} path, got "
+                    f"{type(source).__name__}")
+    return source
+
+
+class Session:
+    """A controller with a program's state: locations, variables, the loaded unit.
+
+    Parameters
+    ----------
+    robot : Robot, zoo name, robot file or None
+        None: the cell's robot, else the PUMA 560.
+    cell : cell path, mapping, Cell, store or None
+        A work-cell store (its file's path, or an open ``armkit.store.CellStore``) gives
+        its locations and paths, and its robot (which may be stored in the cell, not in
+        the zoo) when ``robot`` is None.
+    speed : float
+        Monitor speed, percent.
+    sample_dt, max_time : float
+        The controller's tick and time budget (s).
+    max_instructions : int
+        Instruction budget of each run.
+    """
+
+    def __init__(self, robot: Any = None, cell: Any = None, *, speed: float = 100.0,
+                 sample_dt: float = 0.01, max_time: float = 3600.0,
+                 max_instructions: int = DEFAULT_MAX_INSTRUCTIONS) -> None:
+        from armkit.controller import Controller
+
+        paths: list[Any] = []
+        if is_store_path(cell):
+            from armkit import store
+
+            with store.open(cell, create=False) as st:
+                c, rob, paths = self._from_store(st, robot)
+        elif callable(getattr(cell, "to_cell", None)) and callable(getattr(cell, "paths", None)):
+            c, rob, paths = self._from_store(cell, robot)
+        else:
+            c, rob = resolve_cell(cell), robot
+        self.robot = resolve_robot(rob, c)
+        self.ctl = Controller(self.robot, c, speed=speed, sample_dt=sample_dt,
+                              max_time=max_time)
+        self.locations: dict[str, L.Value] = {}
+        for k, v in self.ctl.locations.items():
+            self.locations[k] = (L.PrecisionPoint(np.asarray(v, dtype=float))
+                                 if k.startswith("#") or np.ndim(v) == 1 else np.asarray(v))
+        self.add_paths(paths)
+        self.reals: dict[str, float] = {}
+        self.unit = isa.Unit({}, "")
+        self.max_instructions = int(max_instructions)
+        self.machine: Machine | None = None
+        self.typed: list[tuple[float, int, str]] = []
+        self.last: Outcome | None = None
+
+    @staticmethod
+    def _from_store(st: Any, robot: Any) -> tuple[Any, Any, list[Any]]:
+        """(Cell, robot, paths) of an open work-cell store."""
+        from armkit.controller import load_cell
+
+        if robot is None and st.robot_name is not None:
+            robot = st.robot()
+        return load_cell(st.to_cell()), robot, list(st.paths())
+
+    def add_paths(self, paths: Any) -> None:
+        """Add a work-cell store's paths (``armkit.store.Path`` records, whose points name
+        locations already in the session) as paths; a point that names no location
+        of the session is left out."""
+        for p in paths:
+            pts = [self.locations[pp.location.upper()] for pp in p.points
+                   if pp.location.upper() in self.locations]
+            pts = [v for v in pts if not isinstance(v, L.Path)]
+            if pts:
+                self.locations[p.name.upper()] = L.Path(tuple(pts))
+
+    # ------------------------------------------------------------------------ programs
+    def check_unit(self, unit: isa.Unit, *, locations: Any = (), reals: Any = ()) -> isa.Unit:
+        """The language-neutral checks of compiled ``unit`` against this session: its
+        locations (plus ``locations``), the numeric variables ``reals`` (VAL passes the
+        session's; AML declares its own), the robot and the gripper. Returns ``unit`` or
+        raises :class:`~armkit.errors.ValError`.
+
+        >>> r = isa.Routine("MAIN", (isa.MoveTo(1, 1, "MOVE P", isa.Loc(1, 6, "P")),), {}, {})
+        >>> Session().check_unit(isa.Unit({"MAIN": r}, "MAIN"))
+        Traceback (most recent call last):
+        ...
+        armkit.errors.ValError: line 1, col 6: undefined location P
+        """
+        return check_unit(unit, locations=set(self.locations) | set(locations), reals=reals,
+                          robot=self.robot, max_gap=self.ctl.cell.gripper.max_gap)
+
+    def load_unit(self, unit: isa.Unit) -> None:
+        """Make compiled (and checked) ``unit`` the programs :meth:`execute` runs."""
+        self.unit = unit
+
+    def run_unit(self, unit: isa.Unit, name: str | None = None,
+                 cycles: int = 1) -> RunResult:
+        """Load compiled ``unit`` (:meth:`load_unit`) and run routine ``name`` of it
+        (default: its main one) ``cycles`` times (:meth:`execute`)."""
+        self.load_unit(unit)
+        return self.execute(name, cycles)
+
+    # ------------------------------------------------------------------------- running
+    def machine_for(self, unit: isa.Unit) -> Machine:
+        """A new machine for ``unit`` on this session's controller, locations and
+        variables; it becomes :attr:`machine`."""
+        m = Machine(self.ctl, unit, locations=self.locations, reals=self.reals,
+                    max_instructions=self.max_instructions)
+        self.machine = m
+        return m
+
+    def start(self, name: str | None = None, cycles: int = 1) -> None:
+        """Prepare to run program ``name`` (default: the loaded main program) ``cycles``
+        times without running it yet; :meth:`run_until`, :meth:`step` and :meth:`proceed`
+        then run it.
+
+        >>> d = [isa.Delay(k, 1, "DELAY 1", isa.Const(k, 7, 1.0)) for k in range(1, 5)]
+        >>> s = Session(); s.load_unit(isa.Unit({"M": isa.Routine("M", tuple(d), {}, {})}, "M"))
+        >>> s.start(); s.run_until(1.5).time, s.step().time, s.proceed().status.value
+        (2.0, 3.0, 'completed')
+        >>> s.result().time
+        4.0
+        """
+        if not self.unit.routines:
+            raise ValError("no program loaded")
+        m = self.machine_for(self.unit)
+        m.start(name, cycles)
+        self.last = Outcome(Status.PAUSED, None, 0, 0, "start")
+
+    def execute(self, name: str | None = None, cycles: int = 1) -> RunResult:
+        """Run program ``name`` (default: the last loaded main program) ``cycles`` times,
+        to its end, a PAUSE or a fault (:meth:`start`, then :meth:`proceed`)."""
+        self.start(name, cycles)
+        return self._go()
+
+    def _go(self, **stop: Any) -> RunResult:
+        m = self.machine
+        assert m is not None
+        try:
+            self.last = m.resume(**stop)
+        finally:
+            if m.done:                       # a finished run leaves no monitor armed
+                m.force.disarm()
+        return self.result()
+
+    def _paused(self, what: str) -> None:
+        if self.machine is None or self.last is None or self.last.status != Status.PAUSED:
+            raise ValError(f"{what}: no program is paused")
+
+    def proceed(self) -> RunResult:
+        """Continue a program stopped at PAUSE (or by :meth:`run_until`, :meth:`step`,
+        :meth:`pause`) to its end, the next PAUSE or a fault."""
+        self._paused("PROCEED")
+        return self._go()
+
+    def run_until(self, t: float) -> RunResult:
+        """Continue the started or paused program until simulated time ``t`` (s)
+        (:meth:`armkit.program.machine.Machine.run_until`)."""
+        self._paused("run_until")
+        return self._go(until=float(t))
+
+    def step(self) -> RunResult:
+        """Run one instruction of the started or paused program
+        (:meth:`armkit.program.machine.Machine.step`)."""
+        self._paused("step")
+        return self._go(steps=1)
+
+    def pause(self) -> None:
+        """Stop the running program at the next instruction boundary
+        (:meth:`armkit.program.machine.Machine.pause`)."""
+        if self.machine is not None:
+            self.machine.pause()
+
+    def set_input(self, port: int, on: bool, *, at: float | None = None) -> None:
+        """Input ``port`` turns ``on`` or off at simulated time ``at`` (default: now)
+        (:meth:`armkit.controller.Controller.set_input`); a WAIT for it proceeds then."""
+        self.ctl.set_input(port, on, at=at)
+
+    def set_speed(self, percent: float) -> None:
+        """The monitor speed (percent).
+
+        >>> s = Session(); s.set_speed(50); s.ctl.monitor_speed
+        50.0
+        """
+        self.ctl.set_monitor_speed(percent)
+
+    # -------------------------------------------------------------------------- result
+    def result(self) -> RunResult:
+        """The session's state as a :class:`RunResult` (of the last run).
+
+        >>> Session().result().ok
+        True
+        """
+        ctl = self.ctl
+        out = self.last or Outcome(Status.COMPLETED)
+        typed = list(self.machine.typed) if self.machine is not None else []
+        locs: dict[str, Any] = {}
+        for k, v in self.locations.items():
+            if isinstance(v, L.PrecisionPoint):
+                locs[k] = v.q.copy()
+            elif isinstance(v, L.Path):
+                locs[k] = tuple(p.q.copy() if isinstance(p, L.PrecisionPoint) else np.array(p, copy=True)
+                                for p in v.points)
+            else:
+                locs[k] = np.array(v, copy=True)
+        snap = ctl.snapshot()
+        return RunResult(
+            ok=out.status != Status.FAULT, status=out.status, error=out.error,
+            q=snap["q"], pose=snap["pose"], time=float(snap["time"]),
+            gripper=snap["gripper"], outputs=dict(snap["outputs"]), log=list(ctl.log),
+            trajectory=ctl.samples, locations=locs, parts=dict(snap["parts"]),
+            typed=typed, variables={k: v for k, v in self.reals.items()
+                                    if not k.startswith("%")},
+            instructions=out.instructions, config=tuple(snap["config"]))
