@@ -77,7 +77,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     args = bench_args(argv, __doc__ or "")
     rounds = 3 if args.quick else 7
     from armkit import val
-    from armkit.controller import Controller, load_cell
+    from armkit.controller import Controller, JointTarget, load_cell
     from armkit.models import get
 
     puma = get("puma560")
@@ -104,7 +104,7 @@ def main(argv: Sequence[str] | None = None) -> None:
 
     def armkit_move() -> Any:
         ctl = Controller(puma, q0=q0)
-        ctl.move(("joints", q1))
+        ctl.move(JointTarget(q1))
         return ctl.samples
 
     from armkit.trajectory import trapezoid

@@ -20,6 +20,7 @@ from armkit.controller.cell import (
 from armkit.controller.controller import Controller, Event, Reaction, SampleRecord
 from armkit.controller.gripper import GripperState
 from armkit.controller.parts import PartState
+from armkit.controller.targets import JointTarget, PoseTarget
 
 __all__ = [
     "Cell",
@@ -28,9 +29,11 @@ __all__ = [
     "GripperSpec",
     "GripperState",
     "InputSpec",
+    "JointTarget",
     "Location",
     "PartSpec",
     "PartState",
+    "PoseTarget",
     "Reaction",
     "SampleRecord",
     "load_cell",

@@ -90,8 +90,9 @@ class Controller:
     Examples
     --------
     >>> from armkit.models import get
+    >>> from armkit.controller import JointTarget
     >>> ctl = Controller(get("puma560"))
-    >>> ctl.move(("joints", [0.3, 1.2, -1.6, 0.0, 0.5, 0.0]))
+    >>> ctl.move(JointTarget([0.3, 1.2, -1.6, 0.0, 0.5, 0.0]))
     >>> ctl.q.round(3).tolist(), round(ctl.time, 2)
     ([0.3, 1.2, -1.6, 0.0, 0.5, 0.0], 0.59)
     """

@@ -30,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from armkit.controller.targets import JointTarget, PoseTarget
 from armkit.errors import ArmkitError, ControllerFault, ParameterError, UnknownNameError
 from armkit.pendant.result import PendantResult, PendantStatus
 from armkit.store import CellStore, Location, PathPoint, RecordingInfo
@@ -260,11 +261,11 @@ class Pendant:
     def _go(self, loc: Location) -> None:
         if loc.kind == "precision":
             assert loc.joints is not None
-            self.ctl.move(("joints", loc.joints))
+            self.ctl.move(JointTarget(loc.joints))
             return
         if loc.config:
             self.ctl.request_config(set(loc.config))
-        self.ctl.move(loc.pose)
+        self.ctl.move(PoseTarget(loc.pose))
 
     # ------------------------------------------------------------------ teaching
     def here(self, name: str, *, replace: bool = False, append: bool = True) -> Location:
@@ -395,7 +396,7 @@ class Pendant:
 
     def use_path(self, name: str) -> None:
         """Teach into (and play) another path."""
-        from armkit.store._common import check_name
+        from armkit.store import check_name
 
         self.path_name = check_name(name, "path")
 
@@ -403,7 +404,7 @@ class Pendant:
     def record_start(self, name: str, *, rate: float = 50.0, replace: bool = False) -> None:
         """Start recording the arm's joints (at ``rate`` Hz of simulated time) while you
         jog; :meth:`record_stop` saves it."""
-        from armkit.store._common import check_name
+        from armkit.store import check_name
 
         if self._rec is not None:
             raise ParameterError(f"already recording {self._rec[0]}; stop it first")

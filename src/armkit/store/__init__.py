@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import os
 
+from armkit.store._common import check_name
 from armkit.store._db import SCHEMA_VERSION, identify
 from armkit.store.cell import CellStore
 from armkit.store.export import export_cell
@@ -123,6 +124,7 @@ __all__ = [
     "DEFAULT_PATH",
     "SCHEMA_VERSION",
     "CellStore",
+    "check_name",
     "Frame",
     "Location",
     "Path",

@@ -19,7 +19,12 @@ _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_.\-]{0,99}$")
 
 def check_name(name: Any, what: str, *, allow_hash: bool = False) -> str:
     """A VAL-style name: a letter, then letters, digits, ``_ . -`` (``#`` first for a
-    precision point when ``allow_hash``)."""
+    precision point when ``allow_hash``); returns it, or raises ``ParameterError``
+    naming ``what``. Public as ``armkit.store.check_name``.
+
+    >>> check_name("PICK-1", "location"), check_name("#P", "location", allow_hash=True)
+    ('PICK-1', '#P')
+    """
     if not isinstance(name, str):
         raise ParameterError(f"{what} name: expected a string, got {name!r}")
     body = name[1:] if allow_hash and name.startswith("#") else name
