@@ -8,16 +8,13 @@ neither matplotlib nor sympy is imported until a plotting or symbolic function r
 >>> robot.n
 2
 """
-from __future__ import annotations
-
-import importlib
-from typing import Any
+import importlib as _importlib
 
 __version__ = "0.1.0"
 
 _SUBMODULES = {
     "errors", "units", "spatial", "model", "models", "kinematics", "dynamics",
-    "trajectory", "metrics", "controller", "val", "aml", "store", "plot", "cli",
+    "trajectory", "metrics", "controller", "pendant", "val", "aml", "store", "plot", "cli",
 }
 _LAZY = {
     "Robot": ("armkit.model.robot", "Robot"),
@@ -28,18 +25,19 @@ _LAZY = {
 __all__ = ["__version__", "Robot", "load_robot", "simulate", *sorted(_SUBMODULES)]
 
 
-def __getattr__(name: str) -> Any:
+def __getattr__(name: str) -> object:
     if name in _LAZY:
         mod, attr = _LAZY[name]
-        value = getattr(importlib.import_module(mod), attr)
+        value = getattr(_importlib.import_module(mod), attr)
         globals()[name] = value
         return value
     if name in _SUBMODULES:
-        module = importlib.import_module(f"armkit.{name}")
+        module = _importlib.import_module(f"armkit.{name}")
         globals()[name] = module
         return module
     raise AttributeError(f"module 'armkit' has no attribute {name!r}")
 
 
 def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+    """The public namespace: ``__all__`` only (no ``importlib`` or typing helpers)."""
+    return sorted(__all__)

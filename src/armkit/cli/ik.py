@@ -28,12 +28,11 @@ def _target(args: argparse.Namespace) -> tuple[Any, bool]:
     return rpy2tr(rpy, p), v.size == 6
 
 
-_ORDER = ("LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP")
-
-
 def _labels(config: Any) -> list[str]:
     """Configuration labels shoulder, elbow, wrist (the order --config is written in)."""
-    return sorted(config, key=lambda c: (_ORDER.index(c) if c in _ORDER else len(_ORDER), c))
+    from armkit.kinematics.ik.labels import ordered
+
+    return ordered(config)
 
 
 def _row(robot: Any, r: Any, args: argparse.Namespace) -> dict[str, Any]:

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 from typing import Any
 
 from armkit.cli._common import (add_unit_flags, get_robot, joints_in, pose_out, print_json,
@@ -32,9 +31,11 @@ def _show(args: argparse.Namespace) -> int:
                                  angle="deg" if args.deg else "rad"))
         return 0
     print(robot.describe(deg=True))
-    L = 1e3 if args.mm else 1.0
-    ready = ", ".join(f"{math.degrees(x) if lk.revolute else x * L:g}"
-                      for x, lk in zip(robot.pose("ready"), robot.links))
+    from armkit.units import joints_to_display
+
+    shown = joints_to_display(robot.pose("ready"), robot.joint_types,
+                              length="mm" if args.mm else "m")
+    ready = ", ".join(f"{x:g}" for x in shown)
     print(f"ready pose: [{ready}] (deg for revolute joints, {'mm' if args.mm else 'm'} for "
           "prismatic)")
     return 0
@@ -45,7 +46,6 @@ def _fk(args: argparse.Namespace) -> int:
     if args.symbolic:
         fks = robot.fk_symbolic()
         if args.json:
-            import sympy as sp
 
             print_json({"A": [str(m.tolist()) for m in fks.A], "T": str(fks.T.tolist()),
                         "latex": fks.latex(), "shorthand": {str(k): str(v) for k, v

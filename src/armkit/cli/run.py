@@ -17,7 +17,6 @@ saved.
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from typing import Any
 
@@ -80,9 +79,11 @@ def plot_run(result: Any, robot: Any, path: str) -> None:
     t, q = np.asarray(tr.t), np.asarray(tr.q)
     fig: Any = figure(figsize=(10, 4.5))
     ax1 = fig.add_subplot(1, 2, 1)
+    from armkit.units import joints_to_display
+
+    shown = joints_to_display(q, robot.joint_types)
     for j in range(q.shape[1]):
-        scale = 180 / math.pi if robot.joint_types[j] == "R" else 1e3
-        ax1.plot(t, q[:, j] * scale, label=f"J{j + 1}")
+        ax1.plot(t, shown[:, j], label=f"J{j + 1}")
     ax1.set_xlabel("time (s)")
     ax1.set_ylabel("joint (deg or mm)")
     ax1.legend(fontsize="small")

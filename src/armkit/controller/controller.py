@@ -38,13 +38,14 @@ from armkit.controller.parts import Parts, PartState
 from armkit.controller.reactions import Reaction, Watches
 from armkit.controller.record import Event, Recorder, SampleRecord
 from armkit.errors import ControllerFault, NonFiniteError, ParameterError, ShapeError
+from armkit.kinematics.ik.labels import PAIRS
 from armkit.spatial import check_transform, pose_error
 from armkit.trajectory import Trajectory
 
 NOMINAL_TOOL_SPEED = 0.5     # m/s: straight-line speed at SPEED 100 before SPEED v MMPS
 NOMINAL_TURN_SPEED = 1.0     # rad/s: reorientation rate at SPEED 100 (then joint-limited)
 MIN_TOOL_SPEED = 1e-5        # m/s: smallest straight-line speed accepted
-CONFIG_PAIRS = (("LEFTY", "RIGHTY"), ("ABOVE", "BELOW"), ("FLIP", "NOFLIP"))
+CONFIG_PAIRS = PAIRS  # owned by armkit.kinematics.ik.labels
 
 
 class Controller:

@@ -20,11 +20,11 @@ import shlex
 from collections.abc import Callable
 from typing import Any
 
-import numpy as np
 
 from armkit.errors import ArmkitInputError, ParameterError
 from armkit.pendant.engine import Pendant
 from armkit.pendant.result import PendantResult
+from armkit.units import joints_from_display
 
 HELP = """\
 mode joint|world|tool        jog one joint / along world axes / along tool axes
@@ -101,8 +101,8 @@ def _joints(p: Pendant, a: list[str]) -> str:
     if len(a) != p.robot.n:
         raise ParameterError(f"joints: {p.robot.name} has {p.robot.n} joints, got {len(a)} "
                              f"values")
-    q = np.array([_num(v, f"joint {i}") * (math.pi / 180 if lk.revolute else 1e-3)
-                  for i, (v, lk) in enumerate(zip(a, p.robot.links), 1)])
+    q = joints_from_display([_num(v, f"joint {i}") for i, v in enumerate(a, 1)],
+                            p.robot.joint_types)
     return _moved(p.move_to(Location("joints", "precision", None, None, q)))
 
 

@@ -33,6 +33,7 @@ import numpy as np
 from armkit.errors import ArmkitError, ControllerFault, ParameterError, UnknownNameError
 from armkit.pendant.result import PendantResult, PendantStatus
 from armkit.store import CellStore, Location, PathPoint, RecordingInfo
+from armkit.units import joints_to_display
 
 MODES = ("joint", "world", "tool")
 AXES = ("X", "Y", "Z", "RX", "RY", "RZ")
@@ -522,8 +523,8 @@ class Pendant:
         L = 1e3 if mm else 1.0
         au, lu = ("deg", "mm") if (deg, mm) == (True, True) else (
             "deg" if deg else "rad", "mm" if mm else "m")
-        joints = "  ".join(f"J{i}={x * (A if lk.revolute else L):8.3f}"
-                           for i, (x, lk) in enumerate(zip(self.q, self.robot.links), 1))
+        shown = joints_to_display(self.q, self.robot.joint_types, angle=au, length=lu)
+        joints = "  ".join(f"J{i}={x:8.3f}" for i, x in enumerate(shown, 1))
         T = self.pose
         oat = r2zyz(T[:3, :3]) * A
         pos = T[:3, 3] * L

@@ -17,10 +17,11 @@ from typing import Any
 
 import numpy as np
 
+from armkit.kinematics.ik.labels import LABELS, ordered
+from armkit.units import joints_to_display
 from armkit.store import Location, Path, Recording
 
 #: VAL's configuration words, in the order a program states them
-_CONFIG_ORDER = ("LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP")
 
 
 def simplify(t: np.ndarray, q: np.ndarray, *, tol: float) -> np.ndarray:
@@ -102,12 +103,12 @@ def _num(x: float) -> str:
 
 
 def _ppoint(robot: Any, q: np.ndarray) -> str:
-    vals = [math.degrees(v) if lk.revolute else v * 1e3 for v, lk in zip(q, robot.links)]
+    vals = joints_to_display(q, robot.joint_types)
     return "#PPOINT(" + ", ".join(_num(v) for v in vals) + ")"
 
 
 def _config_words(config: frozenset[str]) -> list[str]:
-    return [w for w in _CONFIG_ORDER if w in config]
+    return [w for w in ordered(config) if w in LABELS]
 
 
 def path_program(name: str, path: Path, locations: Sequence[Location]) -> str:

@@ -25,10 +25,11 @@ from typing import Any, cast
 import numpy as np
 
 from armkit.errors import ParameterError
+from armkit.kinematics.ik.labels import ordered
+from armkit.units import joint_factors, joints_to_display
 
 __all__ = ["TeachView", "pose_text", "teach_view"]
 
-_ORDER = ("LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP")
 
 
 def pose_text(robot: Any, q: Any) -> str:
@@ -49,11 +50,10 @@ def pose_text(robot: Any, q: Any) -> str:
     oat = np.degrees(r2zyz(T[:3, :3]))
     rpy = np.degrees(r2rpy(T[:3, :3]))
     qa = np.asarray(q, dtype=np.float64)
-    shown = [math.degrees(v) if j == "R" else v * 1e3 for v, j in zip(qa, robot.joint_types)]
+    shown = joints_to_display(qa, robot.joint_types)
     try:
         labels = robot.config_of(qa)
-        cfg = " ".join([k for k in _ORDER if k in labels] +
-                       sorted(k for k in labels if k not in _ORDER))
+        cfg = " ".join(ordered(labels))
     except Exception:  # noqa: BLE001 (a robot without configuration names)
         cfg = ""
 
@@ -109,7 +109,7 @@ class TeachView:
         self.robot = robot
         self.q = q0.copy()
         self._on_change = on_change
-        self._k = np.array([180.0 / math.pi if j == "R" else 1e3 for j in robot.joint_types])
+        self._k = 1.0 / np.array(joint_factors(robot.joint_types))
         self.fig: Any = cast(Any, figure(figsize=(7.0, 6.0 + 0.3 * robot.n)))
         bottom = 0.06 + 0.045 * robot.n
         rect = (0.05, bottom, 0.9, 0.85 - bottom)

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import CellError
-from armkit.units import ANGLE, LENGTH
+from armkit.units import ANGLE, LENGTH, joint_factors
 
 DEFAULT_UNITS = {"length": "mm", "angle": "deg"}
 
@@ -46,8 +46,7 @@ def _trans_scales(units: Mapping[str, str]) -> list[float]:
 
 
 def _joint_scales(revolute: Sequence[bool], units: Mapping[str, str]) -> list[float]:
-    L, A = LENGTH[units["length"]], ANGLE[units["angle"]]
-    return [A if r else L for r in revolute]
+    return joint_factors(revolute, angle=units["angle"], length=units["length"])
 
 
 def pad6(values: Any) -> list[float]:

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import ArmkitInputError, ControllerFault, ValError
+from armkit.kinematics.ik.labels import GROUP
 from armkit.spatial import rotz
 from armkit.val import isa
 from armkit.val import locations as L
@@ -29,7 +30,6 @@ __all__ = ["DEFAULT_MAX_INSTRUCTIONS", "Machine", "Outcome", "Status"]
 DEFAULT_MAX_INSTRUCTIONS = 1_000_000
 LB = 4.4482216152605       # N per pound-force
 IPS = 0.0254               # m/s per inch/s
-_CONFIG_GROUPS = {"LEFTY": 0, "RIGHTY": 0, "ABOVE": 1, "BELOW": 1, "FLIP": 2, "NOFLIP": 2}
 
 
 class Status(enum.Enum):
@@ -363,7 +363,7 @@ class Machine:
         self.ctl.set_accel(a, d)
 
     def x_SetConfig(self, i: isa.SetConfig) -> None:
-        self.config[_CONFIG_GROUPS[i.label]] = i.label
+        self.config[GROUP[i.label]] = i.label
         self.ctl.request_config(set(self.config.values()))
 
     def x_SetTool(self, i: isa.SetTool) -> None:

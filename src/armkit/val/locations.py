@@ -28,7 +28,7 @@ import numpy as np
 
 from armkit.errors import ValError
 from armkit.spatial import angvec2r, r2zyz, trinv, zyz2tr
-from armkit.units import DEG, MM
+from armkit.units import DEG, MM, joint_factors, joints_to_display
 
 __all__ = [
     "Path",
@@ -231,7 +231,7 @@ def joint_scale(joint_types: str) -> np.ndarray:
     >>> joint_scale("RP").round(6).tolist()
     [0.017453, 0.001]
     """
-    return np.array([MM if j == "P" else DEG for j in joint_types])
+    return np.array(joint_factors(joint_types))
 
 
 def ppoint(values: Sequence[float], joint_types: str) -> PrecisionPoint:
@@ -249,7 +249,7 @@ def ppoint(values: Sequence[float], joint_types: str) -> PrecisionPoint:
 
 def joints_user(q: np.ndarray, joint_types: str) -> np.ndarray:
     """Joint values in degrees / mm."""
-    return np.asarray(q, dtype=float) / joint_scale(joint_types)
+    return joints_to_display(q, joint_types)
 
 
 def describe(v: Value, joint_types: str) -> str:

@@ -25,7 +25,6 @@ from armkit.val.lexer import Token, tokenize
 
 __all__ = ["KEYWORDS", "parse", "parse_expression", "parse_statement"]
 
-CONFIG_WORDS = ("LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP")
 KEYWORDS = frozenset(["MOVE", "MOVES", "APPRO", "APPROS", "DEPART", "DEPARTS", "DRAW", "READY", "ALIGN", "DELAY", "DMOVE", "DRIVE", "SPEED", "ACCEL", "LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP", "TOOL", "BASE", "OPEN", "OPENI", "CLOSE", "CLOSEI", "CENTER", "RELAX", "GRASP", "OPERATE", "SIGNAL", "WAIT", "REACT", "REACTI", "IGNORE", "IFSIG", "GOTO", "IF", "THEN", "ELSE", "END", "DO", "UNTIL", "WHILE", "FOR", "TO", "STEP", "CALL", "GOSUB", "RETURN", "BRANCH", "SET", "SETI", "POINT", "DEFINE", "HERE", "TYPE", "PAUSE", "PROCEED", "STOP", "HALT", "NOP", "VIA", "BY", "AND", "OR", "NOT", "MOD", "ALWAYS"])
 _VALUE_WORDS = ("POINT", "HERE")      # instructions that are also location functions
 _JOINT_REF = re.compile(r"^J(\d+)$")

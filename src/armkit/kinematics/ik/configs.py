@@ -28,6 +28,7 @@ import numpy as np
 from armkit.errors import NoClosedFormError
 from armkit.kinematics.check import check_q
 from armkit.kinematics.ik.closed import ClosedForm, closed_form
+from armkit.kinematics.ik.labels import OPPOSITE
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
@@ -66,10 +67,9 @@ def labels_of(cf: ClosedForm, th: np.ndarray) -> list[frozenset[str]]:
     if cf.family in ("puma", "stanford"):
         sigma = g[7] if cf.family == "puma" else g[3]
         flags["NOFLIP"] = _wrap(sigma * th[:, 4]) >= 0
-    pairs = {"RIGHTY": "LEFTY", "ABOVE": "BELOW", "NOFLIP": "FLIP"}
     out = []
     for k in range(N):
-        out.append(frozenset(name if v[k] else pairs[name] for name, v in flags.items()))
+        out.append(frozenset(name if v[k] else OPPOSITE[name] for name, v in flags.items()))
     return out
 
 

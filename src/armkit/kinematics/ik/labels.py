@@ -26,7 +26,12 @@ from collections.abc import Iterable
 
 from armkit.errors import ParameterError, UnknownNameError
 
+#: every canonical label, shoulder, elbow, wrist: the order labels are written in
 LABELS = ("LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP")
+#: the three opposite pairs (shoulder, elbow, wrist)
+PAIRS = (("LEFTY", "RIGHTY"), ("ABOVE", "BELOW"), ("FLIP", "NOFLIP"))
+#: label -> index of its pair in :data:`PAIRS` (0 shoulder, 1 elbow, 2 wrist)
+GROUP = {label: i for i, pair in enumerate(PAIRS) for label in pair}
 OPPOSITE = {"LEFTY": "RIGHTY", "RIGHTY": "LEFTY", "ABOVE": "BELOW", "BELOW": "ABOVE",
             "FLIP": "NOFLIP", "NOFLIP": "FLIP"}
 ALIASES = {"LEFT": "LEFTY", "RIGHT": "RIGHTY", "UP": "ABOVE", "DOWN": "BELOW",
@@ -76,4 +81,14 @@ def parse_config(config: object) -> frozenset[str]:
     return frozenset(out)
 
 
-__all__ = ["LABELS", "OPPOSITE", "parse_config"]
+def ordered(labels: Iterable[str]) -> list[str]:
+    """Labels in the order they are written: shoulder, elbow, wrist (:data:`LABELS`), then
+    any other names sorted.
+
+    >>> ordered({"NOFLIP", "ABOVE", "RIGHTY"})
+    ['RIGHTY', 'ABOVE', 'NOFLIP']
+    """
+    return sorted(labels, key=lambda c: (LABELS.index(c) if c in LABELS else len(LABELS), c))
+
+
+__all__ = ["GROUP", "LABELS", "OPPOSITE", "PAIRS", "ordered", "parse_config"]
