@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import os
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -12,6 +13,11 @@ settings.register_profile("armkit", derandomize=True, deadline=None, max_example
 settings.load_profile("armkit")
 
 DATA = Path(__file__).parent / "data"
+
+# the VAL monitor's readline history goes to a scratch file, never to the real home
+# directory (inherited by the CLI subprocesses the tests start)
+os.environ["ARMKIT_VAL_HISTORY"] = os.path.join(tempfile.mkdtemp(prefix="armkit-tests-"),
+                                                "val_history")
 
 
 def load_data(name: str) -> dict:

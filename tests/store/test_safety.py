@@ -6,7 +6,6 @@ import signal
 import sqlite3
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -58,12 +57,19 @@ def test_sigkill_inside_a_transaction(cell_path):
 
 def test_sigkill_at_a_random_moment_keeps_every_commit(cell_path):
     store.open(cell_path).close()
-    for delay in (0.4, 0.9):
+    # no fixed sleeps (a busy machine makes any delay wrong): wait for the writer's own
+    # report of its k-th commit, then kill it somewhere inside the next save
+    for delay in (1, 4):
         p = _spawn(cell_path, "record", f"R{delay}_", 0)
-        time.sleep(delay + 0.5)  # the import takes a moment
+        assert p.stdout is not None
+        seen = []
+        for line in p.stdout:
+            seen.append(int(line))
+            if len(seen) >= delay:
+                break
         p.send_signal(signal.SIGKILL)
-        out, _ = p.communicate(timeout=10)
-        committed = [int(x) for x in out.split()]
+        out, _ = p.communicate(timeout=60)
+        committed = seen + [int(x) for x in out.split()]
         assert committed, "the writer committed nothing before it was killed"
         _check_ok(cell_path)
         with store.open(cell_path) as c:

@@ -157,3 +157,26 @@ def test_monitor_never_raises(lines: list[str]) -> None:
     m = Monitor()
     for line in lines:
         assert isinstance(m.command(line), str)
+
+
+def test_history_goes_where_the_environment_says(tmp_path, monkeypatch):
+    pytest.importorskip("readline")
+    from armkit.val.monitor import Monitor
+
+    hist = tmp_path / "hist"
+    monkeypatch.setenv("ARMKIT_VAL_HISTORY", str(hist))
+    lines = iter(["SPEED 50", "QUIT"])
+    Monitor().loop(lambda prompt: next(lines), lambda s: None)
+    assert hist.exists()
+    monkeypatch.setenv("ARMKIT_VAL_HISTORY", "")
+    hist.unlink()
+    lines = iter(["QUIT"])
+    Monitor().loop(lambda prompt: next(lines), lambda s: None)
+    assert not hist.exists()
+
+
+def test_the_suite_keeps_history_out_of_home():
+    import os
+
+    assert os.environ["ARMKIT_VAL_HISTORY"] != ""
+    assert not os.environ["ARMKIT_VAL_HISTORY"].startswith(os.path.expanduser("~") + "/.")

@@ -51,7 +51,23 @@ from armkit.val.session import Session, _has_directive, is_store_path
 
 __all__ = ["Monitor", "store_text"]
 
+#: where the monitor keeps its readline history, unless the environment variable
+#: ``ARMKIT_VAL_HISTORY`` names another file (an empty value: keep no history file)
 HISTORY_FILE = "~/.armkit_val_history"
+
+
+def history_path() -> str | None:
+    """The monitor's history file: ``$ARMKIT_VAL_HISTORY`` if set (empty: none), else
+    :data:`HISTORY_FILE` in the home directory.
+
+    >>> import os; os.environ["ARMKIT_VAL_HISTORY"] = ""; history_path() is None
+    True
+    >>> del os.environ["ARMKIT_VAL_HISTORY"]
+    """
+    env = os.environ.get("ARMKIT_VAL_HISTORY")
+    if env is not None:
+        return os.path.expanduser(env) if env else None
+    return os.path.expanduser(HISTORY_FILE)
 
 
 def _fmt(v: float) -> str:
@@ -344,9 +360,9 @@ class Monitor(CellCommands):
              write: Callable[[str], Any] = print, *, history: bool = True) -> None:
         """Read commands until QUIT or end of input (readline history when available)."""
         read = read or input
-        hist = os.path.expanduser(HISTORY_FILE)
+        hist = history_path()
         rl: Any = None
-        if history:
+        if history and hist is not None:
             try:
                 import readline
 
