@@ -1,5 +1,7 @@
 """``armkit ik ROBOT x y z [roll pitch yaw]``: inverse kinematics from the command line.
 
+A planar arm (``planar2``) also takes just ``x y``.
+
 Lengths in metres unless ``--mm``, angles in radians unless ``--deg``; the orientation is
 roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll)). Without an orientation, an arm that
 controls its orientation is solved for the position only (numerically). Exit status 0 when
@@ -15,14 +17,20 @@ from typing import Any
 from armkit.cli._common import add_unit_flags, get_robot, joints_in, joints_out, numbers, print_json
 
 
-def _target(args: argparse.Namespace) -> tuple[Any, bool]:
+def _target(args: argparse.Namespace, task: tuple[str, ...]) -> tuple[Any, bool]:
+    import numpy as np
+
     from armkit.errors import ParameterError
     from armkit.spatial import rpy2tr
 
     v = numbers(args.pose, "pose")
+    planar = "z" not in task
+    if planar and v.size == 2:  # a planar arm's target is x y (z = 0: its plane)
+        v = np.append(v, 0.0)
     if v.size not in (3, 6):
-        raise ParameterError(f"ik: expected x y z or x y z roll pitch yaw, got {v.size} "
-                             f"numbers")
+        forms = "x y, x y z or x y z roll pitch yaw" if planar else \
+            "x y z or x y z roll pitch yaw"
+        raise ParameterError(f"ik: expected {forms}, got {v.size} numbers")
     p = v[:3] * (1e-3 if args.mm else 1.0)
     rpy = v[3:] * (math.pi / 180.0 if args.deg else 1.0) if v.size == 6 else [0.0, 0.0, 0.0]
     return rpy2tr(rpy, p), v.size == 6
@@ -49,12 +57,12 @@ def _ik(args: argparse.Namespace) -> int:
     from armkit.kinematics.ik.closed import closed_form
 
     robot = get_robot(args.robot)
-    T, oriented = _target(args)
-    q0 = joints_in(robot, args.q0, args) if args.q0 else None
     try:
         task = closed_form(robot).task
     except Exception:  # noqa: BLE001 - no closed form: numeric
         task = ("x", "y", "z", "rx", "ry", "rz")
+    T, oriented = _target(args, task)
+    q0 = joints_in(robot, args.q0, args) if args.q0 else None
     pos_only = not oriented and any(c.startswith("r") for c in task)
     if args.all:
         if pos_only:
@@ -109,7 +117,7 @@ def register(sub: Any) -> None:
     p.add_argument("robot", help="zoo name or robot file")
     p.add_argument("pose", nargs="+", metavar="X",
                    help="the tool pose: x y z, or x y z roll pitch yaw (R = Rz(yaw) "
-                   "Ry(pitch) Rx(roll))")
+                   "Ry(pitch) Rx(roll)); x y for a planar arm")
     p.add_argument("--all", action="store_true",
                    help="every closed-form branch (out-of-limit ones included)")
     p.add_argument("--config", default=None,

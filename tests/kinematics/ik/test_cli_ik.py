@@ -63,3 +63,17 @@ def test_text_output(capsys):
     assert main(["ik", "elbow3", "0.3", "0.2", "0.7", "--all"]) == 0
     text = capsys.readouterr().out
     assert text.count("SOLVED") == 4 and "RIGHTY" in text and "LEFTY" in text
+
+
+def test_planar_arm_takes_x_y(capsys):
+    rc, out = _json(capsys, ["ik", "planar2", "1", "1", "--json"])
+    assert rc == 0 and out["ok"]
+    q = np.array(out["results"][0]["q"])
+    np.testing.assert_allclose(get("planar2").fk(q)[:2, 3], [1.0, 1.0], atol=1e-12)
+    rc3, out3 = _json(capsys, ["ik", "planar2", "1", "1", "0", "--json"])
+    assert out3["results"] == out["results"]
+
+
+def test_spatial_arm_still_needs_z(capsys):
+    assert main(["ik", "puma560", "1", "1"]) == 2
+    assert "x y z" in capsys.readouterr().err
