@@ -180,3 +180,12 @@ def test_the_suite_keeps_history_out_of_home():
 
     assert os.environ["ARMKIT_VAL_HISTORY"] != ""
     assert not os.environ["ARMKIT_VAL_HISTORY"].startswith(os.path.expanduser("~") + "/.")
+
+
+def test_val_refuses_a_missing_or_broken_program_file(tmp_path, capsys):
+    assert main(["val", str(tmp_path / "GARBAGE"), "--no-history"]) == 2
+    assert "no program file" in capsys.readouterr().err
+    bad = tmp_path / "bad.val"
+    bad.write_text("MOVE\n")
+    assert main(["val", str(bad), "--no-history"]) == 2
+    assert "line 1" in capsys.readouterr().err

@@ -15,8 +15,14 @@ from typing import Any
 
 
 def cmd_val(args: argparse.Namespace) -> int:
+    from armkit.errors import ParameterError
     from armkit.val.monitor import Monitor
 
+    for f in args.programs:  # a program named on the command line must exist, before anything
+        if not (os.path.isfile(f) or os.path.isfile(f + ".val")):
+            tried = f"{f!r}" if f.lower().endswith(".val") else f"{f!r} or {f + '.val'!r}"
+            raise ParameterError(f"val: no program file {tried}"
+                                 + (" (a directory)" if os.path.isdir(f) else ""))
     cell = args.cell
     if cell is not None and not os.path.exists(cell) and not str(cell).lower().endswith(
             (".yaml", ".yml")):
@@ -27,7 +33,10 @@ def cmd_val(args: argparse.Namespace) -> int:
                 new.set_robot(args.robot)
     with Monitor(cell=cell, robot=args.robot, speed=args.speed, by=args.user) as m:
         for f in args.programs:
-            print(m.command(f"LOAD {f}"))
+            out = m.command(f"LOAD {f}")
+            if out.lower().startswith("error"):
+                raise ParameterError(f"val: {f}: {out.split(':', 1)[1].strip()}")
+            print(out)
         where = f", cell {m.cell.filename}" if m.cell is not None else ""
         print(f"armkit VAL monitor, robot {m.session.robot.name}{where}; HELP lists the "
               f"commands")
