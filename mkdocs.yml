@@ -20,7 +20,8 @@ markdown_extensions:
       generic: true
 extra_javascript:
   - javascripts/mathjax.js
-  - https://unpkg.com/mathjax@3/es5/tex-mml-chtml.js
+  # MathJax 3.2.2 (Apache-2.0) served from the site itself, so equations render offline
+  - javascripts/vendor/mathjax/tex-svg-full.js
 plugins:
   - search
   - mkdocstrings:

@@ -23,3 +23,19 @@ def test_mkdocs_build_strict(tmp_path):
     assert "WARNING" not in proc.stderr.replace("NO_MKDOCS_2_WARNING", "")
     assert (tmp_path / "site" / "index.html").is_file()
     assert (tmp_path / "site" / "figures" / "fig_11_10_puma_four_solutions.png").is_file()
+
+
+def test_the_site_loads_no_script_from_outside():
+    """The math renderer is served from the site itself (equations render offline)."""
+    import yaml
+
+    class _Loader(yaml.SafeLoader):
+        pass
+
+    _Loader.add_multi_constructor("", lambda loader, suffix, node: None)  # !!python/name tags
+    conf = yaml.load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"), Loader=_Loader)
+    scripts = conf.get("extra_javascript", [])
+    assert scripts and not [s for s in scripts if "://" in str(s)]
+    for s in scripts:
+        assert (ROOT / "docs" / s).is_file(), s
+    assert any("mathjax" in s for s in scripts)
