@@ -128,9 +128,23 @@ def print_json(obj: Any) -> None:
     print(json.dumps(_plain(obj), indent=2, default=default, allow_nan=False))
 
 
+#: file formats each output flag writes, by extension (matplotlib's savefig for figures,
+#: Pillow or ffmpeg for animations)
+PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg", ".eps", ".ps", ".tif", ".tiff")
+ANIMATION_FORMATS = (".gif", ".mp4")
+
+
 def output_file(path: str | None, flag: str = "--plot") -> str | None:
     """Check, before any work, that ``path`` can be written (its folder exists and is
-    writable); a clear error otherwise. ``None`` passes through."""
+    writable) in a format the flag writes (by extension: :data:`PLOT_FORMATS`, or
+    :data:`ANIMATION_FORMATS` for ``--animate``; MP4 needs ffmpeg); a clear error otherwise.
+    ``None`` passes through.
+
+    >>> output_file("out.txt")
+    Traceback (most recent call last):
+    ...
+    armkit.errors.ParameterError: --plot: cannot write 'out.txt': unknown format '.txt'; use .png, .pdf, .svg, .jpg, .jpeg, .eps, .ps, .tif or .tiff
+    """
     import os
 
     if path is None:
@@ -138,6 +152,18 @@ def output_file(path: str | None, flag: str = "--plot") -> str | None:
     folder = os.path.dirname(os.path.abspath(path))
     if os.path.isdir(path):
         raise ParameterError(f"{flag}: expected a file name, got the folder {path!r}")
+    formats = ANIMATION_FORMATS if flag == "--animate" else PLOT_FORMATS
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in formats:
+        known = ", ".join(formats[:-1]) + " or " + formats[-1]
+        got = f"unknown format {ext!r}" if ext else "no file extension"
+        raise ParameterError(f"{flag}: cannot write {path!r}: {got}; use {known}")
+    if ext == ".mp4":
+        import shutil
+
+        if shutil.which("ffmpeg") is None:
+            raise ParameterError(f"{flag}: cannot write {path!r}: MP4 needs ffmpeg on PATH "
+                                 "(install it, or write a .gif)")
     if not os.path.isdir(folder):
         raise ParameterError(f"{flag}: cannot write {path!r}: folder {folder!r} does not exist")
     if not os.access(folder, os.W_OK):
