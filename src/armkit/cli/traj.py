@@ -126,7 +126,8 @@ def _profile(args: argparse.Namespace) -> int:
     if args.plot:
         from armkit.plot.trajectory import joint_profiles
 
-        joint_profiles(traj, path=args.plot, title=f"{traj.kind} trajectory")
+        joint_profiles(traj, path=args.plot, title=f"{traj.kind} trajectory",
+                       unit="unit of --q0")
     if args.json:
         print_json({**_describe(traj), "t": s.t, "q": s.q, "qd": s.qd, "qdd": s.qdd})
         return 0
@@ -180,7 +181,14 @@ def _line(args: argparse.Namespace) -> int:
         if args.plot:
             from armkit.plot.trajectory import joint_profiles
 
-            joint_profiles(plan.trajectory, path=args.plot, title=f"{robot.name} straight line")
+            from armkit.units import joint_factors
+
+            au, lu = ("deg" if args.deg else "rad"), ("mm" if args.mm else "m")
+            types = set(robot.joint_types)
+            unit = au if types == {"R"} else lu if types == {"P"} else f"{au} or {lu}"
+            joint_profiles(plan.trajectory, path=args.plot, title=f"{robot.name} straight line",
+                           unit=unit, scale=1.0 / np.array(
+                               joint_factors(robot.joint_types, angle=au, length=lu)))
     if args.json:
         print_json(out)
     elif plan.ok:

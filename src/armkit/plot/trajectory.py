@@ -15,7 +15,8 @@ from armkit.errors import ParameterError
 
 def joint_profiles(traj: Any, *, samples: int = 400, joints: Sequence[int] | None = None,
                    labels: Sequence[str] | None = None, jerk: bool = False,
-                   title: str | None = None, path: str | None = None) -> Any:
+                   title: str | None = None, path: str | None = None,
+                   unit: str | None = None, scale: Any = None) -> Any:
     """Position, velocity and acceleration (and optionally jerk) of each joint against time.
 
     Parameters
@@ -32,6 +33,11 @@ def joint_profiles(traj: Any, *, samples: int = 400, joints: Sequence[int] | Non
     title : str, optional
     path : str, optional
         Save the figure there (PNG, SVG, PDF by extension).
+    unit : str, optional
+        The position unit, written on every axis (``"deg"`` gives "position (deg)",
+        "velocity (deg/s)", ...); default: no unit (a unit-agnostic trajectory).
+    scale : float or array_like, shape (n,), optional
+        Factor applied to every series before drawing, per joint (e.g. rad -> deg).
 
     Returns
     -------
@@ -43,6 +49,9 @@ def joint_profiles(traj: Any, *, samples: int = 400, joints: Sequence[int] | Non
     >>> fig = joint_profiles(cubic(30.0, 75.0, 5.0), title="Example 5.1")
     >>> [ax.get_ylabel() for ax in fig.axes]
     ['position', 'velocity', 'acceleration']
+    >>> fig = joint_profiles(cubic(30.0, 75.0, 5.0), unit="deg", jerk=True)
+    >>> [ax.get_ylabel() for ax in fig.axes]
+    ['position (deg)', 'velocity (deg/s)', 'acceleration (deg/s²)', 'jerk (deg/s³)']
     """
     from armkit.plot import figure
 
@@ -58,6 +67,9 @@ def joint_profiles(traj: Any, *, samples: int = 400, joints: Sequence[int] | Non
     series = [("position", q), ("velocity", qd), ("acceleration", qdd)]
     if jerk:
         series.append(("jerk", traj.jerk(t)))
+    if unit:
+        powers = ("", "/s", "/s²", "/s³")
+        series = [(f"{nm} ({unit}{powers[k]})", y) for k, (nm, y) in enumerate(series)]
     n = int(np.prod(traj.shape)) if traj.shape else 1
     pick = list(range(n)) if joints is None else [int(j) for j in joints]
     for j in pick:
@@ -68,12 +80,14 @@ def joint_profiles(traj: Any, *, samples: int = 400, joints: Sequence[int] | Non
     names = list(labels) if labels is not None else [f"joint {j + 1}" for j in pick]
     fig: Any = figure(figsize=(7.0, 2.2 * len(series)))
     axes = fig.subplots(len(series), 1, sharex=True)
+    factor = None if scale is None else np.broadcast_to(np.asarray(scale, dtype=float), (n,))
     for ax, (name, y) in zip(axes, series):
-        y2 = y.reshape(t.size, -1)
+        y2 = y.reshape(t.size, -1) if factor is None else y.reshape(t.size, -1) * factor
         for j, lab in zip(pick, names):
             ax.plot(t, y2[:, j], label=lab)
-        for k in knots[1:-1]:
-            ax.axvline(k, color="0.85", lw=0.8, zorder=0)
+        if len(knots) <= 42:  # a sampled spline has a knot per sample: no lines then
+            for k in knots[1:-1]:
+                ax.axvline(k, color="0.85", lw=0.8, zorder=0)
         ax.set_ylabel(name)
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("time (s)")
