@@ -43,6 +43,7 @@ plugins:
 nav:
   - Home: index.md
   - Conventions: conventions.md
+  - Architecture: architecture.md
   - Lectures:
       - Forward kinematics: lectures/forward-kinematics.md
       - Inverse kinematics (Lecture 11): lectures/inverse-kinematics.md
