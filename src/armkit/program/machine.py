@@ -35,6 +35,7 @@ import numpy as np
 
 from armkit.controller.targets import JointTarget, PoseTarget
 from armkit.errors import ArmkitInputError, ControllerFault, FaultKind, ValError
+from armkit.kinematics.ik.labels import GROUP
 from armkit.program import isa
 from armkit.program import locations as L
 from armkit.program.evaluate import Evaluator
@@ -46,7 +47,6 @@ __all__ = ["DEFAULT_MAX_INSTRUCTIONS", "Machine", "Outcome", "Status"]
 DEFAULT_MAX_INSTRUCTIONS = 1_000_000
 LB = 4.4482216152605       # N per pound-force
 IPS = 0.0254               # m/s per inch/s
-_CONFIG_GROUPS = {"LEFTY": 0, "RIGHTY": 0, "ABOVE": 1, "BELOW": 1, "FLIP": 2, "NOFLIP": 2}
 
 
 class Status(enum.Enum):
@@ -486,7 +486,7 @@ class Machine:
         self.ctl.set_accel(a, d)
 
     def x_SetConfig(self, i: isa.SetConfig) -> None:
-        self.config[_CONFIG_GROUPS[i.label]] = i.label
+        self.config[GROUP[i.label]] = i.label
         self.ctl.request_config(set(self.config.values()))
 
     def x_SetTool(self, i: isa.SetTool) -> None:
