@@ -729,7 +729,7 @@ class Controller:
         if not (limit >= 0):
             raise ParameterError(f"WAIT: timeout must be >= 0 (s), got {timeout!r}")
         t0 = self.time
-        waited = 0 if since is None else max(0, self._tick - int(round(since / self._dt)))
+        waited = 0 if since is None else max(0, self._tick - round(since / self._dt))
         k_max = self._max_ticks - self._tick
         by_timeout = math.isfinite(limit) and self._ticks(limit) - waited <= k_max
         k_limit = max(0, self._ticks(limit) - waited) if by_timeout else k_max

@@ -266,6 +266,7 @@ class Pendant:
             return
         if loc.config:
             self.ctl.request_config(set(loc.config))
+        assert loc.pose is not None
         self.ctl.move(PoseTarget(loc.pose))
 
     # ------------------------------------------------------------------ teaching

@@ -18,9 +18,9 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import ValError
-from armkit.units import DEG as _DEG
 from armkit.program import isa
 from armkit.program import locations as L
+from armkit.units import DEG as _DEG
 
 __all__ = ["Evaluator"]
 

@@ -21,10 +21,12 @@ class RunResult:
     ok : bool
         False after a run-time fault.
     status : Status
-        COMPLETED, PAUSED (at a PAUSE; the monitor's PROCEED continues) or FAULT.
+        COMPLETED, PAUSED (at a PAUSE, or stopped by the session's ``run_until``, ``step``
+        or ``pause``; ``proceed`` continues) or FAULT.
     error : ValError or None
-        The fault: ``.line``, ``.column``, ``.reason`` and ``.kind`` (the controller's fault
-        kind: "unreachable", "joint_limit", "floor", "timeout", "speed", "config",
+        The fault: ``.line``, ``.column``, ``.reason`` and ``.kind``, a
+        :class:`armkit.errors.FaultKind` (a ``str``: the controller's fault kind
+        "unreachable", "joint_limit", "singular", "floor", "timeout", "speed", "config",
         "time_budget"; "error" for a run-time error of the program, such as a division by
         zero or the instruction budget).
     q : ndarray, shape (n,)

@@ -10,8 +10,6 @@ from __future__ import annotations
 
 from typing import Any
 
-import numpy as np
-
 from armkit.errors import ValError
 from armkit.program import isa
 from armkit.program import session as _neutral
@@ -43,6 +41,7 @@ class Session(_neutral.Session):
     max_instructions : int
         Instruction budget of each run.
 
+    >>> import numpy as np
     >>> s = Session()
     >>> s.load("HERE A\\nDEPART 50")
     ['MAIN']
