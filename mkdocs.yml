@@ -71,6 +71,7 @@ nav:
       - Dynamics: api/dynamics.md
       - Trajectories: api/trajectory.md
       - Performance metrics: api/metrics.md
+      - Work cell: api/cell.md
       - Simulated controller: api/controller.md
       - VAL: api/val.md
       - AML: api/aml.md

@@ -21,7 +21,7 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "armkit"
 RANK = {
     "errors": 0, "units": 0, "_accel": 0,
     "spatial": 1,
-    "model": 2, "models": 2,
+    "model": 2, "models": 2, "cell": 2,
     "kinematics": 3,
     "dynamics": 4,
     "trajectory": 5,
@@ -32,7 +32,7 @@ RANK = {
     "cli": 10, "plot": 10,
 }
 #: the SQLite work cell sits beside the middle: it imports only these ...
-STORE_MAY_IMPORT = {"errors", "units", "spatial", "model", "models", "store"}
+STORE_MAY_IMPORT = {"errors", "units", "spatial", "model", "models", "cell", "store"}
 #: ... and only these layers and the ones above them use it (STYLE.md: val, aml and cli)
 STORE_USERS_FROM = RANK["val"]
 #: names the package root ``armkit`` resolves lazily (``from armkit import Robot``)
@@ -45,6 +45,10 @@ ALLOWED = {
     # imports them lazily, inside the methods.
     ("armkit.model.robot", "kinematics"),
     ("armkit.model.robot", "dynamics"),
+    # The one cell loader (armkit.cell.load_cell) also takes the path of a SQLite work cell:
+    # it opens the store, lazily inside the function, and the store builds the Cell record
+    # (the store imports cell, not the other way round). Nothing else of cell touches it.
+    ("armkit.cell.load", "store"),
 }
 
 _MODULE_NAME = re.compile(r"armkit(\.[A-Za-z_]\w*)+")

@@ -112,7 +112,7 @@ def test_yaml_to_cell_to_yaml_is_exact(tmp_path, yaml_file):
 
 
 def test_exported_yaml_loads_in_the_controller(tmp_path):
-    from armkit.controller.cell import load_cell
+    from armkit.cell import load_cell
 
     with _full_cell(os.fspath(tmp_path / "a.db")) as a:
         a.export(tmp_path / "out")

@@ -1,5 +1,5 @@
 """The layer rule for the store and the pendant (STYLE.md): the store imports only
-armkit.errors and units (the bottom layer), spatial and model (the zoo included); the pendant nothing above the
+armkit.errors and units (the bottom layer), spatial, model (the zoo included) and cell; the pendant nothing above the
 controller and the store; nothing but the CLI imports the pendant."""
 import ast
 from pathlib import Path
@@ -26,7 +26,7 @@ def _armkit_imports(folder: Path) -> set[str]:
 def test_store_imports_only_spatial_and_model():
     got = _armkit_imports(SRC / "store") - {"armkit.store", "armkit"}
     assert got <= {"armkit.errors", "armkit.units", "armkit.spatial", "armkit.model",
-                   "armkit.models"}, got
+                   "armkit.models", "armkit.cell"}, got
 
 
 def test_pendant_imports_nothing_above_the_controller():

@@ -1,7 +1,7 @@
 """The simulated robot controller: motions planned and checked, gripper, I/O, parts, cell.
 
-VAL and AML programs drive a :class:`Controller`; a :class:`Cell` (YAML, see
-``docs/cell.md``) predefines locations, scripts the inputs and places the parts.
+VAL and AML programs drive a :class:`Controller`; a :class:`Cell` (:mod:`armkit.cell`; YAML,
+see ``docs/cell.md``) predefines locations, scripts the inputs and places the parts.
 
 >>> from armkit.models import get
 >>> from armkit.controller import Controller
@@ -9,7 +9,7 @@ VAL and AML programs drive a :class:`Controller`; a :class:`Cell` (YAML, see
 >>> ctl.wait_input(12), ctl.time
 (True, 1.0)
 """
-from armkit.controller.cell import (
+from armkit.cell import (
     Cell,
     GripperSpec,
     InputSpec,

@@ -16,13 +16,14 @@ from typing import Any
 
 import numpy as np
 
+import armkit.cell as cells
+from armkit.cell import Cell
 from armkit.controller._checks import (
     _actuation,
     _logs_faults,
     _percent,
     _transform,
 )
-from armkit.controller.cell import Cell, load_cell
 from armkit.controller.gripper import Gripper, GripperAction, GripperState
 from armkit.controller.io import Signals
 from armkit.controller.motion import (
@@ -54,7 +55,7 @@ class Controller:
     ----------
     robot : Robot
     cell : Cell, mapping, YAML path or None
-        The work cell (see :func:`armkit.controller.load_cell`); None for an empty cell.
+        The work cell (see :func:`armkit.cell.load_cell`); None for an empty cell.
         The floor check uses the cell's ``floor_z``; with no cell, or a cell without
         ``floor_z``, there is no floor (the planar arms, which lie in z = 0, can move).
     speed : float
@@ -99,7 +100,8 @@ class Controller:
         self.robot = robot
         self.line_tolerance = float(line_tolerance)
         self.plan_dt = float(plan_dt)
-        self.cell: Cell = Cell() if cell is None else load_cell(cell)
+        self.cell: Cell = (Cell() if cell is None else cell if isinstance(cell, Cell)
+                           else cells.load_cell(cell))
         self._monitor = _percent(speed, "monitor speed")
         try:
             dt = float(sample_dt)

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from armkit.controller.cell import GripperSpec
+from armkit.cell import GripperSpec
 
 
 @dataclass(frozen=True)

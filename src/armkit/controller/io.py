@@ -1,7 +1,7 @@
 """Digital I/O: output lines with their history, scripted input lines.
 
 Inputs are piecewise constant in simulated time. Each kind of input (see
-:class:`armkit.controller.cell.InputSpec`) can say its state at any time from now on and the
+:class:`armkit.cell.InputSpec`) can say its state at any time from now on and the
 times in a window at which it may change; the controller uses these to wait for an input
 and to detect the transitions that ``REACT`` watches, without stepping through time.
 """
@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import bisect
 
-from armkit.controller.cell import InputSpec
+from armkit.cell import InputSpec
 from armkit.controller.parts import Parts
 
 

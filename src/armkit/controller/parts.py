@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from armkit.controller.cell import PartSpec
+from armkit.cell import PartSpec
 from armkit.spatial import trinv
 
 
@@ -60,7 +60,7 @@ class Parts:
 
     Examples
     --------
-    >>> from armkit.controller.cell import load_cell
+    >>> from armkit.cell import load_cell
     >>> from armkit.spatial import transl
     >>> cell = load_cell({"locations": {"A": [500, 0, 300], "B": [0, 500, 300]},
     ...                   "parts": [{"name": "w", "at": "A", "size": [40, 40, 40]}]})

@@ -58,7 +58,7 @@ class Watches:
 
     Examples
     --------
-    >>> from armkit.controller.cell import InputSpec
+    >>> from armkit.cell import InputSpec
     >>> from armkit.controller.parts import Parts
     >>> sig = Signals({16: InputSpec("schedule", events=((0.25, True),))},
     ...               Parts((), {}, angle_tol=0.2))

@@ -9,8 +9,9 @@ is not an armkit cell, or is damaged, is refused with :class:`~armkit.errors.Cel
 never written to. A cell exports to plain files (the YAML cell description, ``.val``
 programs, CSV samples) and imports back unchanged. The API is SI (m, rad, s).
 
-The store imports only :mod:`armkit.spatial` and :mod:`armkit.model`: callers pass in the
-poses and joints; it never runs kinematics. See ``docs/cell.md`` and ``docs/teach.md``.
+The store imports only :mod:`armkit.spatial`, :mod:`armkit.model` and :mod:`armkit.cell`
+(``CellStore.to_cell()`` returns the SI :class:`armkit.cell.Cell`): callers pass in the poses
+and joints; it never runs kinematics. See ``docs/cell.md`` and ``docs/teach.md``.
 
 >>> import os, tempfile
 >>> import numpy as np

@@ -18,6 +18,7 @@ import os
 from collections.abc import Iterator, Mapping
 from typing import Any
 
+from armkit.cell import Cell, CellPath, cell_from_mapping
 from armkit.errors import CellError, ParameterError, UnknownNameError
 from armkit.store import _units
 from armkit.store._common import check_name, dumps, loads, now, who
@@ -226,9 +227,9 @@ class CellStore(LocationsMixin, HistoryMixin):
 
     # ------------------------------------------------------------------ description
     def description(self) -> dict[str, Any]:
-        """The cell as a cell description dict (issue-7 YAML format), ready for
-        ``armkit.controller.load_cell``: ``armkit_cell``, ``robot``, ``units``,
-        ``locations`` and the setup sections.
+        """The cell as a cell description dict (issue-7 YAML format, in the cell's units):
+        ``armkit_cell``, ``robot``, ``units``, ``locations`` and the setup sections (the SI
+        record is :meth:`to_cell`).
 
         >>> import tempfile, os
         >>> from armkit.store import open as open_cell
@@ -250,12 +251,28 @@ class CellStore(LocationsMixin, HistoryMixin):
             out.update(self.setup)
         return out
 
+    def to_cell(self) -> Cell:
+        """The cell as the SI record :class:`armkit.cell.Cell`, read in one snapshot: the
+        description's locations and setup, the paths, and the cell's robot (which may be
+        stored in the cell, not in the zoo) as ``robot_model``. What
+        :func:`armkit.cell.load_cell` returns for a store.
 
-    def to_cell(self) -> dict[str, Any]:
-        """The cell description dict (as :meth:`description`), for code that builds a
-        controller cell from any object with ``to_cell()`` (``armkit.val`` does:
-        ``load_cell(store.to_cell())``)."""
-        return self.description()
+        >>> import tempfile, os
+        >>> from armkit.store import open as open_cell
+        >>> cell = open_cell(os.path.join(tempfile.mkdtemp(), "c.db"))
+        >>> cell.set_robot("planar2")
+        >>> _ = cell.save_location("#A", joints=[0.0, 0.5])
+        >>> _ = cell.save_path("ROUND", ["#A"])
+        >>> c = cell.to_cell()
+        >>> c.values("RR")["#A"].tolist(), c.paths[0].points, c.robot_model.name
+        ([0.0, 0.5], ('#A',), 'planar2')
+        """
+        with self._db.read():
+            desc = self.description()
+            paths = tuple(CellPath(p.name, tuple(pp.location for pp in p.points))
+                          for p in self.paths())
+            robot = None if self.robot_name is None else self.robot()
+        return cell_from_mapping(desc, "cell", paths=paths, robot_model=robot)
 
 
 __all__ = ["CellStore"]

@@ -42,8 +42,8 @@ def load_any(path: str | os.PathLike[str]) -> dict[str, Any]:
     """The cell description (a dict in the issue-7 YAML format) from a YAML file, an
     exported directory, or a SQLite work cell; what ``--cell`` accepts everywhere.
 
-    Give the dict to ``armkit.controller.load_cell``. A relative robot file path in it is
-    made absolute (relative to the YAML file's folder).
+    :func:`armkit.cell.load_cell` reads the same sources into the SI cell record. A relative
+    robot file path in the dict is made absolute (relative to the YAML file's folder).
 
     Raises
     ------

@@ -25,54 +25,39 @@ __all__ = ["Session", "is_store_path", "read_source", "resolve_cell", "resolve_r
 
 def resolve_robot(robot: Any, cell: Any = None) -> Any:
     """A Robot from None (the cell's robot, else the PUMA 560), a zoo name, a robot file
-    path or a Robot.
+    path or a Robot (:func:`armkit.cell.resolve_robot`).
 
     >>> resolve_robot(None).name
     'puma560'
     """
-    if robot is None:
-        robot = getattr(cell, "robot", None) or "puma560"
-    if isinstance(robot, (str, os.PathLike)):
-        from armkit.models import resolve
+    from armkit.cell import resolve_robot as resolve
 
-        return resolve(robot)       # a robot file, else a zoo name (the error lists the zoo)
-    return robot
+    return resolve(robot, cell)
 
 
 def is_store_path(cell: Any) -> bool:
-    """True when ``cell`` is the path of a work-cell store (an armkit SQLite cell file).
+    """True when ``cell`` is the path of a work-cell store (:func:`armkit.cell.is_store_path`).
 
     >>> is_store_path("examples/cells/pick_and_place.yaml"), is_store_path(None)
     (False, False)
     """
-    if not isinstance(cell, (str, os.PathLike)) or "\n" in str(cell) or str(cell).lower(
-            ).endswith((".yaml", ".yml")) or not Path(cell).is_file():
-        return False
-    from armkit import store
+    from armkit.cell import is_store_path as is_store
 
-    return store.is_cell_file(cell)
+    return is_store(cell)
 
 
 def resolve_cell(cell: Any) -> Any:
-    """A loaded Cell from None, a YAML path or text, a mapping, a Cell, a work-cell store
-    (an object with a ``to_cell()`` method, such as ``armkit.store.open(path)``) or the path
-    of a store's file.
+    """A loaded Cell from None, or any cell source :func:`armkit.cell.load_cell` takes (a
+    YAML path or text, a mapping, an exported folder, a work-cell store or its file's path,
+    a Cell).
 
     >>> resolve_cell({"locations": {"P": [500, 0, 300, 0, 180, 0]}}).location("p").kind
     'pose'
     """
-    from armkit.controller import load_cell
+    from armkit.cell import Cell, load_cell
 
-    if cell is None:
-        return None
-    if is_store_path(cell):                    # a work-cell store (SQLite)
-        from armkit import store
-
-        with store.open(cell, create=False) as st:
-            return load_cell(st.to_cell())
-    to_cell = getattr(cell, "to_cell", None)
-    if callable(to_cell):
-        cell = to_cell()
+    if cell is None or isinstance(cell, Cell):
+        return cell
     return load_cell(cell)
 
 
@@ -105,10 +90,11 @@ class Session:
     ----------
     robot : Robot, zoo name, robot file or None
         None: the cell's robot, else the PUMA 560.
-    cell : cell path, mapping, Cell, store or None
-        A work-cell store (its file's path, or an open ``armkit.store.CellStore``) gives
-        its locations and paths, and its robot (which may be stored in the cell, not in
-        the zoo) when ``robot`` is None.
+    cell : Cell, cell path, mapping, store or None
+        Any source :func:`armkit.cell.load_cell` takes, or the Cell it loaded (a command
+        opens its cell once and hands the record on). A work-cell store (its file's path,
+        or an open ``armkit.store.CellStore``) gives its locations and paths, and its
+        robot (which may be stored in the cell, not in the zoo) when ``robot`` is None.
     speed : float
         Monitor speed, percent.
     sample_dt, max_time : float
@@ -129,24 +115,15 @@ class Session:
                  max_instructions: int = DEFAULT_MAX_INSTRUCTIONS) -> None:
         from armkit.controller import Controller
 
-        paths: list[Any] = []
-        if is_store_path(cell):
-            from armkit import store
-
-            with store.open(cell, create=False) as st:
-                c, rob, paths = self._from_store(st, robot)
-        elif callable(getattr(cell, "to_cell", None)) and callable(getattr(cell, "paths", None)):
-            c, rob, paths = self._from_store(cell, robot)
-        else:
-            c, rob = resolve_cell(cell), robot
-        self.robot = resolve_robot(rob, c)
+        c = resolve_cell(cell)            # opened here, unless the caller passed the Cell
+        self.robot = resolve_robot(robot, c)
         self.ctl = Controller(self.robot, c, speed=speed, sample_dt=sample_dt,
                               max_time=max_time)
         self.locations: dict[str, L.Value] = {}
         for k, v in self.ctl.locations.items():
             self.locations[k] = (L.PrecisionPoint(np.asarray(v, dtype=float))
                                  if k.startswith("#") or np.ndim(v) == 1 else np.asarray(v))
-        self.add_paths(paths)
+        self.add_paths(c.paths if c is not None else ())
         self.reals: dict[str, float] = {}
         self.unit = isa.Unit({}, "")
         self.sources: dict[str, str] = {}
@@ -155,22 +132,13 @@ class Session:
         self.typed: list[tuple[float, int, str]] = []
         self.last: Outcome | None = None
 
-    @staticmethod
-    def _from_store(st: Any, robot: Any) -> tuple[Any, Any, list[Any]]:
-        """(Cell, robot, paths) of an open work-cell store."""
-        from armkit.controller import load_cell
-
-        if robot is None and st.robot_name is not None:
-            robot = st.robot()
-        return load_cell(st.to_cell()), robot, list(st.paths())
-
     def add_paths(self, paths: Any) -> None:
-        """Add a work-cell store's paths (``armkit.store.Path`` records, whose points name
-        locations already in the session) as VAL paths; a point that names no location
-        of the session is left out."""
+        """Add a work cell's paths (``armkit.cell.CellPath`` records, or the store's
+        ``armkit.store.Path`` records, whose points name locations already in the session)
+        as VAL paths; a point that names no location of the session is left out."""
         for p in paths:
-            pts = [self.locations[pp.location.upper()] for pp in p.points
-                   if pp.location.upper() in self.locations]
+            names = [pp if isinstance(pp, str) else pp.location for pp in p.points]
+            pts = [self.locations[n.upper()] for n in names if n.upper() in self.locations]
             pts = [v for v in pts if not isinstance(v, L.Path)]
             if pts:
                 self.locations[p.name.upper()] = L.Path(tuple(pts))

@@ -1,0 +1,317 @@
+"""Reading a cell description (the YAML format of ``docs/cell.md``, as a mapping) into a
+:class:`~armkit.cell.records.Cell`, checking every key: an error names the source, the key
+and what was expected.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any, NoReturn
+
+import numpy as np
+
+from armkit.cell.force import ForceSpec, parse_force
+from armkit.cell.records import (
+    FORMAT_VERSION,
+    Cell,
+    GripperSpec,
+    InputSpec,
+    Location,
+    PartSpec,
+)
+from armkit.errors import CellError
+from armkit.spatial import zyz2tr
+from armkit.units import ANGLE as ANGLE_UNITS
+from armkit.units import LENGTH as LENGTH_UNITS
+
+__all__ = ["Reader", "cell_from_mapping", "read_yaml"]
+
+
+class Reader:
+    """Converts a raw cell description in its units to SI, naming the key at fault in every
+    error (``CellError: SOURCE: KEY: why``).
+
+    >>> r = Reader({"units": {"length": "mm", "angle": "deg"}}, "cell")
+    >>> r.pose("p", [500, 0, 300])[:3, 3].tolist()
+    [0.5, 0.0, 0.3]
+    """
+
+    def __init__(self, raw: Mapping[str, Any], source: str) -> None:
+        self.raw = raw
+        self.source = source
+        units = raw.get("units", {}) or {}
+        if not isinstance(units, Mapping):
+            self.fail("units", f"expected a mapping like {{length: mm, angle: deg}}, "
+                               f"got {units!r}")
+        lu, au = units.get("length", "mm"), units.get("angle", "deg")
+        if lu not in LENGTH_UNITS:
+            self.fail("units.length", f"expected one of {sorted(LENGTH_UNITS)}, got {lu!r}")
+        if au not in ANGLE_UNITS:
+            self.fail("units.angle", f"expected one of {sorted(ANGLE_UNITS)}, got {au!r}")
+        self.L = LENGTH_UNITS[lu]
+        self.A = ANGLE_UNITS[au]
+        self.units = (str(lu), str(au))
+
+    def fail(self, key: str, why: str) -> NoReturn:
+        raise CellError(f"{self.source}: {key}: {why}")
+
+    def number(self, key: str, v: Any, *, positive: bool = False, nonneg: bool = False
+               ) -> float:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            self.fail(key, f"expected a finite number, got {v!r}")
+        x = float(v)
+        if positive and x <= 0:
+            self.fail(key, f"expected a number > 0, got {v!r}")
+        if nonneg and x < 0:
+            self.fail(key, f"expected a number >= 0, got {v!r}")
+        return x
+
+    def numbers(self, key: str, v: Any, count: int | None = None) -> np.ndarray:
+        if not isinstance(v, (list, tuple)):
+            self.fail(key, f"expected a list of numbers, got {v!r}")
+        vals = np.array([self.number(f"{key}[{i}]", x) for i, x in enumerate(v)])
+        if count is not None and vals.size != count:
+            self.fail(key, f"expected {count} numbers, got {vals.size}")
+        return vals
+
+    def pose(self, key: str, v: Any) -> np.ndarray:
+        """[x, y, z, o, a, t] (ZYZ) or [x, y, z] (o = a = t = 0) in the cell's units."""
+        vals = self.numbers(key, v)
+        if vals.size not in (3, 6):
+            self.fail(key, f"expected [x, y, z, o, a, t] (6 numbers) or [x, y, z], got "
+                           f"{vals.size} numbers")
+        oat = vals[3:] * self.A if vals.size == 6 else np.zeros(3)
+        return zyz2tr(oat, vals[:3] * self.L)
+
+    def location(self, name: str, v: Any) -> Location:
+        key = f"locations.{name}"
+        if isinstance(v, Mapping):
+            if "joints" in v:
+                return Location(name, "joints", self.numbers(f"{key}.joints", v["joints"]),
+                                self.A, self.L)
+            if "trans" in v:
+                return Location(name, "pose", self.pose(f"{key}.trans", v["trans"]))
+            self.fail(key, "expected a list [x, y, z, o, a, t], {trans: [...]} or "
+                           "{joints: [...]}")
+        if name.startswith("#"):
+            return Location(name, "joints", self.numbers(key, v), self.A, self.L)
+        return Location(name, "pose", self.pose(key, v))
+
+    def port(self, key: str, v: Any) -> int:
+        try:
+            n = int(v)
+        except (TypeError, ValueError):
+            n = -1
+        if isinstance(v, bool) or n < 1 or (isinstance(v, float) and v != n):
+            self.fail(key, f"expected a signal number >= 1, got {v!r}")
+        return n
+
+
+def _events(r: Reader, key: str, v: Any) -> tuple[tuple[float, bool], ...]:
+    if not isinstance(v, (list, tuple)):
+        r.fail(key, f"expected a list of {{at: s, on: true|false}}, got {v!r}")
+    out = []
+    for i, e in enumerate(v):
+        if not isinstance(e, Mapping) or "at" not in e:
+            r.fail(f"{key}[{i}]", f"expected {{at: s, on: true|false}}, got {e!r}")
+        on = e.get("on", e.get(True, True))  # YAML 1.1 reads a bare `on:` key as True
+        if not isinstance(on, bool):
+            r.fail(f"{key}[{i}].on", f"expected true or false, got {on!r}")
+        out.append((r.number(f"{key}[{i}].at", e["at"], nonneg=True), on))
+    out.sort(key=lambda x: x[0])
+    return tuple(out)
+
+
+def _input(r: Reader, key: str, v: Any) -> InputSpec:
+    if isinstance(v, Mapping):
+        if "follows" in v:
+            return InputSpec("follows", output=r.port(f"{key}.follows", v["follows"]),
+                             delay=r.number(f"{key}.delay", v.get("delay", 0.0), nonneg=True),
+                             invert=bool(v.get("invert", False)))
+        if "sensor" in v:
+            return InputSpec("sensor", location=str(v["sensor"]).upper())
+        if "events" in v:
+            init = v.get("initial", False)
+            if not isinstance(init, bool):
+                r.fail(f"{key}.initial", f"expected true or false, got {init!r}")
+            return InputSpec("schedule", events=_events(r, f"{key}.events", v["events"]),
+                             initial=init)
+        r.fail(key, "expected a list of {at, on} events, {events: [...], initial: ...}, "
+                    "{follows: output, delay: s} or {sensor: LOCATION}")
+    return InputSpec("schedule", events=_events(r, key, v))
+
+
+def _part(r: Reader, key: str, v: Any, locations: dict[str, Location],
+          inputs: dict[int, InputSpec]) -> PartSpec:
+    if not isinstance(v, Mapping) or "name" not in v or "at" not in v:
+        r.fail(key, f"expected {{name: ..., at: LOCATION or [x, y, z, o, a, t], ...}}, "
+                    f"got {v!r}")
+    at = v["at"]
+    if isinstance(at, str):
+        loc = locations.get(at.upper())
+        if loc is None or loc.kind != "pose":
+            r.fail(f"{key}.at", f"expected a transformation location of the cell, got {at!r} "
+                                f"(known: {sorted(k for k in locations if k[0] != '#')})")
+        pose, at_name = loc.value, at.upper()
+    else:
+        pose, at_name = r.pose(f"{key}.at", at), None
+    size = r.numbers(f"{key}.size", v.get("size", [40, 40, 40]), 3) * r.L
+    if np.any(size <= 0):
+        r.fail(f"{key}.size", "expected three sizes > 0")
+    tol = r.number(f"{key}.grasp_tolerance", v.get("grasp_tolerance", 10.0 * 1e-3 / r.L),
+                   positive=True) * r.L
+    arrive = v.get("arrive", 0.0)
+    at_t, after, delay = 0.0, None, 0.0
+    if isinstance(arrive, Mapping):
+        if "after" in arrive:
+            after = str(arrive["after"])
+            delay = r.number(f"{key}.arrive.delay", arrive.get("delay", 0.0), nonneg=True)
+        else:
+            at_t = r.number(f"{key}.arrive.at", arrive.get("at", 0.0), nonneg=True)
+        if "input" in arrive:
+            n = r.port(f"{key}.arrive.input", arrive["input"])
+            if at_name is None:
+                r.fail(f"{key}.arrive.input", "a sensed part needs a named location in `at`")
+            inputs.setdefault(n, InputSpec("sensor", location=at_name))
+    else:
+        at_t = r.number(f"{key}.arrive", arrive, nonneg=True)
+    return PartSpec(str(v["name"]), at_name, pose, size, tol, at_t, after, delay)
+
+
+def _feeder(r: Reader, key: str, v: Any, locations: dict[str, Location],
+            inputs: dict[int, InputSpec]) -> list[PartSpec]:
+    if not isinstance(v, Mapping) or "at" not in v:
+        r.fail(key, f"expected {{name, at: LOCATION, count, first, interval, ...}}, got {v!r}")
+    count = v.get("count", 1)
+    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+        r.fail(f"{key}.count", f"expected a whole number >= 1, got {count!r}")
+    base = str(v.get("name", "part"))
+    first = r.number(f"{key}.first", v.get("first", 0.0), nonneg=True)
+    interval = r.number(f"{key}.interval", v.get("interval", 0.0), nonneg=True)
+    common = {k: v[k] for k in ("at", "size", "grasp_tolerance") if k in v}
+    out = []
+    for i in range(count):
+        arrive: dict[str, Any] = ({"at": first} if i == 0 else
+                                  {"after": f"{base}-{i}", "delay": interval})
+        if "sensor" in v:
+            arrive["input"] = v["sensor"]
+        out.append(_part(r, f"{key}", {"name": f"{base}-{i + 1}", "arrive": arrive, **common},
+                         locations, inputs))
+    return out
+
+
+def read_yaml(text: str, where: str) -> Any:
+    """The YAML document ``text`` (``where`` names it in the error).
+
+    >>> read_yaml("a: [1, 2]", "cell text")
+    {'a': [1, 2]}
+    """
+    import yaml
+
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise CellError(f"{where}: not valid YAML: {exc}") from None
+
+
+def _force(r: Reader, raw: Any, locations: dict[str, Location]) -> ForceSpec | None:
+    """The ``force:`` section (contact model for force sensing), or None."""
+    if raw is None:
+        return None
+    return parse_force(r, raw, locations)
+
+
+def _mapping(r: Reader, raw: Mapping[str, Any], key: str) -> Mapping[Any, Any]:
+    v = raw.get(key)
+    if v is None:
+        return {}
+    if not isinstance(v, Mapping):
+        r.fail(key, f"expected a mapping, got {v!r}")
+    return v
+
+
+def _sequence(r: Reader, raw: Mapping[str, Any], key: str) -> list[Any]:
+    v = raw.get(key)
+    if v is None:
+        return []
+    if not isinstance(v, (list, tuple)):
+        r.fail(key, f"expected a list, got {v!r}")
+    return list(v)
+
+
+def cell_from_mapping(raw: Mapping[str, Any], source: str = "cell", **fields: Any) -> Cell:
+    """Validate a cell description (a mapping in the YAML format, in its own units) and build
+    the :class:`Cell` in SI units; ``fields`` sets the fields a description has no key for
+    (``paths``, ``robot_model``: a SQLite work cell gives them).
+
+    Raises
+    ------
+    CellError
+        A malformed description: the message names ``source``, the key and what was expected.
+
+    >>> float(cell_from_mapping({"locations": {"a": [500, 0, 300]}}).location("A").value[2, 3])
+    0.3
+    >>> cell_from_mapping({"floor": 0}, "my.yaml")
+    Traceback (most recent call last):
+    ...
+    armkit.errors.CellError: my.yaml: unknown key(s) ['floor']; known: [...]
+    """
+    if not isinstance(raw, Mapping):
+        raise CellError(f"{source}: expected a mapping at the top level, got "
+                        f"{type(raw).__name__}")
+    version = raw.get("armkit_cell", FORMAT_VERSION)
+    if version != FORMAT_VERSION:
+        raise CellError(f"{source}: armkit_cell: expected {FORMAT_VERSION}, got {version!r}")
+    known = {"armkit_cell", "name", "description", "robot", "units", "locations", "inputs",
+             "force",
+             "gripper", "parts", "feeders", "floor_z", "wait_timeout", "tool", "base"}
+    extra = set(raw) - known
+    if extra:
+        raise CellError(f"{source}: unknown key(s) {sorted(map(str, extra))}; known: "
+                        f"{sorted(known)}")
+    r = Reader(raw, source)
+    locations: dict[str, Location] = {}
+    for k, v in _mapping(r, raw, "locations").items():
+        key = str(k).upper()
+        if key in locations:
+            r.fail(f"locations.{k}", "defined twice (names are case-insensitive)")
+        locations[key] = r.location(key, v)
+    inputs: dict[int, InputSpec] = {}
+    for k, v in _mapping(r, raw, "inputs").items():
+        inputs[r.port(f"inputs.{k}", k)] = _input(r, f"inputs.{k}", v)
+    g = _mapping(r, raw, "gripper")
+    sig = {}
+    for s, default in (("open_signal", 5), ("close_signal", 6)):
+        val = g.get(s, default)
+        sig[s] = None if val is None else r.port(f"gripper.{s}", val)
+    gripper = GripperSpec(
+        sig["open_signal"], sig["close_signal"],
+        r.number("gripper.max_gap", g.get("max_gap", 0.08 / r.L), positive=True) * r.L,
+        r.number("gripper.speed_s", g.get("speed_s", 0.2), nonneg=True),
+        r.number("gripper.max_force", g.get("max_force", 100.0), positive=True))
+    parts: list[PartSpec] = []
+    for i, p in enumerate(_sequence(r, raw, "parts")):
+        parts.append(_part(r, f"parts[{i}]", p, locations, inputs))
+    for i, f in enumerate(_sequence(r, raw, "feeders")):
+        parts.extend(_feeder(r, f"feeders[{i}]", f, locations, inputs))
+    names = [p.name for p in parts]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        r.fail("parts", f"part names must be unique; repeated: {dup}")
+    for p in parts:
+        if p.arrive_after is not None and p.arrive_after not in names:
+            r.fail(f"parts.{p.name}.arrive.after", f"no part named {p.arrive_after!r}")
+    for n, spec in inputs.items():
+        if spec.kind == "sensor" and spec.location not in locations:
+            r.fail(f"inputs.{n}.sensor", f"no location {spec.location!r} in the cell")
+    robot = raw.get("robot")
+    return Cell(
+        locations=locations, inputs=inputs, gripper=gripper, parts=tuple(parts),
+        floor_z=(None if raw.get("floor_z") is None
+                 else r.number("floor_z", raw["floor_z"]) * r.L),
+        wait_timeout=r.number("wait_timeout", raw.get("wait_timeout", 60.0), positive=True),
+        robot=None if robot is None else str(robot),
+        tool=None if raw.get("tool") is None else r.pose("tool", raw["tool"]),
+        base=None if raw.get("base") is None else r.pose("base", raw["base"]),
+        name=str(raw.get("name", "")), description=str(raw.get("description", "")),
+        units=r.units, force=_force(r, raw.get("force"), locations), **fields)
