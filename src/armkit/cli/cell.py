@@ -41,9 +41,8 @@ def _open(args: argparse.Namespace) -> Any:
 
 def cmd_init(args: argparse.Namespace) -> int:
     from armkit import store
-    from armkit.store._db import identify
 
-    kind = identify(args.cell)
+    kind = store.identify(args.cell)
     if kind == "armkit":
         raise CellError(f"{args.cell} is already an armkit cell (see 'armkit cell show "
                         f"--cell {args.cell}')")
@@ -235,9 +234,9 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 def cmd_import(args: argparse.Namespace) -> int:
     from armkit import store
-    from armkit.controller import load_cell
+    from armkit.cell import load_cell
 
-    # the description must also load in the controller (its inputs, gripper, parts ...)
+    # the description must also load as a cell (its inputs, gripper, parts ...)
     load_cell(store.load_any(args.source))
     with store.import_cell(args.source, args.cell, replace=args.replace) as cell:
         info = _summary(cell)

@@ -106,53 +106,66 @@ def plot_run(result: Any, robot: Any, path: str) -> None:
     plt.close(fig)
 
 
-def _stored_program(cell: Any, name: str) -> str | None:
-    """The source of program ``name`` stored in the SQLite cell, or None."""
+def _stored_program(store: Any, name: str) -> str | None:
+    """The source of program ``name`` stored in the open SQLite cell ``store``, or None."""
     import os
 
-    from armkit.val.session import is_store_path
+    from armkit.errors import UnknownNameError
 
-    if cell is None or os.path.exists(name) or not is_store_path(cell):
+    if store is None or os.path.exists(name):
         return None
-    from armkit import store
+    try:
+        return store.program(name).source
+    except UnknownNameError:
+        return None
+
+
+def save_run(store: Any, s: Any, result: Any, program: str, text: str) -> int:
+    """Save a run in the open SQLite cell ``store``; returns the run id. When the cell
+    holds the program that ran with the same text (as the monitor's STORE keeps it), the
+    run records that version."""
     from armkit.errors import UnknownNameError
 
-    with store.open(cell, create=False) as c:
+    source = text
+    if program in s.sources:
+        own = s.program_source(program)
         try:
-            return c.program(name).source
-        except UnknownNameError:
-            return None
-
-
-def save_run(cell: str, s: Any, result: Any, program: str, text: str) -> int:
-    """Save a run in the SQLite cell ``cell``; returns the run id. When the cell holds
-    the program that ran with the same text (as the monitor's STORE keeps it), the run
-    records that version."""
-    from armkit import store
-    from armkit.errors import UnknownNameError
-
-    with store.open(cell, create=False) as c:
-        source = text
-        if program in s.sources:
-            own = s.program_source(program)
-            try:
-                if any(p.source == own for p in c.program_versions(program)):
-                    source = own
-            except UnknownNameError:       # the cell does not hold this program
-                pass
-        return c.save_run_result(result, program=program, source=source, robot=s.robot.name)
+            if any(p.source == own for p in store.program_versions(program)):
+                source = own
+        except UnknownNameError:           # the cell does not hold this program
+            pass
+    return store.save_run_result(result, program=program, source=source, robot=s.robot.name)
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    """Check and run the program; a SQLite cell is opened once, for the whole command."""
+    import contextlib
+
+    from armkit.cell import is_store_path
     from armkit.cli._common import output_file
-    from armkit.val.session import Session, is_store_path, read_source
 
     output_file(args.plot)                 # a bad output path is bad input, found before the run
     output_file(getattr(args, "animate", None), "--animate")
+    with contextlib.ExitStack() as stack:
+        st = None
+        if is_store_path(args.cell):
+            from armkit import store
+
+            st = stack.enter_context(store.open(args.cell, create=False))
+        return _run(args, st)
+
+
+def _run(args: argparse.Namespace, st: Any) -> int:
+    """``armkit run`` with the cell's store ``st`` open (None when --cell is no store): the
+    cell is loaded once, here, and the Cell and its robot go to the session and the plots."""
+    from armkit.cell import load_cell, resolve_robot
+    from armkit.val.session import Session, read_source
+
     try:
-        s = Session(args.robot, args.cell, speed=args.speed,
-                    max_instructions=args.max_instructions)
-        stored = _stored_program(args.cell, str(args.program))
+        cell = None if args.cell is None else load_cell(st if st is not None else args.cell)
+        robot = resolve_robot(args.robot, cell)
+        s = Session(robot, cell, speed=args.speed, max_instructions=args.max_instructions)
+        stored = _stored_program(st, str(args.program))
         if str(args.program).lower().endswith(".aml"):      # AML: same engine, same result
             from armkit.aml import read_source as read_aml
             from armkit.aml import run_in
@@ -172,14 +185,14 @@ def cmd_run(args: argparse.Namespace) -> int:
             print_json({"ok": False, "status": "error", "error": _error_json(e)})
         print(f"armkit: error: {args.program}: {e}", file=sys.stderr)
         return EXIT_BAD
-    run_id = save_run(args.cell, s, result, name, text) if is_store_path(args.cell) else None
+    run_id = save_run(st, s, result, name, text) if st is not None else None
     if args.plot:
         plot_run(result, s.robot, args.plot)
         print(f"armkit run: plot written to {args.plot}", file=sys.stderr)
     if args.animate:
         from armkit.plot.animate import animate_run
 
-        anim = animate_run(result, args.animate, robot=s.robot, cell=args.cell)
+        anim = animate_run(result, args.animate, robot=s.robot, cell=cell)
         print(f"armkit run: animation {anim.path}: {anim.frames} frames", file=sys.stderr)
     if args.json:
         print_json({**result_json(result, s.robot), "run_id": run_id})

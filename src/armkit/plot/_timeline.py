@@ -104,7 +104,7 @@ class RunTimeline:
 
 
 def _robot_for(result: Any, robot: Any, cell: Any) -> Any:
-    from armkit.val.session import resolve_robot
+    from armkit.cell import resolve_robot
 
     robot = resolve_robot(robot if robot is not None else getattr(result, "robot", None),
                           cell)
@@ -118,7 +118,8 @@ def _robot_for(result: Any, robot: Any, cell: Any) -> Any:
 def run_timeline(result: Any, *, robot: Any = None, cell: Any = None) -> RunTimeline:
     """Build the :class:`RunTimeline` of a run result (``robot``: the robot it ran on, a
     Robot, zoo name or robot file, default the cell's robot, else the PUMA 560; ``cell``:
-    the cell it ran in, as ``armkit.val.run`` takes it, for part sizes and arrivals).
+    the cell it ran in: the loaded :class:`armkit.cell.Cell`, or any source
+    :func:`armkit.cell.load_cell` takes, for part sizes and arrivals).
 
     Examples
     --------
@@ -128,11 +129,9 @@ def run_timeline(result: Any, *, robot: Any = None, cell: Any = None) -> RunTime
     >>> tl.line_text(0.1), tl.line_text(tl.duration)
     ('line 1: DMOVE (J1, 30)', 'line 2: DELAY 1')
     """
-    loaded = None
-    if cell is not None:
-        from armkit.val.session import resolve_cell
+    from armkit.cell import Cell, load_cell
 
-        loaded = resolve_cell(cell)
+    loaded = cell if cell is None or isinstance(cell, Cell) else load_cell(cell)
     robot = _robot_for(result, robot, loaded)
     tr = result.trajectory
     t = np.asarray(tr.t, dtype=np.float64)

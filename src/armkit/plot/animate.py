@@ -379,8 +379,9 @@ def animate_run(result: Any, path: object, *, fps: float = 15.0, max_frames: int
         defaults gets 150 frames).
     robot : Robot or str, optional
         The robot the program ran on (default PUMA 560, VAL's default).
-    cell : path, mapping or Cell, optional
-        The cell it ran in: gives the parts' sizes and arrival times.
+    cell : Cell, path or mapping, optional
+        The cell it ran in (the loaded :class:`armkit.cell.Cell`, or any source
+        :func:`armkit.cell.load_cell` takes): gives the parts' sizes and arrival times.
     title : str, optional
     locations : bool
         Mark the run's named transformations.

@@ -27,7 +27,8 @@ from __future__ import annotations
 
 import os
 
-from armkit.store._db import SCHEMA_VERSION, identify
+from armkit.store._db import SCHEMA_VERSION
+from armkit.store._db import identify as _identify
 from armkit.store.cell import CellStore
 from armkit.store.export import export_cell
 from armkit.store.files import cell_robot, load_any, read_description
@@ -75,13 +76,25 @@ def open(path: str | os.PathLike[str] = DEFAULT_PATH, *, create: bool = True,
     return CellStore(path, create=create, check=check, timeout=timeout)
 
 
+def identify(path: str | os.PathLike[str]) -> str:
+    """What the file at ``path`` is, from its header alone (nothing is opened for writing):
+    ``"missing"``, ``"empty"`` (zero bytes), ``"armkit"`` (an armkit cell), ``"sqlite"``
+    (another SQLite database) or ``"other"``.
+
+    >>> import tempfile
+    >>> identify(tempfile.mkdtemp() + "/nothing.db")
+    'missing'
+    """
+    return _identify(path)
+
+
 def is_cell_file(path: str | os.PathLike[str]) -> bool:
     """True when ``path`` is an armkit SQLite cell (from its header; cheap).
 
     >>> is_cell_file("no/such/file.db")
     False
     """
-    return identify(path) == "armkit"
+    return _identify(path) == "armkit"
 
 
 def import_cell(source: str | os.PathLike[str], path: str | os.PathLike[str] = DEFAULT_PATH,
@@ -135,6 +148,7 @@ __all__ = [
     "RunInfo",
     "cell_robot",
     "export_cell",
+    "identify",
     "import_cell",
     "is_cell_file",
     "load_any",
