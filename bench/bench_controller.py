@@ -77,7 +77,8 @@ def main(argv: Sequence[str] | None = None) -> None:
     args = bench_args(argv, __doc__ or "")
     rounds = 3 if args.quick else 7
     from armkit import val
-    from armkit.controller import Controller, load_cell
+    from armkit.cell import load_cell
+    from armkit.controller import Controller
     from armkit.models import get
 
     puma = get("puma560")

@@ -69,7 +69,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     args = bench_args(argv, __doc__ or "")
     rounds = 3 if args.quick else 7
     from armkit import val
-    from armkit.controller import load_cell
+    from armkit.cell import load_cell
     from armkit.models import get
     from armkit.val.checker import check_source
 
