@@ -35,7 +35,7 @@ def sources(tmp_path):
 
 def test_every_source_gives_the_same_cell(sources):
     want = load_cell(PAL)
-    for name, src in sources.items():
+    for src in sources.values():
         _same(load_cell(src), want)
     with store.open(sources["store path"], create=False) as st:
         got = load_cell(st)
