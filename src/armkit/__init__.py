@@ -13,7 +13,7 @@ import importlib as _importlib
 __version__ = "0.1.0"
 
 _SUBMODULES = {
-    "errors", "units", "spatial", "model", "models", "kinematics", "dynamics",
+    "errors", "units", "spatial", "model", "models", "cell", "kinematics", "dynamics",
     "trajectory", "metrics", "controller", "pendant", "val", "aml", "store", "plot", "cli",
 }
 _LAZY = {
