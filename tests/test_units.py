@@ -24,7 +24,7 @@ def test_tables_are_read_only() -> None:
 
 
 def test_the_readers_share_the_table() -> None:
-    from armkit.controller import cell
+    from armkit.cell import reader as cell
     from armkit.model import files
     from armkit.store import _units
     assert _units.LENGTH is LENGTH and _units.ANGLE is ANGLE
