@@ -176,7 +176,7 @@ def test_cell_force_section_round_trip() -> None:
 
 @pytest.mark.parametrize("force, text", [
     ([1, 2], "force: expected a mapping"),
-    ({"stiff": 1}, "force: unknown key(s) ['stiff']"),
+    ({"stiff": 1}, "force.stiff: unknown key"),
     ({"tip_stiffness": -1}, "force.tip_stiffness: expected a number > 0"),
     ({"surfaces": [{"at": [0, 0, 0]}]}, "force.surfaces[0]: expected {name, at"),
     ({"surfaces": [{"at": [0, 0, 0], "size": [1, 0, 1]}]},

@@ -100,10 +100,7 @@ def parse_force(r: Reader, raw: Any, locations: Mapping[str, Any]) -> ForceSpec:
     if not isinstance(raw, Mapping):
         r.fail("force", f"expected a mapping {{tip_stiffness, pinch_stiffness, surfaces, "
                         f"holes}}, got {raw!r}")
-    extra = set(raw) - {"tip_stiffness", "pinch_stiffness", "surfaces", "holes"}
-    if extra:
-        r.fail("force", f"unknown key(s) {sorted(map(str, extra))}; known: holes, "
-                        "pinch_stiffness, surfaces, tip_stiffness")
+    r.keys("force", raw, ("tip_stiffness", "pinch_stiffness", "surfaces", "holes"))
     k_tip = r.number("force.tip_stiffness", raw.get("tip_stiffness", DEFAULT_TIP_STIFFNESS
                                                     * r.L), positive=True) / r.L
     k_pinch = r.number("force.pinch_stiffness", raw.get(
@@ -128,6 +125,7 @@ def parse_force(r: Reader, raw: Any, locations: Mapping[str, Any]) -> ForceSpec:
         if "at" not in s or "size" not in s:
             r.fail(key, f"expected {{name, at: [x, y, z] (top-face centre), size: [sx, sy, "
                         f"sz]}}, got {dict(s)!r}")
+        r.keys(key, s, ("name", "at", "size"))
         size = r.numbers(f"{key}.size", s["size"], 3) * r.L
         if np.any(size <= 0):
             r.fail(f"{key}.size", "expected three sizes > 0")
@@ -139,6 +137,7 @@ def parse_force(r: Reader, raw: Any, locations: Mapping[str, Any]) -> ForceSpec:
         if "at" not in h or "diameter" not in h:
             r.fail(key, f"expected {{name, at: [x, y, z] or LOCATION (mouth centre), "
                         f"diameter, depth}}, got {dict(h)!r}")
+        r.keys(key, h, ("name", "at", "diameter", "depth"))
         d = r.number(f"{key}.diameter", h["diameter"], positive=True) * r.L
         depth = r.number(f"{key}.depth", h.get("depth", 1e9), positive=True) * r.L
         holes.append(Hole(str(h.get("name", f"hole-{i + 1}")), point(f"{key}.at", h["at"]),

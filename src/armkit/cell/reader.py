@@ -4,8 +4,9 @@ and what was expected.
 """
 from __future__ import annotations
 
+import difflib
 import math
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from typing import Any, NoReturn
 
 import numpy as np
@@ -26,6 +27,36 @@ from armkit.units import LENGTH as LENGTH_UNITS
 
 __all__ = ["Reader", "cell_from_mapping", "read_yaml"]
 
+#: the keys each section of a cell description may hold (docs/cell.md)
+TOP_KEYS = ("armkit_cell", "name", "description", "robot", "units", "locations", "inputs",
+            "force", "gripper", "parts", "feeders", "floor_z", "wait_timeout", "tool", "base")
+UNIT_KEYS = ("length", "angle")
+GRIPPER_KEYS = ("open_signal", "close_signal", "max_gap", "speed_s", "max_force")
+PART_KEYS = ("name", "at", "size", "grasp_tolerance", "arrive")
+ARRIVE_KEYS = ("at", "after", "delay", "input")
+FEEDER_KEYS = ("name", "at", "count", "first", "interval", "sensor", "size",
+               "grasp_tolerance")
+EVENT_KEYS = ("at", "on")
+
+
+def check_keys(source: str, key: str, v: Mapping[Any, Any], allowed: Iterable[str]) -> None:
+    """Refuse a key of mapping ``v`` (found at ``key``; "" for the top level of ``source``)
+    that is not in ``allowed``, naming its path and the nearest valid name.
+
+    >>> check_keys("c.yaml", "", {"locatoins": {}}, TOP_KEYS)
+    Traceback (most recent call last):
+    ...
+    armkit.errors.CellError: c.yaml: locatoins: unknown key (did you mean 'locations'?); known: ...
+    """
+    names = sorted(allowed)
+    for k in v:
+        if str(k) in names:
+            continue
+        path = f"{key}.{k}" if key else str(k)
+        near = difflib.get_close_matches(str(k), names, n=1, cutoff=0.6)
+        hint = f" (did you mean {near[0]!r}?)" if near else ""
+        raise CellError(f"{source}: {path}: unknown key{hint}; known: {', '.join(names)}")
+
 
 class Reader:
     """Converts a raw cell description in its units to SI, naming the key at fault in every
@@ -43,6 +74,7 @@ class Reader:
         if not isinstance(units, Mapping):
             self.fail("units", f"expected a mapping like {{length: mm, angle: deg}}, "
                                f"got {units!r}")
+        self.keys("units", units, UNIT_KEYS)
         lu, au = units.get("length", "mm"), units.get("angle", "deg")
         if lu not in LENGTH_UNITS:
             self.fail("units.length", f"expected one of {sorted(LENGTH_UNITS)}, got {lu!r}")
@@ -54,6 +86,16 @@ class Reader:
 
     def fail(self, key: str, why: str) -> NoReturn:
         raise CellError(f"{self.source}: {key}: {why}")
+
+    def keys(self, key: str, v: Mapping[Any, Any], allowed: Iterable[str]) -> None:
+        """Refuse a key of mapping ``v`` (at ``key``) not in ``allowed`` (:func:`check_keys`).
+
+        >>> Reader({}, "c.yaml").keys("gripper", {"close_signl": 6}, GRIPPER_KEYS)
+        Traceback (most recent call last):
+        ...
+        armkit.errors.CellError: c.yaml: gripper.close_signl: unknown key (did you mean 'close_signal'?); known: close_signal, max_force, max_gap, open_signal, speed_s
+        """
+        check_keys(self.source, key, v, allowed)
 
     def number(self, key: str, v: Any, *, positive: bool = False, nonneg: bool = False
                ) -> float:
@@ -86,6 +128,7 @@ class Reader:
     def location(self, name: str, v: Any) -> Location:
         key = f"locations.{name}"
         if isinstance(v, Mapping):
+            self.keys(key, v, ("joints",) if "joints" in v else ("trans",))
             if "joints" in v:
                 return Location(name, "joints", self.numbers(f"{key}.joints", v["joints"]),
                                 self.A, self.L)
@@ -114,6 +157,7 @@ def _events(r: Reader, key: str, v: Any) -> tuple[tuple[float, bool], ...]:
     for i, e in enumerate(v):
         if not isinstance(e, Mapping) or "at" not in e:
             r.fail(f"{key}[{i}]", f"expected {{at: s, on: true|false}}, got {e!r}")
+        r.keys(f"{key}[{i}]", {k: x for k, x in e.items() if k is not True}, EVENT_KEYS)
         on = e.get("on", e.get(True, True))  # YAML 1.1 reads a bare `on:` key as True
         if not isinstance(on, bool):
             r.fail(f"{key}[{i}].on", f"expected true or false, got {on!r}")
@@ -124,6 +168,8 @@ def _events(r: Reader, key: str, v: Any) -> tuple[tuple[float, bool], ...]:
 
 def _input(r: Reader, key: str, v: Any) -> InputSpec:
     if isinstance(v, Mapping):
+        r.keys(key, v, ("follows", "delay", "invert") if "follows" in v else ("sensor",)
+               if "sensor" in v else ("events", "initial"))
         if "follows" in v:
             return InputSpec("follows", output=r.port(f"{key}.follows", v["follows"]),
                              delay=r.number(f"{key}.delay", v.get("delay", 0.0), nonneg=True),
@@ -146,6 +192,7 @@ def _part(r: Reader, key: str, v: Any, locations: dict[str, Location],
     if not isinstance(v, Mapping) or "name" not in v or "at" not in v:
         r.fail(key, f"expected {{name: ..., at: LOCATION or [x, y, z, o, a, t], ...}}, "
                     f"got {v!r}")
+    r.keys(key, v, PART_KEYS)
     at = v["at"]
     if isinstance(at, str):
         loc = locations.get(at.upper())
@@ -163,6 +210,7 @@ def _part(r: Reader, key: str, v: Any, locations: dict[str, Location],
     arrive = v.get("arrive", 0.0)
     at_t, after, delay = 0.0, None, 0.0
     if isinstance(arrive, Mapping):
+        r.keys(f"{key}.arrive", arrive, ARRIVE_KEYS)
         if "after" in arrive:
             after = str(arrive["after"])
             delay = r.number(f"{key}.arrive.delay", arrive.get("delay", 0.0), nonneg=True)
@@ -182,6 +230,7 @@ def _feeder(r: Reader, key: str, v: Any, locations: dict[str, Location],
             inputs: dict[int, InputSpec]) -> list[PartSpec]:
     if not isinstance(v, Mapping) or "at" not in v:
         r.fail(key, f"expected {{name, at: LOCATION, count, first, interval, ...}}, got {v!r}")
+    r.keys(key, v, FEEDER_KEYS)
     count = v.get("count", 1)
     if isinstance(count, bool) or not isinstance(count, int) or count < 1:
         r.fail(f"{key}.count", f"expected a whole number >= 1, got {count!r}")
@@ -203,15 +252,24 @@ def _feeder(r: Reader, key: str, v: Any, locations: dict[str, Location],
 def read_yaml(text: str, where: str) -> Any:
     """The YAML document ``text`` (``where`` names it in the error).
 
+    A syntax error is one line: the file, the line and column, and what YAML found.
+
     >>> read_yaml("a: [1, 2]", "cell text")
     {'a': [1, 2]}
+    >>> read_yaml("a: [1, 2\\nb: 3", "c.yaml")
+    Traceback (most recent call last):
+    ...
+    armkit.errors.CellError: c.yaml: line 2, column 2: not valid YAML: expected ',' or ']', but got ':'
     """
     import yaml
 
     try:
         return yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        raise CellError(f"{where}: not valid YAML: {exc}") from None
+        mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+        what = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        where_in = "" if mark is None else f" line {mark.line + 1}, column {mark.column + 1}:"
+        raise CellError(f"{where}:{where_in} not valid YAML: {what}") from None
 
 
 def _force(r: Reader, raw: Any, locations: dict[str, Location]) -> ForceSpec | None:
@@ -254,7 +312,7 @@ def cell_from_mapping(raw: Mapping[str, Any], source: str = "cell", **fields: An
     >>> cell_from_mapping({"floor": 0}, "my.yaml")
     Traceback (most recent call last):
     ...
-    armkit.errors.CellError: my.yaml: unknown key(s) ['floor']; known: [...]
+    armkit.errors.CellError: my.yaml: floor: unknown key (did you mean 'floor_z'?); known: ...
     """
     if not isinstance(raw, Mapping):
         raise CellError(f"{source}: expected a mapping at the top level, got "
@@ -262,13 +320,7 @@ def cell_from_mapping(raw: Mapping[str, Any], source: str = "cell", **fields: An
     version = raw.get("armkit_cell", FORMAT_VERSION)
     if version != FORMAT_VERSION:
         raise CellError(f"{source}: armkit_cell: expected {FORMAT_VERSION}, got {version!r}")
-    known = {"armkit_cell", "name", "description", "robot", "units", "locations", "inputs",
-             "force",
-             "gripper", "parts", "feeders", "floor_z", "wait_timeout", "tool", "base"}
-    extra = set(raw) - known
-    if extra:
-        raise CellError(f"{source}: unknown key(s) {sorted(map(str, extra))}; known: "
-                        f"{sorted(known)}")
+    check_keys(source, "", raw, TOP_KEYS)
     r = Reader(raw, source)
     locations: dict[str, Location] = {}
     for k, v in _mapping(r, raw, "locations").items():
@@ -280,6 +332,7 @@ def cell_from_mapping(raw: Mapping[str, Any], source: str = "cell", **fields: An
     for k, v in _mapping(r, raw, "inputs").items():
         inputs[r.port(f"inputs.{k}", k)] = _input(r, f"inputs.{k}", v)
     g = _mapping(r, raw, "gripper")
+    r.keys("gripper", g, GRIPPER_KEYS)
     sig = {}
     for s, default in (("open_signal", 5), ("close_signal", 6)):
         val = g.get(s, default)
