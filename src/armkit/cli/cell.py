@@ -238,7 +238,8 @@ def cmd_import(args: argparse.Namespace) -> int:
 
     # the description must also load as a cell (its inputs, gripper, parts ...)
     load_cell(store.load_any(args.source))
-    with store.import_cell(args.source, args.cell, replace=args.replace) as cell:
+    with store.import_cell(args.source, args.cell, replace=args.replace,
+                           take_robot=args.take_robot) as cell:
         info = _summary(cell)
     if args.json:
         print_json(info)
@@ -287,3 +288,6 @@ def register(subparsers: Any) -> None:
                cmd_import)
     q.add_argument("source", help="exported folder or YAML cell description")
     q.add_argument("--replace", action="store_true", help="overwrite names already present")
+    q.add_argument("--take-robot", action="store_true",
+                   help="let the imported description change the cell's robot (refused "
+                   "otherwise)")

@@ -98,7 +98,7 @@ def is_cell_file(path: str | os.PathLike[str]) -> bool:
 
 
 def import_cell(source: str | os.PathLike[str], path: str | os.PathLike[str] = DEFAULT_PATH,
-                *, replace: bool = False) -> CellStore:
+                *, replace: bool = False, take_robot: bool = False) -> CellStore:
     """Import an exported folder (or a YAML cell description) into the cell at ``path``
     (created if missing), in one transaction; returns the open cell.
 
@@ -113,7 +113,7 @@ def import_cell(source: str | os.PathLike[str], path: str | os.PathLike[str] = D
     """
     cell = CellStore(path, create=True)
     try:
-        _import_into(source, cell, replace=replace)
+        _import_into(source, cell, replace=replace, take_robot=take_robot)
     except BaseException:
         cell.close()
         raise
@@ -125,9 +125,11 @@ def _export(self: CellStore, directory: str | os.PathLike[str]) -> None:
     export_cell(self, directory)
 
 
-def _import(self: CellStore, source: str | os.PathLike[str], *, replace: bool = False) -> None:
-    """Import an exported folder or a YAML cell description into this cell."""
-    _import_into(source, self, replace=replace)
+def _import(self: CellStore, source: str | os.PathLike[str], *, replace: bool = False,
+            take_robot: bool = False) -> None:
+    """Import an exported folder or a YAML cell description into this cell (a cell that has
+    a robot keeps it unless ``take_robot``)."""
+    _import_into(source, self, replace=replace, take_robot=take_robot)
 
 
 CellStore.export = _export  # type: ignore[attr-defined]

@@ -61,12 +61,14 @@ def _check_location(cell: CellStore, name: str, kind: str, value: Any, joints: A
 
 
 def import_cell(source: str | os.PathLike[str], cell: CellStore, *,
-                replace: bool = False) -> None:
+                replace: bool = False, take_robot: bool = False) -> None:
     """Read an exported directory (or a lone YAML cell description) into ``cell``, in one
     transaction: everything is imported or nothing.
 
     A name that is already in the cell is refused unless ``replace``. An empty cell takes
-    the file's units; otherwise the values are converted to the cell's units.
+    the file's units; otherwise the values are converted to the cell's units. A cell that
+    already has a robot keeps it: an import naming another robot is refused unless
+    ``take_robot`` (then the cell takes the imported robot).
     """
     src = os.fspath(source)
     base = src if os.path.isdir(src) else os.path.dirname(os.path.abspath(src))
@@ -107,6 +109,14 @@ def import_cell(source: str | os.PathLike[str], cell: CellStore, *,
                     cell._robots.pop(name.lower(), None)
                     del robot
         rob = meta.get("robot") or desc.get("robot")
+        had = cell.robot_name
+        if isinstance(rob, str) and had is not None and not take_robot:
+            new = os.path.splitext(os.path.basename(rob))[0] if is_robot_file(rob) else rob
+            if new.lower() != had.lower():
+                raise CellError(f"{desc_path}: names robot {new!r}, but the cell's robot is "
+                                f"{had!r}; the cell keeps its robot (import with "
+                                f"take_robot=True, or --take-robot, to change it)")
+            rob = None                           # the same robot: nothing to change
         if isinstance(rob, str):
             if is_robot_file(rob):
                 stem = os.path.splitext(os.path.basename(rob))[0]
