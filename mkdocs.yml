@@ -73,6 +73,7 @@ nav:
       - Dynamics: api/dynamics.md
       - Trajectories: api/trajectory.md
       - Performance metrics: api/metrics.md
+      - Work cell: api/cell.md
       - Simulated controller: api/controller.md
       - Program runtime: api/program.md
       - VAL: api/val.md

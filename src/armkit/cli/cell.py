@@ -41,9 +41,8 @@ def _open(args: argparse.Namespace) -> Any:
 
 def cmd_init(args: argparse.Namespace) -> int:
     from armkit import store
-    from armkit.store._db import identify
 
-    kind = identify(args.cell)
+    kind = store.identify(args.cell)
     if kind == "armkit":
         raise CellError(f"{args.cell} is already an armkit cell (see 'armkit cell show "
                         f"--cell {args.cell}')")
@@ -235,11 +234,12 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 def cmd_import(args: argparse.Namespace) -> int:
     from armkit import store
-    from armkit.controller import load_cell
+    from armkit.cell import load_cell
 
-    # the description must also load in the controller (its inputs, gripper, parts ...)
+    # the description must also load as a cell (its inputs, gripper, parts ...)
     load_cell(store.load_any(args.source))
-    with store.import_cell(args.source, args.cell, replace=args.replace) as cell:
+    with store.import_cell(args.source, args.cell, replace=args.replace,
+                           take_robot=args.take_robot) as cell:
         info = _summary(cell)
     if args.json:
         print_json(info)
@@ -288,3 +288,6 @@ def register(subparsers: Any) -> None:
                cmd_import)
     q.add_argument("source", help="exported folder or YAML cell description")
     q.add_argument("--replace", action="store_true", help="overwrite names already present")
+    q.add_argument("--take-robot", action="store_true",
+                   help="let the imported description change the cell's robot (refused "
+                   "otherwise)")

@@ -30,10 +30,11 @@ class Session(_neutral.Session):
     ----------
     robot : Robot, zoo name, robot file or None
         None: the cell's robot, else the PUMA 560.
-    cell : cell path, mapping, Cell, store or None
-        A work-cell store (its file's path, or an open ``armkit.store.CellStore``) gives
-        its locations and paths, and its robot (which may be stored in the cell, not in
-        the zoo) when ``robot`` is None.
+    cell : Cell, cell path, mapping, store or None
+        Any source :func:`armkit.cell.load_cell` takes, or the Cell it loaded (a command
+        opens its cell once and hands the record on). A work-cell store (its file's path,
+        or an open ``armkit.store.CellStore``) gives its locations and paths, and its
+        robot (which may be stored in the cell, not in the zoo) when ``robot`` is None.
     speed : float
         Monitor speed, percent.
     sample_dt, max_time : float
