@@ -42,3 +42,11 @@ def test_cli_flag(tmp_path, capsys):
     assert main(["cell", "import", src, "--cell", str(db)]) == 2
     assert "--take-robot" in capsys.readouterr().err
     assert main(["cell", "import", src, "--cell", str(db), "--take-robot"]) == 0
+
+
+@pytest.mark.parametrize("bad", [None, 3, ["a.db"]])
+def test_open_needs_a_path(bad):
+    from armkit.errors import ParameterError
+
+    with pytest.raises(ParameterError, match="path"):
+        store.open(bad)
