@@ -37,3 +37,8 @@ def test_animation_formats(tmp_path, capsys):
     assert main(["run", PALLET, "--cell", PALLET_CELL, "--animate",
                  str(tmp_path / "a.png")]) == 2
     assert "use .gif or .mp4" in capsys.readouterr().err
+
+
+def test_zero_cycles_is_refused(capsys):
+    assert main(["run", PALLET, "--cell", PALLET_CELL, "--cycles", "0"]) == 2
+    assert "--cycles" in capsys.readouterr().err

@@ -147,6 +147,11 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     output_file(args.plot)                 # a bad output path is bad input, found before the run
     output_file(getattr(args, "animate", None), "--animate")
+    if args.cycles == 0:
+        from armkit.errors import ParameterError
+
+        raise ParameterError("--cycles: expected a number of runs >= 1 (or a negative number: "
+                             "until the program HALTs), got 0")
     with contextlib.ExitStack() as stack:
         st = None
         if is_store_path(args.cell):
@@ -228,7 +233,8 @@ def register(subparsers: Any) -> None:
     p.add_argument("--speed", type=float, default=100.0, help="monitor speed, percent")
     p.add_argument("--program-name", dest="name", default=None,
                    help="which program of the file to run (default: the first)")
-    p.add_argument("--cycles", type=int, default=1, help="run it this many times")
+    p.add_argument("--cycles", type=int, default=1, help="run it this many times (>= 1; "
+                   "negative: until the program HALTs)")
     p.add_argument("--max-instructions", type=int, default=1_000_000,
                    help="instruction budget (a runaway loop becomes a fault)")
     p.set_defaults(func=cmd_run)
