@@ -189,3 +189,9 @@ def test_val_refuses_a_missing_or_broken_program_file(tmp_path, capsys):
     bad.write_text("MOVE\n")
     assert main(["val", str(bad), "--no-history"]) == 2
     assert "line 1" in capsys.readouterr().err
+
+
+def test_help_is_plain_text():
+    text = Monitor().command("HELP")
+    assert "``" not in text and "=====" not in text
+    assert text.splitlines()[0].startswith("EXECUTE [prog][, n]")

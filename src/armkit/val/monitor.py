@@ -70,6 +70,21 @@ def history_path() -> str | None:
     return os.path.expanduser(HISTORY_FILE)
 
 
+def _plain(rst: str) -> str:
+    """reST help as terminal text: table borders dropped, ``literal`` marks removed, the
+    table's second column kept aligned."""
+    out = []
+    for ln in rst.splitlines():
+        if ln.strip() and set(ln.strip()) <= {"=", " "}:
+            continue
+        if ln.startswith("``") and "  " in ln:            # a table row: command, meaning
+            cmd, _, what = ln.partition("  ")
+            out.append(f"{cmd.replace('``', ''):<22} {what.strip().replace('``', '')}")
+        else:
+            out.append(ln.replace("``", ""))
+    return "\n".join(out)
+
+
 def _fmt(v: float) -> str:
     return f"{v:.6f}".rstrip("0").rstrip(".") if math.isfinite(v) else str(v)
 
@@ -347,9 +362,14 @@ class Monitor(CellCommands):
         return f"loaded {', '.join(names) or 'locations'}"
 
     def c_help(self, rest: str) -> str:
+        """The commands as plain text (the module docstring's table without its reST).
+
+        >>> print(Monitor().c_help("").splitlines()[0])
+        EXECUTE [prog][, n]    run a loaded program n times (default: the main one, once)
+        """
         doc = __doc__ or ""
         a = doc.index("=====")
-        return doc[a:doc.index(">>>")].strip()
+        return _plain(doc[a:doc.index(">>>")].strip())
 
     def c_quit(self, rest: str) -> str:
         self.done = True
