@@ -190,3 +190,31 @@ def test_palletising_parts_appear_one_after_another():
     final = tl.part_poses(r.time)
     for name, state in r.parts.items():
         np.testing.assert_allclose(final[name], state.pose, atol=1e-9)
+
+
+def test_aml_run_is_titled_aml_and_opening_is_not_closing(tmp_path):
+    import armkit.aml
+    from armkit.plot.animate import animate_run
+
+    root = Path(__file__).resolve().parents[2] / "examples"
+    r = armkit.aml.run(str(root / "aml" / "peg_in_hole.aml"),
+                       cell=str(root / "cells" / "peg_in_hole.yaml"))
+    msgs = [e.message for e in r.log]
+    assert any(m.startswith("gripper opened to a gap of 40.0 mm") for m in msgs)
+    titles = []
+    import armkit.plot.animate as A
+
+    real = A._Scene.__init__
+
+    def spy(self, *a, **kw):
+        titles.append(kw["title"])
+        real(self, *a, **kw)
+
+    A._Scene.__init__ = spy
+    try:
+        animate_run(r, tmp_path / "a.gif", max_frames=3, cell=str(root / "cells" /
+                                                                  "peg_in_hole.yaml"),
+                    language="AML")
+    finally:
+        A._Scene.__init__ = real
+    assert titles == ["AML run on puma560"]

@@ -17,6 +17,7 @@ saved.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from typing import Any
 
@@ -198,7 +199,10 @@ def _run(args: argparse.Namespace, st: Any) -> int:
     if args.animate:
         from armkit.plot.animate import animate_run
 
-        anim = animate_run(result, args.animate, robot=s.robot, cell=cell)
+        lang = "AML" if str(args.program).lower().endswith(".aml") else "VAL"
+        anim = animate_run(result, args.animate, robot=s.robot, cell=cell, language=lang,
+                           title=f"{lang} run on {s.robot.name}: "
+                                 f"{os.path.basename(str(args.program))}")
         print(f"armkit run: animation {anim.path}: {anim.frames} frames", file=sys.stderr)
     if args.json:
         print_json({**result_json(result, s.robot), "run_id": run_id})

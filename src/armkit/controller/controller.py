@@ -960,10 +960,16 @@ class Controller:
         if g.holding is not None:
             g.set_closed(g.gap, force, g.holding)
             return
+        before = g.gap
         name = self._parts.pick(self.pose, self.time, g.gap, target)
         if name is None:
             g.set_closed(target, force if target == 0.0 else 0.0, None)
-            self._log(f"gripper closed on nothing (gap {target * 1e3:.1f} mm)")
+            if target > before:   # a servo gripper driven to a wider gap opens
+                self._log(f"gripper opened to a gap of {target * 1e3:.1f} mm")
+            elif target > 0.0:    # narrower, but still apart, holding nothing
+                self._log(f"gripper moved to a gap of {target * 1e3:.1f} mm")
+            else:
+                self._log(f"gripper closed on nothing (gap {target * 1e3:.1f} mm)")
         else:
             g.set_closed(self._parts.width(name), force, name)
             self._log(f"picked {name}")

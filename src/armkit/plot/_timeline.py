@@ -7,8 +7,8 @@ time t:
 * the program line in progress: the first logged event at or after t (motions are logged
   when they finish, so that is the instruction being carried out);
 * the gripper: open at the start, then as the controller's ``picked ...`` /
-  ``gripper closed ...`` (closed) and ``released ...`` / ``gripper open`` / ``gripper
-  relaxed`` (open) events say;
+  ``gripper closed ...`` (closed) and ``released ...`` / ``gripper open ...`` / ``gripper
+  relaxed`` / ``gripper moved ...`` (apart, holding nothing) events say;
 * each part: a part is rigidly held by the flange from its ``picked NAME`` event to its
   ``released NAME`` event. Working backwards from its final pose, each grip offset is
   G = inv(T_flange(t_release)) . P_after_release, and before a pick the part rests at
@@ -24,7 +24,7 @@ import numpy as np
 from armkit.errors import ParameterError
 
 _CLOSE = ("picked ", "gripper closed")
-_OPEN = ("released ", "gripper open", "gripper relaxed")
+_OPEN = ("released ", "gripper open", "gripper relaxed", "gripper moved")
 
 
 @dataclass(frozen=True)

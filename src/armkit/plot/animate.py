@@ -169,7 +169,10 @@ class _Scene:
             self.drawing = draw_robot(robot, q0, ax=ax, gripper=gripper)
             ax.view_init(elev=elev, azim=azim)
         self.ax = ax
-        ax.set_title(title if title is not None else robot.name, fontsize=10)
+        # the title on the first line, right-aligned: the left column holds the clock, the
+        # program line and the state, which must never run into it
+        self.fig.text(0.98, 0.97, title if title is not None else robot.name, fontsize=10,
+                      ha="right", va="top")
         self.robot = robot
         if path_xyz is not None:
             self._line(path_xyz, "--", "0.55", 1.0, "planned tool path")
@@ -182,6 +185,8 @@ class _Scene:
                                      va="top", color="tab:blue")
         self.state = self.fig.text(0.02, 0.89, "", fontsize=8, family="monospace", va="top",
                                    color="0.3")
+        # characters of 9-point monospace that fit the figure's width (0.6 em a character)
+        self._width = max(20, int(size[0] * 72 / (0.6 * 9)) - 3)
         self.extra: list[Any] = []
 
     def moving(self) -> list[Any]:
@@ -216,8 +221,37 @@ class _Scene:
             else:
                 self.trace.set_data_3d(P[:, 0], P[:, 1], P[:, 2])
         self.clock.set_text(f"t = {t:7.2f} s")
-        self.caption.set_text(line)
+        self.caption.set_text(_fit(line, self._width))
         self.state.set_text(state)
+
+
+def _fit(text: str, width: int) -> str:
+    """``text`` cut to ``width`` characters (an ellipsis marks the cut).
+
+    >>> _fit("line 3: MOVE P", 40), _fit("x" * 50, 10)
+    ('line 3: MOVE P', 'xxxxxxxxx…')
+    """
+    return text if len(text) <= width else text[: width - 1].rstrip() + "…"
+
+
+def _label_groups(named: list[tuple[str, np.ndarray]], near: float
+                  ) -> list[tuple[str, np.ndarray]]:
+    """Locations closer than ``near`` (m) to a group's first one share one label
+    (``"A / B"``), so labels never pile on each other.
+
+    >>> I = np.eye(4); J = np.eye(4); J[0, 3] = 1.0
+    >>> [k for k, _ in _label_groups([("A", I), ("B", I), ("C", J)], 0.05)]
+    ['A / B', 'C']
+    """
+    groups: list[tuple[list[str], np.ndarray]] = []
+    for k, M in named:
+        for names, M0 in groups:
+            if float(np.linalg.norm(M[:3, 3] - M0[:3, 3])) < near:
+                names.append(k)
+                break
+        else:
+            groups.append(([k], M))
+    return [(" / ".join(names), M) for names, M in groups]
 
 
 def _render(scene: _Scene, times: np.ndarray, step: Callable[[float], None], path: str,
@@ -364,8 +398,9 @@ def animate_cartesian(robot: Any, plan: Any, path: object, *, fps: float = 15.0,
 def animate_run(result: Any, path: object, *, fps: float = 15.0, max_frames: int = 150,
                 robot: Any = None, cell: Any = None, title: str | None = None,
                 locations: bool = True, size: tuple[float, float] = (6.0, 5.6),
-                dpi: int = 80, elev: float = 25.0, azim: float = -60.0) -> Animation:
-    """Animate a whole VAL run (:func:`armkit.val.run` result): the arm, the gripper
+                dpi: int = 80, elev: float = 25.0, azim: float = -60.0,
+                language: str = "VAL") -> Animation:
+    """Animate a whole VAL (or AML) run (:func:`armkit.val.run` result): the arm, the gripper
     opening and closing, the parts (carried while held), the named locations, and on each
     frame the simulated time, the program line in progress and the gripper state. After a
     run-time fault the last frame names it.
@@ -383,9 +418,12 @@ def animate_run(result: Any, path: object, *, fps: float = 15.0, max_frames: int
         The cell it ran in (the loaded :class:`armkit.cell.Cell`, or any source
         :func:`armkit.cell.load_cell` takes): gives the parts' sizes and arrival times.
     title : str, optional
+        Default ``"<language> run on <robot>"``.
     locations : bool
-        Mark the run's named transformations.
+        Mark the run's named transformations (names of nearby ones share a label).
     size, dpi, elev, azim : figure size (inches), resolution and view angles.
+    language : str
+        The program's language, for the default title (``"VAL"`` or ``"AML"``).
 
     Returns
     -------
@@ -408,7 +446,7 @@ def animate_run(result: Any, path: object, *, fps: float = 15.0, max_frames: int
     t0 = float(tl.t[0])
     times = frame_times(t0, float(tl.t[-1]), fps=fps, max_frames=max_frames)
     full = np.asarray(arm.fk(tl.q[:: max(1, len(tl.q) // 400)]))[:, :3, 3]
-    head = title if title is not None else f"VAL run on {arm.name}"
+    head = title if title is not None else f"{language} run on {arm.name}"
     scene = _Scene(arm, tl.q[0], view="3d", title=head, gripper=tl.gripper_open(t0),
                    size=size, dpi=dpi, trace=True, path_xyz=full, elev=elev, azim=azim)
     ax = scene.ax
@@ -417,6 +455,8 @@ def animate_run(result: Any, path: object, *, fps: float = 15.0, max_frames: int
                  if np.shape(v) == (4, 4)][:30]
         for k, M in named:
             ax.plot([M[0, 3]], [M[1, 3]], [M[2, 3]], "^", color="tab:purple", ms=4)
+        span = float(np.ptp(full, axis=0).max()) if full.size else 1.0
+        for k, M in _label_groups(named, 0.06 * max(span, 0.1)):
             ax.text(M[0, 3], M[1, 3], M[2, 3], f" {k}", fontsize=6, color="tab:purple")
     marks = {}
     for p in tl.parts:
