@@ -38,6 +38,11 @@ def _show(args: argparse.Namespace) -> int:
     ready = ", ".join(f"{x:g}" for x in shown)
     print(f"ready pose: [{ready}] (deg for revolute joints, {'mm' if args.mm else 'm'} for "
           "prismatic)")
+    from armkit.model import motion_limits
+
+    note = motion_limits(robot).note()
+    if note:
+        print(f"motion: {note}")
     return 0
 
 

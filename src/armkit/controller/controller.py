@@ -40,6 +40,7 @@ from armkit.controller.reactions import Reaction, Watches
 from armkit.controller.record import Event, Recorder, SampleRecord
 from armkit.errors import ControllerFault, NonFiniteError, ParameterError, ShapeError
 from armkit.kinematics.ik.labels import PAIRS
+from armkit.model.limits import motion_limits
 from armkit.spatial import check_transform, pose_error
 from armkit.trajectory import Trajectory
 
@@ -128,6 +129,9 @@ class Controller:
         self._pose: np.ndarray | None = None
         self._line, self._instruction = 0, ""
         self.log: list[Event] = []
+        self._motion = motion_limits(robot)   # the robot's, else armkit's stated defaults
+        if self._motion.defaulted:
+            self._log(self._motion.note())
         poses = {k: v.value for k, v in self.cell.locations.items() if v.kind == "pose"}
         self._parts = Parts(self.cell.parts, poses, angle_tol=grasp_angle_tol)
         self._signals = Signals(self.cell.inputs, self._parts)
@@ -490,8 +494,8 @@ class Controller:
         q1 = self._q.copy()
         q1[j] += float(change)
         check_limits(self.robot.qlim, q1[None], "DRIVE")
-        vmax = self.robot.qd_max * frac
-        amax = self.robot.qdd_max * frac * min(self._accel) / 100.0
+        vmax = self._motion.qd_max * frac
+        amax = self._motion.qdd_max * frac * min(self._accel) / 100.0
         self._run(joint_motion(self._q, q1, vmax, amax, self._dt, "drive",
                                max_duration=self._left()), "drive")
 
@@ -832,8 +836,8 @@ class Controller:
 
     def _limits(self) -> tuple[np.ndarray, np.ndarray]:
         frac = self._check_speed()
-        return (self.robot.qd_max * frac,
-                self.robot.qdd_max * frac * min(self._accel) / 100.0)
+        return (self._motion.qd_max * frac,
+                self._motion.qdd_max * frac * min(self._accel) / 100.0)
 
     def _target(self, target: object, what: str) -> tuple[np.ndarray, bool]:
         """Joint vector for a motion target; True when it used the configuration request."""
@@ -868,7 +872,7 @@ class Controller:
         """Deceleration limits of a REACTI stop: those of the program speed (or the rated
         ones if the speed is above 100 %)."""
         frac = min(self.speed_fraction, 1.0)
-        return self.robot.qdd_max * frac * min(self._accel) / 100.0
+        return self._motion.qdd_max * frac * min(self._accel) / 100.0
 
     def _left(self) -> float:
         """Seconds left of the time budget."""

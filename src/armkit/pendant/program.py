@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from armkit.kinematics.ik.labels import LABELS, ordered
+from armkit.model.limits import motion_limits
 from armkit.units import joints_to_display
 from armkit.store import Location, Path, Recording
 
@@ -79,8 +80,10 @@ def segment_speed(robot: Any, q0: np.ndarray, q1: np.ndarray, duration: float) -
     if np.array_equal(q0, q1) or duration <= 0:
         return 100.0
 
+    lim = motion_limits(robot)
+
     def time_at(f: float) -> float:
-        return float(trapezoid(q0, q1, vmax=robot.qd_max * f, amax=robot.qdd_max * f,
+        return float(trapezoid(q0, q1, vmax=lim.qd_max * f, amax=lim.qdd_max * f,
                                sync="normalized").duration)
 
     lo, hi = 1e-3, 1.0
