@@ -48,6 +48,7 @@ from armkit.errors import (
     ShapeError,
 )
 from armkit.kinematics.ik.labels import PAIRS
+from armkit.model.limits import motion_limits
 from armkit.spatial import check_transform, pose_error
 from armkit.trajectory import Trajectory
 
@@ -137,6 +138,9 @@ class Controller:
         self._pose: np.ndarray | None = None
         self._line, self._instruction = 0, ""
         self.log: list[Event] = []
+        self._motion = motion_limits(robot)   # the robot's, else armkit's stated defaults
+        if self._motion.defaulted:
+            self._log(self._motion.note())
         poses = {k: v.value for k, v in self.cell.locations.items() if v.kind == "pose"}
         self._parts = Parts(self.cell.parts, poses, angle_tol=grasp_angle_tol)
         self._signals = Signals(self.cell.inputs, self._parts)
@@ -501,8 +505,8 @@ class Controller:
         q1 = self._q.copy()
         q1[j] += float(change)
         check_limits(self.robot.qlim, q1[None], "DRIVE")
-        vmax = self.robot.qd_max * frac
-        amax = self.robot.qdd_max * frac * min(self._accel) / 100.0
+        vmax = self._motion.qd_max * frac
+        amax = self._motion.qdd_max * frac * min(self._accel) / 100.0
         self._run(joint_motion(self._q, q1, vmax, amax, self._dt, "drive",
                                max_duration=self._left()), "drive")
 
@@ -879,8 +883,8 @@ class Controller:
 
     def _limits(self) -> tuple[np.ndarray, np.ndarray]:
         frac = self._check_speed()
-        return (self.robot.qd_max * frac,
-                self.robot.qdd_max * frac * min(self._accel) / 100.0)
+        return (self._motion.qd_max * frac,
+                self._motion.qdd_max * frac * min(self._accel) / 100.0)
 
     def _target(self, target: object, what: str) -> tuple[np.ndarray, bool]:
         """Joint vector for a motion target; True when it used the configuration request."""
@@ -903,7 +907,7 @@ class Controller:
         """Deceleration limits of a REACTI stop: those of the program speed (or the rated
         ones if the speed is above 100 %)."""
         frac = min(self.speed_fraction, 1.0)
-        return self.robot.qdd_max * frac * min(self._accel) / 100.0
+        return self._motion.qdd_max * frac * min(self._accel) / 100.0
 
     def _left(self) -> float:
         """Seconds left of the time budget."""
@@ -996,10 +1000,16 @@ class Controller:
         if g.holding is not None:
             g.set_closed(g.gap, force, g.holding)
             return
+        before = g.gap
         name = self._parts.pick(self.pose, self.time, g.gap, target)
         if name is None:
             g.set_closed(target, force if target == 0.0 else 0.0, None)
-            self._log(f"gripper closed on nothing (gap {target * 1e3:.1f} mm)")
+            if target > before:   # a servo gripper driven to a wider gap opens
+                self._log(f"gripper opened to a gap of {target * 1e3:.1f} mm")
+            elif target > 0.0:    # narrower, but still apart, holding nothing
+                self._log(f"gripper moved to a gap of {target * 1e3:.1f} mm")
+            else:
+                self._log(f"gripper closed on nothing (gap {target * 1e3:.1f} mm)")
         else:
             g.set_closed(self._parts.width(name), force, name)
             self._log(f"picked {name}")
