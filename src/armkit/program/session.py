@@ -17,6 +17,7 @@ resumable (:meth:`Session.start`, :meth:`~Session.run_until`, :meth:`~Session.st
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 from typing import Any
 
@@ -72,24 +73,61 @@ def resolve_cell(cell: Any) -> Any:
 
 def read_source(source: Any, *, suffix: str = ".val", language: str = "VAL",
                 error: type[ValError] = ValError) -> str:
-    """Program text from a string or a path ending in ``suffix`` (VAL's default; AML reads
-    with ``.aml`` and ``AmlError``).
+    """Program text from a string or a file (VAL's default; AML reads with ``.aml`` and
+    ``AmlError``).
+
+    What is a file: an ``os.PathLike``; a one-line string that names an existing file (any
+    extension: ``pnp.txt`` is read as a program) or folder, or ends in ``suffix``; a single word with
+    a dot or a slash and no spaces (``pnp.txt``, ``progs/pnp``), which no program line is.
+    Anything else is program text. A folder, a file that is not UTF-8 text, a YAML or JSON
+    file (a cell or robot description given in the program's place) and a missing file are
+    errors that say so.
 
     >>> read_source("MOVE P")
     'MOVE P'
+    >>> read_source("nowhere/pnp.txt")
+    Traceback (most recent call last):
+    ...
+    armkit.errors.ValError: cannot read program file 'nowhere/pnp.txt': there is no such file
     """
-    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
-                                          and source.lower().endswith(suffix)):
-        try:
-            return Path(source).read_text(encoding="utf-8")
-        except OSError as exc:
-            raise error(f"cannot read program file {str(source)!r}: {exc.strerror}") \
-                from None
-    if not isinstance(source, str):
-        article = "an" if language[0] in "AEIOU" else "a"
+    article = "an" if language[0] in "AEIOU" else "a"
+    if not isinstance(source, (str, os.PathLike)):
         raise error(f"{article} {language} program is text or a {suffix} path, got "
                     f"{type(source).__name__}")
-    return source
+    if isinstance(source, str) and ("\n" in source or not _looks_like_path(source, suffix)):
+        return source
+    path = Path(source)
+    if path.is_dir():
+        raise error(f"{str(source)!r} is a folder, not {article} {language} program file")
+    if path.suffix.lower() in (".yaml", ".yml", ".json", ".toml", ".db", ".sqlite"):
+        raise error(f"{str(source)!r} is a {path.suffix[1:].upper()} file (a cell or robot "
+                    f"description?), not {article} {language} program; give the program "
+                    f"first and the cell with --cell")
+    if not path.exists():
+        raise error(f"cannot read program file {str(source)!r}: there is no such file")
+    try:
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise error(f"{str(source)!r} is not a text file ({language} programs are UTF-8 "
+                    f"text)") from None
+    except OSError as exc:
+        raise error(f"cannot read program file {str(source)!r}: {exc.strerror}") from None
+
+
+def _looks_like_path(text: str, suffix: str) -> bool:
+    """A one-line string that is read as a file name (see :func:`read_source`)."""
+    s = text.strip()
+    if not s:
+        return False
+    if s.lower().endswith(suffix) or os.path.isfile(s) or os.path.isdir(s):
+        return True
+    return _PATHLIKE.fullmatch(s) is not None and ("/" in s or os.sep in s
+                                                   or _EXTENSION.search(s) is not None)
+
+
+#: a single word of file-name characters; with a slash or an extension it is a path
+_PATHLIKE = re.compile(r"[\w./\\~:-]+")
+_EXTENSION = re.compile(r"\.[A-Za-z][A-Za-z0-9]{0,4}$")
 
 
 class Session:
