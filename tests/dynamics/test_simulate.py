@@ -84,11 +84,14 @@ def test_computed_torque_tracks_a_trajectory_exactly() -> None:
         return q0 + p * (q1 - q0), v * (q1 - q0), a * (q1 - q0)
 
     ctl = ComputedTorque(r, ref, kp=400.0, kd=40.0)
-    run = armkit.simulate(r, q0, np.zeros(6), t_end=1.2, dt=1e-3, torque=ctl)
+    # exact tracking needs the plant's friction to be the controller's model: plain Coulomb
+    # (zero at rest); with stiction the arm would stay held until the torque breaks away
+    run = armkit.simulate(r, q0, np.zeros(6), t_end=1.2, dt=1e-3, torque=ctl, stiction=False)
     err = max(np.abs(run.q[k] - ref(t)[0]).max() for k, t in enumerate(run.t))
     assert err < 1e-6
     # the same controller with a model that misses a 3 kg payload tracks worse
-    heavy = armkit.simulate(r, q0, np.zeros(6), t_end=1.2, dt=1e-3, torque=ctl, payload=3.0)
+    heavy = armkit.simulate(r, q0, np.zeros(6), t_end=1.2, dt=1e-3, torque=ctl, payload=3.0,
+                            stiction=False)
     err_h = max(np.abs(heavy.q[k] - ref(t)[0]).max() for k, t in enumerate(heavy.t))
     assert 1e-4 < err_h < 0.1
 
@@ -129,7 +132,7 @@ def test_controllers_track_an_armkit_trajectory() -> None:
     q0 = np.array(r.poses["nominal"])
     q1 = q0 + 0.3
     traj = quintic(q0, q1, 1.0)
-    ct = armkit.simulate(r, q0, np.zeros(6), t_end=1.2, dt=1e-3,
+    ct = armkit.simulate(r, q0, np.zeros(6), t_end=1.2, dt=1e-3, stiction=False,
                          torque=ComputedTorque(r, traj, kp=400, kd=40))
     np.testing.assert_allclose(ct.q[-1], q1, atol=1e-9)
     # PD + gravity settles on the set point without friction; with Coulomb friction

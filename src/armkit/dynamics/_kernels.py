@@ -821,3 +821,157 @@ def rk4_const(q0, qd0, tau, P, t, Q, QD):  # type: ignore[no-untyped-def]
         if fin != 0.0:
             return k + 1
     return K
+
+
+# ----------------------------------------------------------------------------- stiction
+# Karnopp friction for the simulation (armkit.dynamics.friction): every joint has a mode,
+# 0 held (qdd = 0, the friction takes whatever torque holds it), +1 / -1 slipping (kinetic
+# Coulomb P[i, 20] / P[i, 21]). Viscous friction always acts. A joint with no Coulomb
+# friction is never held (its mode is +1, which adds nothing).
+@_inner
+def _fric_eval(q, qd, tau, P, g, mode, out, f, S, M, h):  # type: ignore[no-untyped-def]
+    """qdd (out) and friction torque f under fixed modes; 0 ok, 1 not finite, 2 not SPD.
+
+    For a held joint f is the torque that holds it (the constraint force); for a slipping
+    one, its kinetic Coulomb torque."""
+    n = q.shape[0]
+    ok2 = _crba(q, P, M, S)
+    ok = _rne(q, qd, qd, P, g, False, h, S, False, True)
+    fin = 0.0
+    nf = 0
+    for i in range(n):
+        fin += tau[i] * 0.0
+        b = tau[i] - h[i] - P[i, 19] * qd[i]
+        if mode[i] == 0:
+            f[i] = 0.0
+        else:
+            nf += 1
+            f[i] = P[i, 20] if mode[i] > 0 else P[i, 21]
+            b -= f[i]
+        h[i] = b
+    if not (ok and ok2 and fin == 0.0):
+        return 1
+    idx = np.empty(nf, dtype=np.int64)
+    k = 0
+    for i in range(n):
+        if mode[i] != 0:
+            idx[k] = i
+            k += 1
+    Mr = np.empty((nf, nf))
+    br = np.empty(nf)
+    for a in range(nf):
+        br[a] = h[idx[a]]
+        for c in range(nf):
+            Mr[a, c] = M[idx[a], idx[c]]
+    x = np.empty(nf)
+    if nf > 0 and not _chol_solve(Mr, br, x, S[:, 0]):
+        return 2
+    for i in range(n):
+        out[i] = 0.0
+    for a in range(nf):
+        out[idx[a]] = x[a]
+    for i in range(n):
+        if mode[i] == 0:
+            s = h[i]
+            for a in range(nf):
+                s -= M[i, idx[a]] * x[a]
+            f[i] = s
+    return 0
+
+
+@_entry("int64(float64[::1], float64[::1], float64[::1], float64[:, ::1], int64[::1], "
+        "float64[::1], float64[::1])")
+def fric_fd(q, qd, tau, P, mode, out, f):  # type: ignore[no-untyped-def]
+    """Joint accelerations (out) and friction torques (f) under fixed friction modes;
+    returns 0 ok, 1 not finite, 2 mass matrix not positive definite."""
+    n = P.shape[0] - 1
+    if q.shape[0] != n or qd.shape[0] != n or tau.shape[0] != n or mode.shape[0] != n \
+            or out.shape[0] != n or f.shape[0] != n:
+        raise ShapeError("q, qd, tau: wrong length")
+    S = np.empty((n, SC))
+    M = np.empty((n, n))
+    h = np.empty(n)
+    return _fric_eval(q, qd, tau, P, P[n, :3], mode, out, f, S, M, h)
+
+
+@_entry("int64(float64[::1], float64[::1], float64[::1], float64[:, ::1], float64, float64, "
+        "int64[::1], int64[::1], float64[::1], float64[::1])")
+def fric_select(q, qd, tau, P, band, ratio, force, mode, out, f):  # type: ignore[no-untyped-def]
+    """Choose the friction modes at (q, qd) and apply the sticking impulse (private).
+
+    A joint with Coulomb friction whose |qd| <= band (or whose ``force`` flag is set: its
+    velocity just crossed zero) is a candidate to be held. The candidates are held
+    together; any whose holding torque lies outside the breakaway range
+    [ratio Tc-, ratio Tc+] is released to slip in the direction of that torque, and the
+    rest are solved again, until every held joint is within its range. Held joints then
+    get the plastic impulse that stops them: qd_S = 0 and (M dqd)_F = 0 (momentum of the
+    free coordinates kept), so kinetic energy never rises. ``qd`` is updated in place,
+    ``mode`` receives the modes, ``out`` and ``f`` the accelerations and friction torques
+    at the new state. Returns 0 ok, 1 not finite, 2 not SPD."""
+    n = P.shape[0] - 1
+    if q.shape[0] != n or qd.shape[0] != n or tau.shape[0] != n or mode.shape[0] != n \
+            or force.shape[0] != n or out.shape[0] != n or f.shape[0] != n:
+        raise ShapeError("q, qd, tau: wrong length")
+    g = P[n, :3]
+    S = np.empty((n, SC))
+    M = np.empty((n, n))
+    h = np.empty(n)
+    for i in range(n):
+        stick = P[i, 20] > 0.0 or P[i, 21] < 0.0
+        if stick and (abs(qd[i]) <= band or force[i] != 0):
+            mode[i] = 0
+        elif qd[i] < 0.0 and stick:
+            mode[i] = -1
+        else:
+            mode[i] = 1
+    for _ in range(n + 1):
+        st = _fric_eval(q, qd, tau, P, g, mode, out, f, S, M, h)
+        if st != 0:
+            return st
+        moved = False
+        for i in range(n):
+            if mode[i] == 0:
+                if f[i] > ratio * P[i, 20]:
+                    mode[i] = 1
+                    moved = True
+                elif f[i] < ratio * P[i, 21]:
+                    mode[i] = -1
+                    moved = True
+        if not moved:
+            break
+    # the impulse that stops the held joints (M is still the mass matrix at q)
+    nf = 0
+    hit = False
+    for i in range(n):
+        if mode[i] != 0:
+            nf += 1
+        elif qd[i] != 0.0:
+            hit = True
+    if not hit:
+        return 0
+    idx = np.empty(nf, dtype=np.int64)
+    k = 0
+    for i in range(n):
+        if mode[i] != 0:
+            idx[k] = i
+            k += 1
+    if nf > 0:
+        Mr = np.empty((nf, nf))
+        br = np.empty(nf)
+        for a in range(nf):
+            s = 0.0
+            for i in range(n):
+                if mode[i] == 0:
+                    s += M[idx[a], i] * qd[i]
+            br[a] = s
+            for c in range(nf):
+                Mr[a, c] = M[idx[a], idx[c]]
+        x = np.empty(nf)
+        if not _chol_solve(Mr, br, x, S[:, 0]):
+            return 2
+        for a in range(nf):
+            qd[idx[a]] += x[a]
+    for i in range(n):
+        if mode[i] == 0:
+            qd[i] = 0.0
+    return _fric_eval(q, qd, tau, P, g, mode, out, f, S, M, h)
