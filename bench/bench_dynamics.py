@@ -212,6 +212,24 @@ def main(argv: list[str] | None = None) -> None:
                   ratio(p_sim, r_call))],
                 ["1 s at dt = 1 ms, RK4 (s)", "armkit", "pin RK4 loop", "pin/armkit"],
                 title="simulation (target: pin/armkit >= 0.5)")
+
+    # friction with stiction (the full PUMA 560 model): the adaptive integrator through the
+    # stick/slip events against the same run without friction
+    from armkit.models import get
+
+    full = get("puma560")
+    qn = np.array(full.poses["nominal"])
+    vn = np.array([0.5, -0.3, 0.4, 1.0, -1.0, 1.0])
+    rows = []
+    for label, kw in (("adaptive, no friction", {"friction": False}),
+                      ("adaptive, friction with stiction", {}),
+                      ("RK4 dt = 1 ms, friction with stiction", {"method": "rk4"})):
+        kw = {"method": "adaptive", **kw}
+        run = armkit.simulate(full, qn, vn, t_end=1.0, dt=1e-3, **kw)
+        t_run = T(lambda kw=kw: armkit.simulate(full, qn, vn, t_end=1.0, dt=1e-3, **kw)) / 1e6
+        rows.append((label, t_run, run.steps, run.nfev))
+    print_table(rows, ["1 s of PUMA 560 from 'nominal' in motion", "time (s)", "steps",
+                       "fd evaluations"], title="simulation with friction")
     _ = time
 
 

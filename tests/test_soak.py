@@ -94,3 +94,15 @@ def test_val_mutated_programs_3000():
         if not res.ok:
             assert isinstance(res.error, ValError) and res.error.line >= 0
     assert all(v > 0 for v in outcomes.values()), outcomes
+
+
+def test_puma_at_rest_stays_at_rest_for_10000_s():
+    import armkit
+
+    r = models.get("puma560")
+    q0 = r.poses["ready"]
+    for method in ("rk4", "adaptive"):
+        run = armkit.simulate(r, q0, np.zeros(6), t_end=1e4, dt=2e-2, method=method,
+                              record_every=5000)
+        assert run.ok and run.t[-1] == 1e4
+        assert np.abs(run.q - q0).max() < 1e-9 and np.abs(run.qd).max() < 1e-9

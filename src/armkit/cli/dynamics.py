@@ -6,8 +6,11 @@ dynamics from the command line.
 * ``armkit dynamics ROBOT q... [--qd ...] [--qdd ...] [--payload KG]``: joint torques
   (Newton-Euler), the mass matrix, gravity torque and Coriolis matrix.
 * ``armkit simulate ROBOT [--q0 ...] [--qd0 ...] [--t-end S] [--dt S] [--hold | --target
-  ...] [--plot out.png]``: free motion, holding still (gravity compensation) or a PD +
-  gravity move to a target; prints the final state, plots the run.
+  ...] [--record-every K] [--plot out.png]``: free motion, holding still (gravity
+  compensation) or a PD + gravity move to a target; prints the final state, plots the run.
+  Friction sticks at rest (``--no-stiction``: plain Coulomb). At most 1,000,000 samples are
+  recorded (``--record-every`` thins the record); runs of 100,000 steps or more report
+  their progress on standard error.
 
 Angles in radians unless ``--deg`` (revolute joints), lengths in metres unless ``--mm``
 (prismatic joints). Exit 0 on success, 1 when a run diverges or the arm is singular
@@ -17,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from typing import Any
 
 import numpy as np
@@ -104,6 +108,35 @@ def _dynamics(args: argparse.Namespace) -> int:
     return 0
 
 
+#: runs of at least this many steps report their progress on standard error
+LONG_RUN_STEPS = 100_000
+
+
+class _Progress:
+    """``simulate: t = 12.5 s of 100 s (12 %)`` on standard error, at most twice a second
+    (and at the start and the end)."""
+
+    def __init__(self, every: float = 0.5) -> None:
+        import time
+
+        self.clock = time.monotonic
+        self.every = every
+        self.last = -math.inf
+        self.shown = False
+
+    def __call__(self, t: float, t_end: float) -> None:
+        now = self.clock()
+        if now - self.last >= self.every:
+            self.last = now
+            self.shown = True
+            print(f"simulate: t = {t:.6g} s of {t_end:g} s ({100 * t / t_end:.0f} %)",
+                  file=sys.stderr, flush=True)
+
+    def done(self) -> None:
+        if self.shown:
+            print("simulate: done", file=sys.stderr, flush=True)
+
+
 def _simulate(args: argparse.Namespace) -> int:
     import armkit
     from armkit.dynamics.control import PDGravity
@@ -120,8 +153,14 @@ def _simulate(args: argparse.Namespace) -> int:
         torque = robot.gravity_torque(q0)
     elif args.target:
         torque = PDGravity(robot, joints_in(robot, args.target, args), kp=args.kp, kd=args.kd)
+    steps = args.t_end / args.dt if args.dt > 0 else 0.0
+    progress = _Progress() if steps >= LONG_RUN_STEPS else None
     run = armkit.simulate(robot, q0, qd0, t_end=args.t_end, dt=args.dt, torque=torque,
-                          method=args.method, friction=not args.no_friction)
+                          method=args.method, friction=not args.no_friction,
+                          stiction=not args.no_stiction, record_every=args.record_every,
+                          progress=progress)
+    if progress is not None:
+        progress.done()
     if args.plot:
         from armkit.plot.dynamics import simulation
 
@@ -189,6 +228,11 @@ def register(sub: Any) -> None:
     p.add_argument("--kp", type=float, default=100.0, help="PD proportional gain")
     p.add_argument("--kd", type=float, default=20.0, help="PD derivative gain")
     p.add_argument("--no-friction", action="store_true", help="drop viscous/Coulomb friction")
+    p.add_argument("--no-stiction", action="store_true",
+                   help="plain Coulomb friction (no sticking at rest; it chatters there)")
+    p.add_argument("--record-every", type=int, default=1, metavar="K",
+                   help="keep every K-th step (and the last); at most 1,000,000 samples "
+                   "are recorded")
     p.add_argument("--plot", default=None, metavar="OUT.png", help="save a plot of the run")
     add_unit_flags(p)
     p.set_defaults(func=_simulate)

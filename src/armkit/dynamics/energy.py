@@ -43,3 +43,17 @@ def potential_energy(robot: Robot, q: object, *, gravity: object = None,
     n = robot.n
     c = np.einsum("...ij,...j->...i", T[..., :3, :3], P[:n, C_R:C_R + 3]) + T[..., :3, 3]
     return -np.einsum("i,...ij,j->...", P[:n, C_M], c, g)
+
+
+def mechanical_energy(robot: Robot, q: object, qd: object, *, gravity: object = None,
+                      payload: object = None, motor_inertia: bool = True) -> np.ndarray:
+    """Kinetic plus potential energy (J); q, qd of shape (n,) or (N, n) -> () or (N,).
+
+    Constant in free motion without friction; with friction it can only fall.
+
+    >>> from armkit.models import get
+    >>> round(float(mechanical_energy(get("planar2"), [np.pi / 2, 0.0], [0.0, 0.0])), 2)
+    19.62
+    """
+    return kinetic_energy(robot, q, qd, payload=payload, motor_inertia=motor_inertia) \
+        + potential_energy(robot, q, gravity=gravity, payload=payload)

@@ -119,8 +119,8 @@ class _Grid:
             need = math.ceil(self.steps / (MAX_SAMPLES - 2))
             raise ParameterError(
                 f"t_end {t_end_f:g} s at dt {dt_f:g} s gives {self.steps + 1:.4g} samples; "
-                f"expected at most {MAX_SAMPLES:,} recorded samples (record_every >= {need}, "
-                f"or dt >= {t_end_f / (MAX_SAMPLES - 1):.3g} s)")
+                f"expected at most {MAX_SAMPLES:,} recorded samples (record_every or "
+                f"--record-every >= {need}, or dt >= {t_end_f / (MAX_SAMPLES - 1):.3g} s)")
 
     def time(self, k: int) -> float:
         """The time of step k (s)."""
@@ -484,6 +484,8 @@ def _rk4_loop(n: int, q0: np.ndarray, qd0: np.ndarray, fn: Torque, P: np.ndarray
             raise
         status = SimStatus.DIVERGED
         msg = f"stopped at t = {t0:.6g} s: {exc}"
+    if progress is not None and status is SimStatus.COMPLETED and grid.steps % CHUNK_STEPS:
+        progress(grid.t_end, grid.t_end)
     steps = rec.k_last + cuts
     return rec.result(status, msg, "rk4", 4 * steps, steps)
 
@@ -592,5 +594,6 @@ def _adaptive(n: int, q0: np.ndarray, qd0: np.ndarray, fn: Torque, P: np.ndarray
         nfev += solver.nfev
     if status is SimStatus.COMPLETED and rec.k_last < grid.steps:
         status, msg = SimStatus.SOLVER_FAILED, f"stopped at t = {tt:.6g} s"
-    res = rec.result(status, msg, "adaptive", nfev, steps)
-    return res
+    if progress is not None and status is SimStatus.COMPLETED:
+        progress(T, T)
+    return rec.result(status, msg, "adaptive", nfev, steps)
