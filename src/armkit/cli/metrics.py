@@ -132,8 +132,9 @@ def _workspace(args: argparse.Namespace) -> int:
     for label, key in rows:
         extra = f"   (analytic {out['analytic'][key]:.6g})" if comparison is not None else ""
         print(f"  {label:<18} {out[key]:12.6g} {L}{extra}")
-    print(f"  {'volume':<18} {ws.volume_estimate:12.6g} m^3  (voxels: {ws.volume_inner:.6g} "
-          f"inner .. {ws.volume:.6g} occupied, voxel {out['voxel']:.4g} {L})")
+    print(f"  {'volume':<18} {ws.volume_estimate:12.6g} m^3 +- {ws.volume_stderr:.2g}  (voxels: "
+          f"{ws.volume_inner:.6g} inner .. {ws.volume:.6g} occupied, voxel {out['voxel']:.4g} "
+          f"{L})")
     if comparison is not None:
         print(f"  analytic {comparison.kind} volume {comparison.volume:.6g} m^3 "
               f"({100 * (ws.volume_estimate / comparison.volume - 1):+.2f} %)")

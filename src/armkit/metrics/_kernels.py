@@ -1,5 +1,6 @@
 """The envelope's per-chunk accumulation (private): one pass over the tool points of a chunk
-updates the reach/stroke statistics and marks the occupied voxels.
+updates the reach/stroke statistics and counts the samples per voxel (``grid``: uint8,
+saturating at 255).
 
 ``stats`` holds, in the base frame: r_max, r_min, z_max, z_min, x_min, x_max, y_min, y_max.
 The call returns the chunk indices (i_r, i_z) where r_max or z_max grew, or -1.
@@ -47,7 +48,9 @@ def _accumulate_loop(T, Rb, tb, origin, h, m, grid, stats):  # type: ignore[no-u
         ix = min(max(int((x - origin) / h), 0), m - 1)
         iy = min(max(int((y - origin) / h), 0), m - 1)
         iz = min(max(int((z - origin) / h), 0), m - 1)
-        grid[(ix * m + iy) * m + iz] = True
+        j = (ix * m + iy) * m + iz
+        if grid[j] < 255:
+            grid[j] += 1
     return i_r, i_z
 
 
@@ -67,7 +70,9 @@ def _accumulate_numpy(T: np.ndarray, Rb: np.ndarray, tb: np.ndarray, origin: flo
     stats[6] = min(stats[6], pb[:, 1].min())
     stats[7] = max(stats[7], pb[:, 1].max())
     idx = np.clip(((pb - origin) / h).astype(np.int64), 0, m - 1)
-    grid[(idx[:, 0] * m + idx[:, 1]) * m + idx[:, 2]] = True
+    flat = (idx[:, 0] * m + idx[:, 1]) * m + idx[:, 2]
+    u, k = np.unique(flat, return_counts=True)
+    grid[u] = np.minimum(grid[u].astype(np.int64) + k, 255).astype(np.uint8)
     return i_r, i_z
 
 

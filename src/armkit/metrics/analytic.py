@@ -291,6 +291,8 @@ class EnvelopeComparison:
     sampled : WorkspaceResult
     volume_error, volume_inner_error : float
         sampled.volume / analytic.volume - 1 (and the same for ``volume_inner``).
+    volume_estimate_error : float
+        sampled.volume_estimate / analytic.volume - 1 (the boundary-corrected volume).
     figures : mapping of name -> (analytic, sampled, sampled - analytic)
         For the reaches and strokes (m).
     outside : float
@@ -303,6 +305,7 @@ class EnvelopeComparison:
     volume_inner_error: float
     figures: Mapping[str, tuple[float, float, float]]
     outside: float
+    volume_estimate_error: float = math.nan
 
 
 def compare_envelope(robot: "Robot", *, samples: int, seed: int = 0,
@@ -323,7 +326,7 @@ def compare_envelope(robot: "Robot", *, samples: int, seed: int = 0,
     out = float(env.distance_outside(pb).max()) if len(pb) else 0.0
     vol = env.volume if env.volume > 0 else math.nan
     return EnvelopeComparison(env, ws, ws.volume / vol - 1.0, ws.volume_inner / vol - 1.0,
-                              MappingProxyType(figs), out)
+                              MappingProxyType(figs), out, ws.volume_estimate / vol - 1.0)
 
 
 __all__ = ["AnalyticEnvelope", "analytic_envelope", "EnvelopeComparison", "compare_envelope"]
