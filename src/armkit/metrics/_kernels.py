@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from armkit._accel import ENABLED, njit
+from armkit._accel import ENABLED, njit, prange
 
 
 @njit
@@ -89,3 +89,142 @@ def accumulate(T: np.ndarray, Rb: np.ndarray, tb: np.ndarray, origin: float, h: 
                                     float(origin), float(h), int(m), grid, stats)
         return int(i_r), int(i_z)
     return _accumulate_numpy(T, Rb, tb, origin, h, m, grid, stats)
+
+
+@njit
+def _chol_solve7(H, g, x):  # type: ignore[no-untyped-def]
+    """Solve H x = g for a small symmetric positive definite H (overwritten); False if not."""
+    p = H.shape[0]
+    for j in range(p):
+        s = H[j, j]
+        for k in range(j):
+            s -= H[j, k] * H[j, k]
+        if not s > 0.0:
+            return False
+        d = np.sqrt(s)
+        H[j, j] = d
+        for i in range(j + 1, p):
+            s = H[i, j]
+            for k in range(j):
+                s -= H[i, k] * H[j, k]
+            H[i, j] = s / d
+    for i in range(p):
+        s = g[i]
+        for k in range(i):
+            s -= H[i, k] * x[k]
+        x[i] = s / H[i, i]
+    for i in range(p - 1, -1, -1):
+        s = x[i]
+        for k in range(i + 1, p):
+            s -= H[k, i] * x[k]
+        x[i] = s / H[i, i]
+    return True
+
+
+@njit(parallel=True)
+def _fit_loop(Cp, Rp, bflat, offs_flat, D, prior, iterations, min_n, sat, ref_mean,
+              frac, var_count, sd_fit):  # type: ignore[no-untyped-def]
+    K = offs_flat.shape[0]
+    p = D.shape[1]
+    parts = 64
+    N = bflat.shape[0]
+    for part in prange(parts):
+        _fit_part(Cp, Rp, bflat, offs_flat, D, prior, iterations, min_n, sat, ref_mean,
+                  frac, var_count, sd_fit, N * part // parts, N * (part + 1) // parts, K, p)
+
+
+@njit
+def _fit_part(Cp, Rp, bflat, offs_flat, D, prior, iterations, min_n, sat, ref_mean,
+              frac, var_count, sd_fit, b0, b1, K, p):  # type: ignore[no-untyped-def]
+    cs = np.empty(K)
+    rows = np.empty(K, dtype=np.int64)
+    beta = np.empty(p)
+    H = np.empty((p, p))
+    g = np.empty(p)
+    x = np.empty(p)
+    for b in range(b0, b1):
+        j0 = bflat[b]
+        cb = float(Cp[j0])
+        n = 0
+        cw = 0.0
+        for k in range(K):
+            j = j0 + offs_flat[k]
+            if Rp[j]:
+                cs[n] = float(Cp[j])
+                rows[n] = k
+                cw += cs[n]
+                n += 1
+        f = 1.0
+        v = 0.0
+        s = 0.0
+        if n >= min_n and cw > 0.0:
+            for i in range(p):
+                beta[i] = 0.0
+            beta[0] = np.log(cw / n)
+            ok = True
+            for it in range(iterations + 1):
+                for i in range(p):
+                    g[i] = -prior[i] * beta[i]
+                    for j in range(p):
+                        H[i, j] = 0.0
+                    H[i, i] = prior[i]
+                for m in range(n):
+                    k = rows[m]
+                    e = 0.0
+                    for i in range(p):
+                        e += beta[i] * D[k, i]
+                    mu = np.exp(min(e, 700.0))
+                    r = cs[m] - mu
+                    for i in range(p):
+                        di = D[k, i]
+                        g[i] += r * di
+                        for j in range(i + 1):
+                            H[i, j] += mu * di * D[k, j]
+                for i in range(p):
+                    for j in range(i):
+                        H[j, i] = H[i, j]
+                if it == iterations:
+                    for i in range(p):
+                        g[i] = 0.0
+                    g[0] = 1.0
+                if not _chol_solve7(H, g, x):
+                    ok = False
+                    break
+                if it == iterations:
+                    break
+                for i in range(p):
+                    beta[i] += x[i]
+            if ok:
+                lam = np.exp(beta[0])
+                f = cb / lam
+                v = cb / (lam * lam)
+                s = f * np.sqrt(max(x[0], 0.0))      # x = H^-1 e0: var of log lambda
+            else:
+                n = 0
+        if not (n >= min_n and cw > 0.0):
+            if cw > 0.0:
+                lam = cw / n
+                f = cb / lam
+                v = cb / (lam * lam)
+            elif ref_mean > 0.0:
+                f = cb / ref_mean
+                v = cb / (ref_mean * ref_mean)
+        if cb >= sat:
+            f = 1.0
+        frac[b] = f
+        var_count[b] = v
+        sd_fit[b] = s
+
+
+def fit_boundary(Cp: np.ndarray, Rp: np.ndarray, bflat: np.ndarray, offs_flat: np.ndarray,
+                 D: np.ndarray, prior: np.ndarray, iterations: int, min_n: int, sat: int,
+                 ref_mean: float) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """The compiled boundary fits of :mod:`armkit.metrics.voxels` (fraction inside, Poisson
+    variance, sd of the fitted level per boundary voxel), or None without numba."""
+    if not ENABLED:
+        return None
+    N = bflat.shape[0]
+    frac, var_count, sd_fit = np.ones(N), np.zeros(N), np.zeros(N)
+    _fit_loop(Cp, Rp, bflat, offs_flat, D, prior, int(iterations), int(min_n), float(sat),
+              float(ref_mean), frac, var_count, sd_fit)
+    return frac, var_count, sd_fit

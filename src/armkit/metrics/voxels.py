@@ -15,9 +15,10 @@ Poisson noise of the boundary counts and of the fits). Voxels whose count satura
 (:data:`SATURATED`) count whole.
 
 Measured on the three basic arms (analytic volumes in :mod:`armkit.metrics.analytic`) at the
-default voxel (about 20 samples per voxel), seeds 0 and 1: box (cartesian3) +0.13 %,
-cylinder shell (cylindrical3) +0.3 to +0.5 %, sphere shell (spherical3) +0.4 % at 400,000
-samples (occupied voxels: +16 %, +12 %, +6 %); within 1.2 % at 100,000.
+default voxel (about 20 samples per voxel), seeds 0 and 1: box (cartesian3) +0.15 to
++0.17 %, cylinder shell (cylindrical3) +0.4 to +0.7 %, sphere shell (spherical3) -0.1 to
++0.02 % at 400,000 samples (occupied voxels: +16 %, +12 %, +6 %); within 0.7 % at 100,000
+and 0.12 % at 2 M.
 
 >>> import numpy as np
 >>> rng = np.random.default_rng(0)
@@ -63,7 +64,7 @@ def _neighbours_occupied(occ: np.ndarray) -> np.ndarray:
 
 
 def volume_from_counts(counts: np.ndarray, h: float, *, window: int = 2,
-                       iterations: int = 4) -> tuple[float, float]:
+                       iterations: int = 3) -> tuple[float, float]:
     """(volume, stderr) in m^3 from a grid of per-voxel sample counts (see the module).
 
     Parameters
@@ -92,8 +93,8 @@ def volume_from_counts(counts: np.ndarray, h: float, *, window: int = 2,
     inner = _neighbours_occupied(occ)
     ref = inner & (C < SATURATED)
     W = window
-    Cp = np.pad(C, W).astype(np.float64).ravel()
-    Rp = np.pad(ref, W).astype(np.float64).ravel()
+    Cp = np.pad(C, W).ravel()          # one byte per voxel; blocks are converted below
+    Rp = np.pad(ref, W).ravel()
     st = np.array([(C.shape[1] + 2 * W) * (C.shape[2] + 2 * W), C.shape[2] + 2 * W, 1])
     r = np.arange(-W, W + 1)
     offs = np.stack(np.meshgrid(r, r, r, indexing="ij"), axis=-1).reshape(-1, 3)
@@ -104,16 +105,25 @@ def volume_from_counts(counts: np.ndarray, h: float, *, window: int = 2,
     DD = (D[:, :, None] * D[:, None, :]).reshape(D.shape[0], -1)  # (K, npar^2)
     bnd = np.argwhere(occ & ~inner)
     c_all = C[occ & ~inner].astype(np.float64)
-    frac = np.ones(bnd.shape[0])
-    var_count = np.zeros(bnd.shape[0])  # Poisson noise of each boundary count
-    sd_fit = np.zeros(bnd.shape[0])     # error of each fitted level (shared by neighbours)
     ref_mean = float(C[ref].mean()) if ref.any() else math.nan
+    from armkit.metrics._kernels import fit_boundary
+
+    fit = fit_boundary(Cp, Rp, (bnd + W) @ st, offs_flat, D, PRIOR, iterations,
+                       MIN_PER_PARAM * npar, SATURATED, ref_mean if math.isfinite(ref_mean)
+                       else 0.0)
+    if fit is not None:
+        frac, var_count, sd_fit = fit
+        bnd = bnd[:0]                   # done: skip the numpy blocks below
+    else:
+        frac = np.ones(bnd.shape[0])
+        var_count = np.zeros(bnd.shape[0])  # Poisson noise of each boundary count
+        sd_fit = np.zeros(bnd.shape[0])     # error of each fitted level (shared by neighbours)
     for b0 in range(0, bnd.shape[0], BLOCK):
         bi = bnd[b0:b0 + BLOCK]
         cb = c_all[b0:b0 + BLOCK]
         ix = ((bi + W) @ st)[:, None] + offs_flat[None]
-        c = Cp[ix]
-        w = Rp[ix]
+        c = Cp[ix].astype(np.float64)
+        w = Rp[ix].astype(np.float64)
         n = w.sum(axis=1)
         cw = (c * w).sum(axis=1)
         good = (n >= MIN_PER_PARAM * npar) & (cw > 0)
