@@ -119,3 +119,13 @@ def test_inverse_and_forward_dynamics_keep_plain_coulomb() -> None:
                         for lk, v in zip(PUMA.links, qd)]) * np.abs([lk.G for lk in PUMA.links])
     viscous = np.array([lk.G ** 2 * lk.B for lk in PUMA.links]) * qd
     np.testing.assert_allclose(tau - rigid - viscous, coulomb, atol=1e-9)
+
+
+def test_compiled_and_python_stiction_loops_agree() -> None:
+    q0 = PUMA.poses["ready"]
+    tau = PUMA.gravity_torque(q0) * 0.5
+    a = armkit.simulate(PUMA, q0, V0, t_end=3.0, dt=1e-3, torque=tau)
+    b = armkit.simulate(PUMA, q0, V0, t_end=3.0, dt=1e-3, torque=lambda t, q, qd: tau)
+    np.testing.assert_allclose(a.q, b.q, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(a.qd, b.qd, rtol=0, atol=1e-9)
+    assert a.steps == b.steps > 3000

@@ -894,28 +894,11 @@ def fric_fd(q, qd, tau, P, mode, out, f):  # type: ignore[no-untyped-def]
     return _fric_eval(q, qd, tau, P, P[n, :3], mode, out, f, S, M, h)
 
 
-@_entry("int64(float64[::1], float64[::1], float64[::1], float64[:, ::1], float64, float64, "
-        "int64[::1], int64[::1], float64[::1], float64[::1])")
-def fric_select(q, qd, tau, P, band, ratio, force, mode, out, f):  # type: ignore[no-untyped-def]
-    """Choose the friction modes at (q, qd) and apply the sticking impulse (private).
-
-    A joint with Coulomb friction whose |qd| <= band (or whose ``force`` flag is set: its
-    velocity just crossed zero) is a candidate to be held. The candidates are held
-    together; any whose holding torque lies outside the breakaway range
-    [ratio Tc-, ratio Tc+] is released to slip in the direction of that torque, and the
-    rest are solved again, until every held joint is within its range. Held joints then
-    get the plastic impulse that stops them: qd_S = 0 and (M dqd)_F = 0 (momentum of the
-    free coordinates kept), so kinetic energy never rises. ``qd`` is updated in place,
-    ``mode`` receives the modes, ``out`` and ``f`` the accelerations and friction torques
-    at the new state. Returns 0 ok, 1 not finite, 2 not SPD."""
-    n = P.shape[0] - 1
-    if q.shape[0] != n or qd.shape[0] != n or tau.shape[0] != n or mode.shape[0] != n \
-            or force.shape[0] != n or out.shape[0] != n or f.shape[0] != n:
-        raise ShapeError("q, qd, tau: wrong length")
-    g = P[n, :3]
-    S = np.empty((n, SC))
-    M = np.empty((n, n))
-    h = np.empty(n)
+@_inner
+def _fric_select(q, qd, tau, P, g, band, ratio, force, mode, out, f, S, M,
+                 h):  # type: ignore[no-untyped-def]
+    """The body of :func:`fric_select` (scratch S, M, h from the caller)."""
+    n = q.shape[0]
     for i in range(n):
         stick = P[i, 20] > 0.0 or P[i, 21] < 0.0
         if stick and (abs(qd[i]) <= band or force[i] != 0):
@@ -975,3 +958,143 @@ def fric_select(q, qd, tau, P, band, ratio, force, mode, out, f):  # type: ignor
         if mode[i] == 0:
             qd[i] = 0.0
     return _fric_eval(q, qd, tau, P, g, mode, out, f, S, M, h)
+
+
+@_entry("int64(float64[::1], float64[::1], float64[::1], float64[:, ::1], float64, float64, "
+        "int64[::1], int64[::1], float64[::1], float64[::1])")
+def fric_select(q, qd, tau, P, band, ratio, force, mode, out, f):  # type: ignore[no-untyped-def]
+    """Choose the friction modes at (q, qd) and apply the sticking impulse (private).
+
+    A joint with Coulomb friction whose |qd| <= band (or whose ``force`` flag is set: its
+    velocity just crossed zero) is a candidate to be held. The candidates are held
+    together; any whose holding torque lies outside the breakaway range
+    [ratio Tc-, ratio Tc+] is released to slip in the direction of that torque, and the
+    rest are solved again, until every held joint is within its range. Held joints then
+    get the plastic impulse that stops them: qd_S = 0 and (M dqd)_F = 0 (momentum of the
+    free coordinates kept), so kinetic energy never rises. ``qd`` is updated in place,
+    ``mode`` receives the modes, ``out`` and ``f`` the accelerations and friction torques
+    at the new state. Returns 0 ok, 1 not finite, 2 not SPD."""
+    n = P.shape[0] - 1
+    if q.shape[0] != n or qd.shape[0] != n or tau.shape[0] != n or mode.shape[0] != n \
+            or force.shape[0] != n or out.shape[0] != n or f.shape[0] != n:
+        raise ShapeError("q, qd, tau: wrong length")
+    S = np.empty((n, SC))
+    M = np.empty((n, n))
+    h = np.empty(n)
+    return _fric_select(q, qd, tau, P, P[n, :3], band, ratio, force, mode, out, f, S, M, h)
+
+
+@_inner
+def _fric_stage(x, v, a1, dt, tau, P, g, mode, xo, vo, f, S, M, h, a2, a3, a4, q,
+                w):  # type: ignore[no-untyped-def]
+    """One RK4 step of length dt under fixed friction modes into (xo, vo); 0 ok."""
+    n = x.shape[0]
+    for i in range(n):
+        q[i] = x[i] + 0.5 * dt * v[i]
+        w[i] = v[i] + 0.5 * dt * a1[i]
+    st = _fric_eval(q, w, tau, P, g, mode, a2, f, S, M, h)
+    if st != 0:
+        return st
+    for i in range(n):
+        q[i] = x[i] + 0.5 * dt * (v[i] + 0.5 * dt * a1[i])
+        w[i] = v[i] + 0.5 * dt * a2[i]
+    st = _fric_eval(q, w, tau, P, g, mode, a3, f, S, M, h)
+    if st != 0:
+        return st
+    for i in range(n):
+        q[i] = x[i] + dt * (v[i] + 0.5 * dt * a2[i])
+        w[i] = v[i] + dt * a3[i]
+    st = _fric_eval(q, w, tau, P, g, mode, a4, f, S, M, h)
+    if st != 0:
+        return st
+    fin = 0.0
+    for i in range(n):
+        xo[i] = x[i] + dt * v[i] + dt * dt / 6.0 * (a1[i] + a2[i] + a3[i])
+        vo[i] = v[i] + dt / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i])
+        fin += xo[i] * 0.0 + vo[i] * 0.0
+    return 0 if fin == 0.0 else 1
+
+
+@_entry("int64(float64[::1], float64[::1], float64[::1], float64[:, ::1], float64[::1], "
+        "float64, float64, int64, int64[::1], float64[:, ::1], float64[:, ::1], int64[::1])")
+def rk4_fric(q0, qd0, tau, P, t, band, ratio, maxcuts, mode, Q, QD,
+             cuts):  # type: ignore[no-untyped-def]
+    """RK4 with stiction under a constant torque on the grid t (the compiled twin of the
+    Python loop in :mod:`armkit.dynamics.simulate`, which takes a torque callable).
+
+    (q0, qd0) must already have their modes chosen (``mode``, kept across calls); each step
+    is cut where a slipping joint's velocity crosses zero (at most ``maxcuts`` cuts) and the
+    modes are chosen again there and at the step's end. Returns the samples written to
+    Q, QD; ``cuts[0]`` is increased by the cuts made."""
+    n = P.shape[0] - 1
+    K = t.shape[0]
+    g = P[n, :3]
+    S = np.empty((n, SC))
+    M = np.empty((n, n))
+    h = np.empty(n)
+    f = np.empty(n)
+    a = np.empty(n)
+    a2 = np.empty(n)
+    a3 = np.empty(n)
+    a4 = np.empty(n)
+    q = np.empty(n)
+    w = np.empty(n)
+    x = np.empty(n)
+    v = np.empty(n)
+    x1 = np.empty(n)
+    v1 = np.empty(n)
+    none = np.zeros(n, dtype=np.int64)
+    force = np.zeros(n, dtype=np.int64)
+    for i in range(n):
+        x[i] = q0[i]
+        v[i] = qd0[i]
+        Q[0, i] = x[i]
+        QD[0, i] = v[i]
+    if _fric_eval(x, v, tau, P, g, mode, a, f, S, M, h) != 0:
+        return 1
+    for k in range(K - 1):
+        s = t[k]
+        t1 = t[k + 1]
+        here = 0
+        while True:
+            if _fric_stage(x, v, a, t1 - s, tau, P, g, mode, x1, v1, f, S, M, h, a2, a3, a4,
+                           q, w) != 0:
+                return k + 1
+            if here >= maxcuts:
+                break
+            best = 2.0
+            ib = -1
+            for i in range(n):
+                m = mode[i]
+                if m != 0 and (P[i, 20] > 0.0 or P[i, 21] < 0.0) and m * v[i] > 0.0 \
+                        and m * v1[i] < 0.0:
+                    th = v[i] / (v[i] - v1[i])
+                    if th < best:
+                        best = th
+                        ib = i
+            if ib < 0:
+                break
+            dt = best * (t1 - s)
+            if _fric_stage(x, v, a, dt, tau, P, g, mode, x1, v1, f, S, M, h, a2, a3, a4,
+                           q, w) != 0:
+                return k + 1
+            for i in range(n):
+                x[i] = x1[i]
+                v[i] = v1[i]
+            s += dt
+            here += 1
+            force[ib] = 1
+            st = _fric_select(x, v, tau, P, g, band, ratio, force, mode, a, f, S, M, h)
+            force[ib] = 0
+            if st != 0:
+                return k + 1
+        cuts[0] += here
+        for i in range(n):
+            x[i] = x1[i]
+            v[i] = v1[i]
+        if _fric_select(x, v, tau, P, g, band, ratio, none, mode, a, f, S, M, h) != 0:
+            return k + 1
+        for i in range(n):
+            Q[k + 1, i] = x[i]
+            QD[k + 1, i] = v[i]
+    return K

@@ -296,8 +296,8 @@ def simulate(robot: Robot, q0: object, qd0: object, *, t_end: float, dt: float,
         const = False
     if method == "adaptive":
         return _adaptive(n, q0a, qd0a, fn, P, grid, rec, st, rtol, atol, max_step, progress)
-    if const and st is None:
-        return _rk4_const(q0a, qd0a, tau_c, P, grid, rec, progress)  # type: ignore[arg-type]
+    if const:
+        return _rk4_const(q0a, qd0a, tau_c, P, grid, rec, progress, st)  # type: ignore[arg-type]
     return _rk4_loop(n, q0a, qd0a, fn, P, grid, rec, st, progress)
 
 def integrate_rk4(f: Callable[[float, np.ndarray], np.ndarray], y0: object,
@@ -331,19 +331,35 @@ CHUNK_STEPS = 1 << 14
 
 
 def _rk4_const(q0: np.ndarray, qd0: np.ndarray, tau: np.ndarray, P: np.ndarray,
-               grid: _Grid, rec: _Record, progress: Progress | None) -> SimResult:
-    """Constant torque, no stiction: the compiled RK4 loop, chunk by chunk."""
+               grid: _Grid, rec: _Record, progress: Progress | None,
+               st: Stiction | None = None) -> SimResult:
+    """Constant torque: the compiled RK4 loop (with stiction: its compiled twin of
+    :func:`_rk4_loop`), chunk by chunk."""
     n = q0.shape[0]
     Qc = np.empty((CHUNK_STEPS + 1, n))
     QDc = np.empty((CHUNK_STEPS + 1, n))
     x, v = q0, qd0
-    rec.put(0, 0.0, q0, qd0, tau)
     status, msg = SimStatus.COMPLETED, ""
+    cuts = np.zeros(1, dtype=np.int64)
+    if st is not None:
+        mode = np.ones(n, dtype=np.int64)
+        v = qd0.copy()
+        try:
+            _status(K.fric_select(q0, v, tau, P, st.band, st.breakaway,
+                                  np.zeros(n, dtype=np.int64), mode, np.empty(n), np.empty(n)))
+        except ValueError as exc:
+            rec.put(0, 0.0, q0, qd0, tau)
+            return rec.result(SimStatus.DIVERGED, f"stopped at t = 0 s: {exc}", "rk4", 0, 0)
+    rec.put(0, 0.0, x, v, tau)
     k0 = 0
     while k0 < grid.steps:
         k1 = min(grid.steps, k0 + CHUNK_STEPS)
         t = grid.times(k0, k1)
-        k = int(rk4_const(x, v, tau, P, t, Qc, QDc))
+        if st is None:
+            k = int(rk4_const(x, v, tau, P, t, Qc, QDc))
+        else:
+            k = int(K.rk4_fric(x, v, tau, P, t, st.band, st.breakaway, MAX_EVENTS_PER_STEP,
+                               mode, Qc, QDc, cuts))
         if k > 1:
             rec.put_rows(k0 + 1, t[1:k], Qc[1:k], QDc[1:k], tau)
         if k < t.shape[0]:
@@ -354,7 +370,8 @@ def _rk4_const(q0: np.ndarray, qd0: np.ndarray, tau: np.ndarray, P: np.ndarray,
         k0 = k1
         if progress is not None:
             progress(grid.time(k0), grid.t_end)
-    return rec.result(status, msg, "rk4", 4 * rec.k_last, rec.k_last)
+    steps = rec.k_last + int(cuts[0])
+    return rec.result(status, msg, "rk4", 4 * steps, steps)
 
 
 class _Dyn:
