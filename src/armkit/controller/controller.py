@@ -16,13 +16,14 @@ from typing import Any
 
 import numpy as np
 
+import armkit.cell as cells
+from armkit.cell import Cell
 from armkit.controller._checks import (
     _actuation,
     _logs_faults,
     _percent,
     _transform,
 )
-from armkit.controller.cell import Cell, load_cell
 from armkit.controller.gripper import Gripper, GripperAction, GripperState
 from armkit.controller.io import Signals
 from armkit.controller.motion import (
@@ -39,6 +40,7 @@ from armkit.controller.reactions import Reaction, Watches
 from armkit.controller.record import Event, Recorder, SampleRecord
 from armkit.errors import ControllerFault, NonFiniteError, ParameterError, ShapeError
 from armkit.kinematics.ik.labels import PAIRS
+from armkit.model.limits import motion_limits
 from armkit.spatial import check_transform, pose_error
 from armkit.trajectory import Trajectory
 
@@ -55,7 +57,7 @@ class Controller:
     ----------
     robot : Robot
     cell : Cell, mapping, YAML path or None
-        The work cell (see :func:`armkit.controller.load_cell`); None for an empty cell.
+        The work cell (see :func:`armkit.cell.load_cell`); None for an empty cell.
         The floor check uses the cell's ``floor_z``; with no cell, or a cell without
         ``floor_z``, there is no floor (the planar arms, which lie in z = 0, can move).
     speed : float
@@ -100,7 +102,8 @@ class Controller:
         self.robot = robot
         self.line_tolerance = float(line_tolerance)
         self.plan_dt = float(plan_dt)
-        self.cell: Cell = Cell() if cell is None else load_cell(cell)
+        self.cell: Cell = (Cell() if cell is None else cell if isinstance(cell, Cell)
+                           else cells.load_cell(cell))
         self._monitor = _percent(speed, "monitor speed")
         try:
             dt = float(sample_dt)
@@ -126,6 +129,9 @@ class Controller:
         self._pose: np.ndarray | None = None
         self._line, self._instruction = 0, ""
         self.log: list[Event] = []
+        self._motion = motion_limits(robot)   # the robot's, else armkit's stated defaults
+        if self._motion.defaulted:
+            self._log(self._motion.note())
         poses = {k: v.value for k, v in self.cell.locations.items() if v.kind == "pose"}
         self._parts = Parts(self.cell.parts, poses, angle_tol=grasp_angle_tol)
         self._signals = Signals(self.cell.inputs, self._parts)
@@ -488,8 +494,8 @@ class Controller:
         q1 = self._q.copy()
         q1[j] += float(change)
         check_limits(self.robot.qlim, q1[None], "DRIVE")
-        vmax = self.robot.qd_max * frac
-        amax = self.robot.qdd_max * frac * min(self._accel) / 100.0
+        vmax = self._motion.qd_max * frac
+        amax = self._motion.qdd_max * frac * min(self._accel) / 100.0
         self._run(joint_motion(self._q, q1, vmax, amax, self._dt, "drive",
                                max_duration=self._left()), "drive")
 
@@ -830,8 +836,8 @@ class Controller:
 
     def _limits(self) -> tuple[np.ndarray, np.ndarray]:
         frac = self._check_speed()
-        return (self.robot.qd_max * frac,
-                self.robot.qdd_max * frac * min(self._accel) / 100.0)
+        return (self._motion.qd_max * frac,
+                self._motion.qdd_max * frac * min(self._accel) / 100.0)
 
     def _target(self, target: object, what: str) -> tuple[np.ndarray, bool]:
         """Joint vector for a motion target; True when it used the configuration request."""
@@ -866,7 +872,7 @@ class Controller:
         """Deceleration limits of a REACTI stop: those of the program speed (or the rated
         ones if the speed is above 100 %)."""
         frac = min(self.speed_fraction, 1.0)
-        return self.robot.qdd_max * frac * min(self._accel) / 100.0
+        return self._motion.qdd_max * frac * min(self._accel) / 100.0
 
     def _left(self) -> float:
         """Seconds left of the time budget."""
@@ -958,10 +964,16 @@ class Controller:
         if g.holding is not None:
             g.set_closed(g.gap, force, g.holding)
             return
+        before = g.gap
         name = self._parts.pick(self.pose, self.time, g.gap, target)
         if name is None:
             g.set_closed(target, force if target == 0.0 else 0.0, None)
-            self._log(f"gripper closed on nothing (gap {target * 1e3:.1f} mm)")
+            if target > before:   # a servo gripper driven to a wider gap opens
+                self._log(f"gripper opened to a gap of {target * 1e3:.1f} mm")
+            elif target > 0.0:    # narrower, but still apart, holding nothing
+                self._log(f"gripper moved to a gap of {target * 1e3:.1f} mm")
+            else:
+                self._log(f"gripper closed on nothing (gap {target * 1e3:.1f} mm)")
         else:
             g.set_closed(self._parts.width(name), force, name)
             self._log(f"picked {name}")

@@ -9,8 +9,9 @@ is not an armkit cell, or is damaged, is refused with :class:`~armkit.errors.Cel
 never written to. A cell exports to plain files (the YAML cell description, ``.val``
 programs, CSV samples) and imports back unchanged. The API is SI (m, rad, s).
 
-The store imports only :mod:`armkit.spatial` and :mod:`armkit.model`: callers pass in the
-poses and joints; it never runs kinematics. See ``docs/cell.md`` and ``docs/teach.md``.
+The store imports only :mod:`armkit.spatial`, :mod:`armkit.model` and :mod:`armkit.cell`
+(``CellStore.to_cell()`` returns the SI :class:`armkit.cell.Cell`): callers pass in the poses
+and joints; it never runs kinematics. See ``docs/cell.md`` and ``docs/teach.md``.
 
 >>> import os, tempfile
 >>> import numpy as np
@@ -26,7 +27,8 @@ from __future__ import annotations
 
 import os
 
-from armkit.store._db import SCHEMA_VERSION, identify
+from armkit.store._db import SCHEMA_VERSION
+from armkit.store._db import identify as _identify
 from armkit.store.cell import CellStore
 from armkit.store.export import export_cell
 from armkit.store.files import cell_robot, load_any, read_description
@@ -74,17 +76,29 @@ def open(path: str | os.PathLike[str] = DEFAULT_PATH, *, create: bool = True,
     return CellStore(path, create=create, check=check, timeout=timeout)
 
 
+def identify(path: str | os.PathLike[str]) -> str:
+    """What the file at ``path`` is, from its header alone (nothing is opened for writing):
+    ``"missing"``, ``"empty"`` (zero bytes), ``"armkit"`` (an armkit cell), ``"sqlite"``
+    (another SQLite database) or ``"other"``.
+
+    >>> import tempfile
+    >>> identify(tempfile.mkdtemp() + "/nothing.db")
+    'missing'
+    """
+    return _identify(path)
+
+
 def is_cell_file(path: str | os.PathLike[str]) -> bool:
     """True when ``path`` is an armkit SQLite cell (from its header; cheap).
 
     >>> is_cell_file("no/such/file.db")
     False
     """
-    return identify(path) == "armkit"
+    return _identify(path) == "armkit"
 
 
 def import_cell(source: str | os.PathLike[str], path: str | os.PathLike[str] = DEFAULT_PATH,
-                *, replace: bool = False) -> CellStore:
+                *, replace: bool = False, take_robot: bool = False) -> CellStore:
     """Import an exported folder (or a YAML cell description) into the cell at ``path``
     (created if missing), in one transaction; returns the open cell.
 
@@ -99,7 +113,7 @@ def import_cell(source: str | os.PathLike[str], path: str | os.PathLike[str] = D
     """
     cell = CellStore(path, create=True)
     try:
-        _import_into(source, cell, replace=replace)
+        _import_into(source, cell, replace=replace, take_robot=take_robot)
     except BaseException:
         cell.close()
         raise
@@ -111,9 +125,11 @@ def _export(self: CellStore, directory: str | os.PathLike[str]) -> None:
     export_cell(self, directory)
 
 
-def _import(self: CellStore, source: str | os.PathLike[str], *, replace: bool = False) -> None:
-    """Import an exported folder or a YAML cell description into this cell."""
-    _import_into(source, self, replace=replace)
+def _import(self: CellStore, source: str | os.PathLike[str], *, replace: bool = False,
+            take_robot: bool = False) -> None:
+    """Import an exported folder or a YAML cell description into this cell (a cell that has
+    a robot keeps it unless ``take_robot``)."""
+    _import_into(source, self, replace=replace, take_robot=take_robot)
 
 
 CellStore.export = _export  # type: ignore[attr-defined]
@@ -134,6 +150,7 @@ __all__ = [
     "RunInfo",
     "cell_robot",
     "export_cell",
+    "identify",
     "import_cell",
     "is_cell_file",
     "load_any",

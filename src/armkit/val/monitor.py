@@ -51,7 +51,38 @@ from armkit.val.session import Session, _has_directive, is_store_path
 
 __all__ = ["Monitor", "store_text"]
 
+#: where the monitor keeps its readline history, unless the environment variable
+#: ``ARMKIT_VAL_HISTORY`` names another file (an empty value: keep no history file)
 HISTORY_FILE = "~/.armkit_val_history"
+
+
+def history_path() -> str | None:
+    """The monitor's history file: ``$ARMKIT_VAL_HISTORY`` if set (empty: none), else
+    :data:`HISTORY_FILE` in the home directory.
+
+    >>> import os; os.environ["ARMKIT_VAL_HISTORY"] = ""; history_path() is None
+    True
+    >>> del os.environ["ARMKIT_VAL_HISTORY"]
+    """
+    env = os.environ.get("ARMKIT_VAL_HISTORY")
+    if env is not None:
+        return os.path.expanduser(env) if env else None
+    return os.path.expanduser(HISTORY_FILE)
+
+
+def _plain(rst: str) -> str:
+    """reST help as terminal text: table borders dropped, ``literal`` marks removed, the
+    table's second column kept aligned."""
+    out = []
+    for ln in rst.splitlines():
+        if ln.strip() and set(ln.strip()) <= {"=", " "}:
+            continue
+        if ln.startswith("``") and "  " in ln:            # a table row: command, meaning
+            cmd, _, what = ln.partition("  ")
+            out.append(f"{cmd.replace('``', ''):<22} {what.strip().replace('``', '')}")
+        else:
+            out.append(ln.replace("``", ""))
+    return "\n".join(out)
 
 
 def _fmt(v: float) -> str:
@@ -331,9 +362,14 @@ class Monitor(CellCommands):
         return f"loaded {', '.join(names) or 'locations'}"
 
     def c_help(self, rest: str) -> str:
+        """The commands as plain text (the module docstring's table without its reST).
+
+        >>> print(Monitor().c_help("").splitlines()[0])
+        EXECUTE [prog][, n]    run a loaded program n times (default: the main one, once)
+        """
         doc = __doc__ or ""
         a = doc.index("=====")
-        return doc[a:doc.index(">>>")].strip()
+        return _plain(doc[a:doc.index(">>>")].strip())
 
     def c_quit(self, rest: str) -> str:
         self.done = True
@@ -344,9 +380,9 @@ class Monitor(CellCommands):
              write: Callable[[str], Any] = print, *, history: bool = True) -> None:
         """Read commands until QUIT or end of input (readline history when available)."""
         read = read or input
-        hist = os.path.expanduser(HISTORY_FILE)
+        hist = history_path()
         rl: Any = None
-        if history:
+        if history and hist is not None:
             try:
                 import readline
 
