@@ -25,8 +25,16 @@ from typing import Any
 
 import numpy as np
 
-from armkit.cli._common import (add_unit_flags, get_robot, joints_in, joints_out, numbers,
-                                output_file, print_json, shown)
+from armkit.cli._common import (
+    add_unit_flags,
+    get_robot,
+    joints_in,
+    joints_out,
+    numbers,
+    output_file,
+    print_json,
+    shown,
+)
 
 
 def _rates_in(robot: Any, values: list[str] | None, args: argparse.Namespace,

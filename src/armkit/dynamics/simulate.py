@@ -24,7 +24,7 @@ from armkit.dynamics._kernels import rk4_const
 from armkit.dynamics._params import C_TCN, C_TCP
 from armkit.dynamics.friction import MAX_EVENTS_PER_STEP, Stiction, as_stiction
 from armkit.dynamics.rne import _P, _states
-from armkit.errors import NoSolutionError, NonFiniteError, ParameterError, ShapeError
+from armkit.errors import NonFiniteError, NoSolutionError, ParameterError, ShapeError
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
@@ -290,7 +290,7 @@ def simulate(robot: Robot, q0: object, qd0: object, *, t_end: float, dt: float,
     rec = _Record(grid, n)
     if fn is None:
         tau_v: np.ndarray = tau_c  # type: ignore[assignment]
-        fn = lambda t, q, qd: tau_v  # noqa: E731
+        fn = lambda t, q, qd: tau_v
         const = True
     else:
         const = False
@@ -555,17 +555,17 @@ def _adaptive(n: int, q0: np.ndarray, qd0: np.ndarray, fn: Torque, P: np.ndarray
                 break
             t_old, t_new = float(solver.t_old), float(solver.t)
             sol = solver.dense_output()
-            event = None
+            event: tuple[float, int] | None = None
             if st is not None:
                 m_new = margins(t_new, solver.y)
                 hits = np.flatnonzero((m_old > 0) & (m_new <= 0))  # type: ignore[operator]
                 if hits.size:
-                    best = None
+                    best: tuple[float, int] | None = None
                     for i in hits:
-                        def g(tx: float, i: int = int(i)) -> float:
+                        def g(tx: float, i: int = int(i), sol: Any = sol) -> float:
                             return float(margins(tx, sol(tx))[i])
-                        te = t_new if g(t_new) == 0.0 else brentq(
-                            g, t_old, t_new, xtol=1e-15 * max(1.0, t_new), rtol=1e-15)
+                        te = t_new if g(t_new) == 0.0 else float(brentq(
+                            g, t_old, t_new, xtol=1e-15 * max(1.0, t_new), rtol=1e-15))
                         if best is None or te < best[0]:
                             best = (te, int(i))
                     event = best
@@ -581,16 +581,16 @@ def _adaptive(n: int, q0: np.ndarray, qd0: np.ndarray, fn: Torque, P: np.ndarray
             if progress is not None and steps % 256 == 0:
                 progress(tt, T)
             if event is not None:
-                te, i = event
+                te, ie = event
                 y = sol(te) if te != t_new else solver.y.copy()
                 q, v = np.ascontiguousarray(y[:n]), np.ascontiguousarray(y[n:])
                 tau = tq(te, q, v)
-                if dyn.mode[i] == 0:      # breakaway of a held joint
+                if dyn.mode[ie] == 0:     # breakaway of a held joint
                     dyn.select(q, v, tau)
-                    dyn.release(i, q, v, tau)
+                    dyn.release(ie, q, v, tau)
                 else:                     # a slipping joint's velocity crossed zero
                     force = np.zeros(n, dtype=np.int64)
-                    force[i] = 1
+                    force[ie] = 1
                     dyn.select(q, v, tau, force)
                 events += 1
                 nfev += solver.nfev
