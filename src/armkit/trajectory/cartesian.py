@@ -327,55 +327,84 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
             raise ParameterError(f"q0 puts the tool {float(dp):.3g} m and {float(dr):.3g} rad "
                                  f"away from T0; give the joints of the start pose (or "
                                  f"q0=None to solve for them)")
+    chosen = config
     if config is None:
         labels = robot.config_of(qs)
         config = labels if labels else None
     rev, lo, hi, lo_tol, hi_tol, qd_max, finite_qd = _constants(robot)
-    one = branch_of(robot, config)      # labels naming one branch: solve only that one
-    fast = solve_branch(one[0], one[1], poses, qs) if one is not None else None
-    failure: tuple[int, PlanStatus, str] | None = None
-    if fast is not None and fast[1].all():
-        first_bad, q_ik = K, fast[0]
-    else:                                # the general path (and every failure's message)
-        sol = robot.ik(poses, q0=qs, config=config)
-        bad = np.flatnonzero(~np.asarray(sol.ok))
-        first_bad = int(bad[0]) if bad.size else K
-        q_ik = np.where(np.asarray(sol.ok)[:, None], sol.q, 0.0) if first_bad < K else \
-            np.asarray(sol.q, dtype=np.float64)
-        if first_bad < K:
-            r = sol[first_bad]
-            failure = (first_bad, _status_of(r), r.message or r.status.name)
-    if _accel.ENABLED:                   # unwrap, limits and steps in one compiled pass
-        from armkit.trajectory._plan_kernels import joint_checks
 
-        q = np.empty_like(q_ik)
-        good, jl, k_step, j_step = joint_checks(np.ascontiguousarray(q_ik), qs, rev, lo_tol,
-                                                hi_tol, t, qd_max, finite_qd,
-                                                float(max_step), first_bad, q)
-    else:
-        q = _unwrap(rev, q_ik)
-        if first_bad > 0:                # whole turns: sample 0 nearest the start joints
-            turns = np.round((qs - q[0]) / (2 * np.pi)) * rev
-            if turns.any():
-                q = q + 2 * np.pi * turns
-        good, jl, k_step, j_step = _joint_checks(q, qs, lo_tol, hi_tol, t, qd_max,
-                                                 finite_qd, max_step, first_bad)
-    if jl >= 0:
-        failure = (good, PlanStatus.JOINT_LIMITS, (f"joint {jl + 1} = {q[good, jl]:.4g} is "
-                   f"outside its limits [{lo[jl]:.4g}, {hi[jl]:.4g}] (continuing the start "
-                   f"branch)"))
-    if k_step >= 0:
-        k, j = k_step, j_step
-        dtk = max(t[0], t[1] - t[0] if K > 1 else 1.0) if k == 0 else t[k] - t[k - 1]
-        stepk = abs(q[k, j] - (qs[j] if k == 0 else q[k - 1, j]))
-        sv = float(np.linalg.svd(robot.jacobian(q[k]), compute_uv=False)[-1])
-        near = sv < 1e-3
-        status = PlanStatus.SINGULARITY if near else PlanStatus.JOINT_STEP
-        failure = (k, status, f"joint {j + 1} would have to move {stepk:.4g} in "
-                   f"{dtk:.4g} s ({stepk / dtk:.4g}/s; limit {qd_max[j]:.4g}/s)"
-                   + (f": near a singularity (smallest singular value of J {sv:.2g})"
-                      if near else f" (smallest singular value of J {sv:.2g})"))
-        good = k
+    def follow(cfg: Any, pin_start: bool) -> tuple[np.ndarray, int,
+                                                   tuple[int, PlanStatus, str] | None]:
+        """IK along the poses in the branch ``cfg``, then the joint checks: (q, samples
+        good, failure). ``pin_start``: sample 0 is the start joints themselves (they solve
+        it: at a singular start the branch's own answer may differ in the free joints)."""
+        one = branch_of(robot, cfg)      # labels naming one branch: solve only that one
+        fast = solve_branch(one[0], one[1], poses, qs) if one is not None else None
+        failure: tuple[int, PlanStatus, str] | None = None
+        if fast is not None and (fast[1][1:].all() if pin_start else fast[1].all()):
+            first_bad, q_ik = K, fast[0]
+        else:                            # the general path (and every failure's message)
+            sol = robot.ik(poses, q0=qs, config=cfg)
+            ok = np.array(sol.ok, dtype=bool)
+            if pin_start:
+                ok[0] = True
+            bad = np.flatnonzero(~ok)
+            first_bad = int(bad[0]) if bad.size else K
+            q_ik = np.where(ok[:, None], sol.q, 0.0) if first_bad < K else \
+                np.array(sol.q, dtype=np.float64)
+            if first_bad < K:
+                r = sol[first_bad]
+                failure = (first_bad, _status_of(r), r.message or r.status.name)
+        if pin_start:
+            q_ik = np.array(q_ik, dtype=np.float64)
+            q_ik[0] = qs
+        if _accel.ENABLED:                   # unwrap, limits and steps in one compiled pass
+            from armkit.trajectory._plan_kernels import joint_checks
+
+            q = np.empty_like(q_ik)
+            good, jl, k_step, j_step = joint_checks(np.ascontiguousarray(q_ik), qs, rev, lo_tol,
+                                                    hi_tol, t, qd_max, finite_qd,
+                                                    float(max_step), first_bad, q)
+        else:
+            q = _unwrap(rev, q_ik)
+            if first_bad > 0:                # whole turns: sample 0 nearest the start joints
+                turns = np.round((qs - q[0]) / (2 * np.pi)) * rev
+                if turns.any():
+                    q = q + 2 * np.pi * turns
+            good, jl, k_step, j_step = _joint_checks(q, qs, lo_tol, hi_tol, t, qd_max,
+                                                     finite_qd, max_step, first_bad)
+        if jl >= 0:
+            failure = (good, PlanStatus.JOINT_LIMITS, (f"joint {jl + 1} = {q[good, jl]:.4g} is "
+                       f"outside its limits [{lo[jl]:.4g}, {hi[jl]:.4g}] (continuing the start "
+                       f"branch)"))
+        if k_step >= 0:
+            k, j = k_step, j_step
+            dtk = max(t[0], t[1] - t[0] if K > 1 else 1.0) if k == 0 else t[k] - t[k - 1]
+            stepk = abs(q[k, j] - (qs[j] if k == 0 else q[k - 1, j]))
+            sv = float(np.linalg.svd(robot.jacobian(q[k]), compute_uv=False)[-1])
+            near = sv < 1e-3
+            status = PlanStatus.SINGULARITY if near else PlanStatus.JOINT_STEP
+            failure = (k, status, f"joint {j + 1} would have to move {stepk:.4g} in "
+                       f"{dtk:.4g} s ({stepk / dtk:.4g}/s; limit {qd_max[j]:.4g}/s)"
+                       + (f": near a singularity (smallest singular value of J {sv:.2g})"
+                          if near else f" (smallest singular value of J {sv:.2g})"))
+            good = k
+        return q, good, failure
+
+    q, good, failure = follow(config, False)
+    if failure is not None and failure[0] <= 1 and chosen is None:
+        # a start at a singularity (the PUMA's ready pose has q5 = 0) gives no reason to
+        # prefer its labels: the branch that leaves it continuously may be another one
+        # (the start's own branch leaving its joint limits at once is no real cause: an
+        # alternative that gets as far names the real one, a joint speed say)
+        first = failure
+        for alt in _other_labels(config):
+            qa, ga, fa = follow(alt, True)
+            if fa is None or ga > good or (ga == good and failure is first and
+                                           first[1] is PlanStatus.JOINT_LIMITS):
+                q, good, failure = qa, ga, fa
+            if fa is None:
+                break
     # collisions
     if good > 0 and (floor is not None or self_collision):
         hit = first_collision(robot, q[:good], floor=floor, self_collision=self_collision)
@@ -399,6 +428,28 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
     k, st, why = failure
     return CartesianPlan(False, st, traj, PlanFailure(k, float(t[k]), st, why), samples, poses,
                          dev, mdev)
+
+
+def _other_labels(config: Any) -> list[frozenset[str]]:
+    """The label sets that differ from ``config`` in one or more of its pairs, fewest
+    changes first (the wrist's flip first: the usual singular start).
+
+    >>> [sorted(c) for c in _other_labels(frozenset({"RIGHTY", "ABOVE", "NOFLIP"}))][:2]
+    [['ABOVE', 'FLIP', 'RIGHTY'], ['BELOW', 'NOFLIP', 'RIGHTY']]
+    """
+    import itertools
+
+    from armkit.kinematics.ik.labels import GROUP, OPPOSITE
+
+    if not config:
+        return []
+    own = sorted(config, key=lambda c: -GROUP.get(c, -1))   # wrist, elbow, shoulder
+    own = [c for c in own if c in OPPOSITE]
+    out = []
+    for k in range(1, len(own) + 1):
+        for flip in itertools.combinations(own, k):
+            out.append(frozenset(OPPOSITE[c] if c in flip else c for c in config))
+    return out
 
 
 def _deviation(robot: Any, path: Any, traj: Trajectory, t: np.ndarray) -> np.ndarray:
