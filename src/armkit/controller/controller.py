@@ -388,7 +388,8 @@ class Controller:
         else:
             qv, _ = self._target(via, "MOVE VIA")
             m = via_motion(self._q, qv, q1, vmax, amax, self._dt, max_duration=self._left())
-            check_limits(self.robot.qlim, m.q, "the move through the via point")
+            check_limits(self.robot.qlim, m.q, "the move through the via point",
+                         self.robot.joint_types)
         self._run(m, "move", consume_request=used_request)
 
     @_logs_faults
@@ -463,7 +464,7 @@ class Controller:
         vmax, amax = self._limits()
         m = timed_motion(traj, vmax, amax, self._dt, "follow", self._q,
                          max_duration=self._left())
-        check_limits(self.robot.qlim, m.q, f"the {what}")
+        check_limits(self.robot.qlim, m.q, f"the {what}", self.robot.joint_types)
         self._run(m, what)
 
     @_logs_faults
@@ -482,7 +483,7 @@ class Controller:
             if not math.isfinite(dv):
                 raise NonFiniteError(f"DMOVE: joint {j} increment must be finite, got {d!r}")
             q1[jj] += dv
-        check_limits(self.robot.qlim, q1[None], "DMOVE")
+        check_limits(self.robot.qlim, q1[None], "DMOVE", self.robot.joint_types)
         self._run(joint_motion(self._q, q1, *self._limits(), self._dt,
                                max_duration=self._left()), "joint move")
 
@@ -504,7 +505,7 @@ class Controller:
                               f"{joint}'s rated speed", FaultKind.SPEED)
         q1 = self._q.copy()
         q1[j] += float(change)
-        check_limits(self.robot.qlim, q1[None], "DRIVE")
+        check_limits(self.robot.qlim, q1[None], "DRIVE", self.robot.joint_types)
         vmax = self._motion.qd_max * frac
         amax = self._motion.qdd_max * frac * min(self._accel) / 100.0
         self._run(joint_motion(self._q, q1, vmax, amax, self._dt, "drive",
@@ -891,7 +892,8 @@ class Controller:
         t = as_target(target, what, self.robot.n)
         if isinstance(t, JointTarget):
             q = self._joints(t.q, f"{what} target")
-            check_limits(self.robot.qlim, q[None], f"{what} to the precision point")
+            check_limits(self.robot.qlim, q[None], f"{what} to the precision point",
+                         self.robot.joint_types)
             return q, False
         T = _transform(t.T, f"{what} target")
         request = self._config_request or None

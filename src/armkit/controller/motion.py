@@ -16,6 +16,7 @@ import numpy as np
 from armkit.controller.faults import plan_fault_kind
 from armkit.errors import ControllerFault, FaultKind
 from armkit.trajectory import Trajectory, trapezoid, trapezoid_time, via
+from armkit.units import joints_to_display
 
 LIMIT_TOL = 1e-9      # rad or m: slack on joint-limit checks (rounding of targets)
 NULL_MOVE = 1e-12     # rad or m: a joint move this small is no move (takes no time)
@@ -274,29 +275,38 @@ def line_motion(arm: Any, T0: np.ndarray, T1: np.ndarray, q0: np.ndarray, *, dur
         raise ControllerFault(f"straight line to {where}: {reason}", kind)
     m = timed_motion(plan.trajectory, vmax, amax, dt, "straight", q0,
                      max_duration=max_duration)
-    check_limits(arm.qlim, m.q, "the straight line")
+    check_limits(arm.qlim, m.q, "the straight line", arm.joint_types)
     return m
 
 
 # ------------------------------------------------------------------------------ checks
-def check_limits(qlim: np.ndarray, q: np.ndarray, what: str) -> None:
+def check_limits(qlim: np.ndarray, q: np.ndarray, what: str,
+                 joint_types: str | None = None) -> None:
     """Raise ``ControllerFault(kind="joint_limit")`` if any row of q leaves ``qlim``.
+
+    The message is in the robot languages' units, one system throughout: degrees for a
+    revolute joint, millimetres for a prismatic one (``joint_types``, default all "R").
 
     >>> check_limits(np.array([[-1.0, 1.0]]), np.array([[0.5], [1.5]]), "the move")
     Traceback (most recent call last):
     ...
-    armkit.errors.ControllerFault: the move: joint 1 would reach 1.5 (85.9 deg), outside [-1, 1] (57.3 deg)
+    armkit.errors.ControllerFault: the move: joint 1 would reach 85.9 deg, outside [-57.3, 57.3] deg
+    >>> check_limits(np.array([[0.0, 0.5]]), np.array([[0.6]]), "DRIVE", "P")
+    Traceback (most recent call last):
+    ...
+    armkit.errors.ControllerFault: DRIVE: joint 1 would reach 600.0 mm, outside [0.0, 500.0] mm
     """
     q = np.atleast_2d(q)
     lo, hi = qlim[:, 0] - LIMIT_TOL, qlim[:, 1] + LIMIT_TOL
     bad = (q < lo) | (q > hi)
     if bad.any():
         k, j = np.argwhere(bad)[0]
-        v = float(q[k, j])
+        kind = (joint_types or "R" * qlim.shape[0])[j]
+        v, a, b = joints_to_display([float(q[k, j]), qlim[j, 0], qlim[j, 1]], kind * 3)
+        unit = "mm" if kind == "P" else "deg"
         raise ControllerFault(
-            f"{what}: joint {j + 1} would reach {v:.4g} ({math.degrees(v):.1f} deg), outside "
-            f"[{qlim[j, 0]:.4g}, {qlim[j, 1]:.4g}] ({math.degrees(qlim[j, 1]):.1f} deg)",
-            FaultKind.JOINT_LIMIT)
+            f"{what}: joint {j + 1} would reach {v:.1f} {unit}, outside [{a:.1f}, {b:.1f}] "
+            f"{unit}", FaultKind.JOINT_LIMIT)
 
 
 _SUBCHAINS: weakref.WeakKeyDictionary[Any, list[Any]] = weakref.WeakKeyDictionary()
