@@ -66,7 +66,7 @@ def test_reference_data_single_and_batch(name):
 def test_kernel_entry_points_agree_with_numpy_path(qs):
     for r in (models.get("panda").replace(base=BASE), models.get("stanford").replace(tool=TOOL)):
         q = np.array(qs[: r.n])
-        P = K.pack(r._p)
+        P = K.pack(r.compiled)
         out = np.empty((4, 4))
         assert K.fk_one(q, P, out) == K.OK
         assert np.abs(out - _fk_checked(r, q)).max() < 1e-14
@@ -164,7 +164,7 @@ def test_packed_parameters_follow_the_robot():
     r2 = r.replace(tool=TOOL)
     assert np.abs(r2.fk(q) - r.fk(q) @ TOOL).max() < 1e-14
     assert np.abs(r.replace(base=BASE).fk(q) - BASE @ r.fk(q)).max() < 1e-14
-    P = K.pack(r._p)
+    P = K.pack(r.compiled)
     assert P.shape == (K._LINKS + K._STRIDE * r.n,) and P[K._N] == r.n
 
 
@@ -191,7 +191,7 @@ def test_without_numba_same_results_and_errors():
         Q = np.array(json.loads(sys.argv[1]))
         TB, T1 = r.fk(Q), np.array([r.fk(q) for q in Q])
         from armkit.kinematics import _fk_kernels as K  # plain Python without numba
-        P = K.pack(r._p)
+        P = K.pack(r.compiled)
         TK = np.empty((len(Q), 4, 4))
         status = [K.fk_serial(Q, P, TK), K.fk_one(np.full(7, np.nan), P, np.empty((4, 4))),
                   K.fk_one(np.zeros(6), P, np.empty((4, 4)))]

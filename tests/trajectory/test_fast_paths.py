@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import armkit
-from armkit.trajectory._branch_ik import branch_of, solve_branch
+from armkit.kinematics.ik.branch import branch_of, solve_branch
 from armkit.trajectory.collision import _free_pairs, _radii, first_collision, segment_distance
 
 CLOSED = ["planar2", "spherical3", "scara", "elbow3", "elbow3_offset", "puma560", "stanford"]

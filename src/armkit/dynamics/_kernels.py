@@ -20,7 +20,7 @@ last row). Entry points have explicit signatures (C-contiguous float64 arrays), 
 else is refused at dispatch and the public wrappers take their checking path. Inputs are
 checked inside (lengths, finiteness): a bad call raises ShapeError or NonFiniteError with a
 short message, which the wrappers replace by a full one. Sine and cosine come from
-:func:`armkit.kinematics._fk_kernels._sincos` (armkit's one compiled sincos).
+:func:`armkit.kinematics.dh_kernels.sincos` (armkit's one compiled sincos).
 """
 from __future__ import annotations
 
@@ -31,7 +31,8 @@ import numpy as np
 
 from armkit._accel import njit
 from armkit.errors import NonFiniteError, ShapeError
-from armkit.kinematics._fk_kernels import _dh_row, _sincos
+from armkit.kinematics.dh_kernels import dh_row as _dh_row
+from armkit.kinematics.dh_kernels import sincos as _sincos
 
 _V = "float64[::1]"
 _M = "float64[:, ::1]"

@@ -1,4 +1,7 @@
-"""Flat per-link dynamic parameters for the compiled kernels, cached per robot (private).
+"""Flat per-link dynamic parameters for the compiled kernels, made once per robot (private).
+
+They are built from the robot's compiled record (:mod:`armkit.model.compiled`: its DH and
+inertial arrays) and kept in that record's slot ``dynamics``.
 
 One float64 array ``P`` of shape (n + 1, NCOL) per robot (and per option set); the kernels
 read nothing else. Row n holds gravity in the base frame (columns 0..2). Link row columns
@@ -19,7 +22,6 @@ the last link's rigid body (parallel-axis theorem), so every kernel handles it f
 """
 from __future__ import annotations
 
-import weakref
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -99,31 +101,31 @@ def as_payload(x: object) -> Payload | None:
 
 def _build(robot: Robot, friction: bool, motor_inertia: bool,
            payload: Payload | None) -> np.ndarray:
-    n = robot.n
-    p = robot._p
+    c = robot.compiled
+    n = c.n
     P = np.zeros((n + 1, NCOL))
-    P[:n, 0], P[:n, 1], P[:n, 2], P[:n, 3] = p.a, p.ca, p.sa, p.d
-    P[:n, 4], P[:n, 5], P[:n, 6] = p.theta, p.offset, p.prismatic
-    P[:n, 7] = 1.0 if p.modified else 0.0
+    P[:n, 0], P[:n, 1], P[:n, 2], P[:n, 3] = c.a, c.ca, c.sa, c.d
+    P[:n, 4], P[:n, 5], P[:n, 6] = c.theta, c.offset, c.prismatic
+    P[:n, 7] = 1.0 if c.modified else 0.0
     P[n, :3] = gravity_in_base(robot, None)
-    for i, lk in enumerate(robot.links):
-        I = np.asarray(lk.inertia, dtype=np.float64)
-        P[i, C_M] = lk.mass
-        P[i, C_R:C_R + 3] = lk.com
-        P[i, C_I:C_I + 6] = (I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2])
-        if motor_inertia:
-            P[i, C_JM] = lk.G ** 2 * lk.Jm
-        if friction:
-            P[i, C_B] = lk.G ** 2 * lk.B
-            P[i, C_TCP] = abs(lk.G) * lk.Tc[0]
-            P[i, C_TCN] = abs(lk.G) * lk.Tc[1]
+    I = c.inertia
+    P[:n, C_M] = c.mass
+    P[:n, C_R:C_R + 3] = c.com
+    P[:n, C_I:C_I + 6] = np.stack([I[:, 0, 0], I[:, 1, 1], I[:, 2, 2], I[:, 0, 1], I[:, 0, 2],
+                                   I[:, 1, 2]], axis=1)
+    if motor_inertia:
+        P[:n, C_JM] = c.G * c.G * c.Jm
+    if friction:
+        P[:n, C_B] = c.G * c.G * c.B
+        P[:n, C_TCP] = np.abs(c.G) * c.Tc[:, 0]
+        P[:n, C_TCN] = np.abs(c.G) * c.Tc[:, 1]
     if payload is not None and payload.mass > 0:
         # payload COM and inertia into the last link frame, then combine rigid bodies
         Rt, pt = robot.tool[:3, :3], robot.tool[:3, 3]
         cp = Rt @ payload.com + pt
         Ip = Rt @ payload.inertia @ Rt.T
         m1, r1 = P[n - 1, C_M], P[n - 1, C_R:C_R + 3].copy()
-        I1 = np.asarray(robot.links[-1].inertia, dtype=np.float64)
+        I1 = c.inertia[n - 1]
         m2 = payload.mass
         m = m1 + m2
         rc = (m1 * r1 + m2 * cp) / m
@@ -162,35 +164,32 @@ def with_gravity(robot: Robot, P: np.ndarray, gravity: object) -> np.ndarray:
     return out
 
 
-class _Entry:
-    __slots__ = ("P", "ref", "variants")
+class Entry:
+    """The parameter packs of one robot: ``P`` with friction and motor inertia, and the
+    variants without (by (friction, motor_inertia)); kept in its compiled record."""
+
+    __slots__ = ("P", "variants")
 
     def __init__(self, robot: Robot) -> None:
-        self.ref = weakref.ref(robot)
         self.P = _build(robot, True, True, None)
         self.variants: dict[tuple[bool, bool], np.ndarray] = {}
 
 
-_CACHE: dict[int, _Entry] = {}
+def entry(robot: Robot) -> Entry:
+    """The parameter packs of ``robot`` (built on first use, kept in the slot
+    ``dynamics`` of ``robot.compiled``)."""
+    try:
+        e = robot.compiled.derived.dynamics
+    except AttributeError:
+        from armkit.model.robot import Robot
 
-
-def _drop(key: int) -> None:
-    _CACHE.pop(key, None)
-
-
-def entry(robot: Robot) -> _Entry:
-    """The cached parameters of ``robot`` (built on first use; dropped with the robot)."""
-    e = _CACHE.get(id(robot))
-    if e is not None and e.ref() is robot:
-        return e
-    from armkit.model.robot import Robot
-
-    if not isinstance(robot, Robot):
-        raise ParameterError(f"robot: expected an armkit Robot, got {type(robot).__name__}")
-    e = _Entry(robot)
-    _CACHE[id(robot)] = e
-    weakref.finalize(robot, _drop, id(robot))
-    return e
+        if not isinstance(robot, Robot):
+            raise ParameterError(f"robot: expected an armkit Robot, got "
+                                 f"{type(robot).__name__}") from None
+        raise
+    if e is None:
+        e = robot.compiled.slot("dynamics", Entry, robot)
+    return e  # type: ignore[no-any-return]
 
 
 def params(robot: Robot, *, friction: bool = True, motor_inertia: bool = True,

@@ -177,9 +177,9 @@ class LagrangeEOM:
         """expr with cos/sin of joint angles written c1, s12, ... and dots as primes."""
         import sympy as sp
 
-        from armkit.kinematics.symbolic import _shorthand
+        from armkit.kinematics.symbolic import shorthand
 
-        e = _shorthand(expr, list(self._rev), {})
+        e = shorthand(expr, list(self._rev), {})
         names = {}
         for q, v, a in zip(self.q, self.qd, self.qdd):
             names[v] = sp.Symbol(f"{q}'")
@@ -218,12 +218,12 @@ class LagrangeEOM:
 def _sym_or_num(name: str, value: float, numeric: bool, values: dict[Any, float]) -> Any:
     import sympy as sp
 
-    from armkit.kinematics.symbolic import _exact_length
+    from armkit.kinematics.symbolic import exact_length
 
     if value == 0:
         return sp.Integer(0)
     if numeric:
-        return _exact_length(value)
+        return exact_length(value)
     s = sp.Symbol(name, real=True)
     values[s] = float(value)
     return s

@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from armkit.dynamics import _kernels as K
-from armkit.dynamics._params import _CACHE, params
+from armkit.dynamics._params import params
 from armkit.errors import NonFiniteError, ParameterError, ShapeError
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -81,9 +81,12 @@ _empty = np.empty
 
 def _P(robot: Robot, friction: bool, motor_inertia: bool, payload: object,
        gravity: object) -> np.ndarray:
-    """The kernels' parameter array; the common case is one dict lookup."""
-    e = _CACHE.get(id(robot))
-    if e is not None and e.ref() is robot and payload is None and gravity is None and \
+    """The kernels' parameter array; the common case is three attribute reads."""
+    try:
+        e = robot.compiled.derived.dynamics
+    except AttributeError:  # not a Robot: params() says so
+        e = None
+    if e is not None and payload is None and gravity is None and \
             friction is True and motor_inertia is True:
         return e.P
     return params(robot, friction=friction, motor_inertia=motor_inertia, payload=payload,
@@ -118,9 +121,12 @@ def inverse_dynamics(robot: Robot, q: object, qd: object, qdd: object, *,
     >>> inverse_dynamics(r, [0.0, 0.0], [0.0, 0.0], [1.0, 0.0], gravity=[0, 0, 0]).round(6)
     array([2.666667, 0.833333])
     """
-    e = _CACHE.get(id(robot))
+    try:
+        e = robot.compiled.derived.dynamics   # the robot's packs, once built
+    except AttributeError:                    # not a Robot: _P says so
+        e = None
     if e is not None and gravity is None and payload is None and friction is True and \
-            motor_inertia is True and e.ref() is robot:
+            motor_inertia is True:
         P = e.P
     else:
         P = _P(robot, friction, motor_inertia, payload, gravity)
@@ -156,8 +162,11 @@ def gravity_torque(robot: Robot, q: object, *, gravity: object = None,
     >>> gravity_torque(get("planar2"), [0.0, 1.5707963267948966]).round(6)
     array([14.715,  0.   ])
     """
-    e = _CACHE.get(id(robot))
-    if e is not None and gravity is None and payload is None and e.ref() is robot:
+    try:
+        e = robot.compiled.derived.dynamics   # the robot's packs, once built
+    except AttributeError:                    # not a Robot: _P says so
+        e = None
+    if e is not None and gravity is None and payload is None:
         P = e.P
     else:
         P = _P(robot, True, True, payload, gravity)
@@ -196,8 +205,11 @@ def mass_matrix(robot: Robot, q: object, *, payload: object = None,
     array([[1.666667, 0.333333],
            [0.333333, 0.333333]])
     """
-    e = _CACHE.get(id(robot))
-    if e is not None and payload is None and motor_inertia is True and e.ref() is robot:
+    try:
+        e = robot.compiled.derived.dynamics   # the robot's packs, once built
+    except AttributeError:                    # not a Robot: _P says so
+        e = None
+    if e is not None and payload is None and motor_inertia is True:
         P = e.P
     else:
         P = _P(robot, True, motor_inertia, payload, None)
@@ -278,9 +290,12 @@ def forward_dynamics(robot: Robot, q: object, qd: object, tau: object, *,
     >>> bool(np.allclose(forward_dynamics(r, q, qd, tau), qdd, atol=1e-12))
     True
     """
-    e = _CACHE.get(id(robot))
+    try:
+        e = robot.compiled.derived.dynamics   # the robot's packs, once built
+    except AttributeError:                    # not a Robot: _P says so
+        e = None
     if e is not None and gravity is None and payload is None and friction is True and \
-            motor_inertia is True and e.ref() is robot:
+            motor_inertia is True:
         P = e.P
     else:
         P = _P(robot, friction, motor_inertia, payload, gravity)

@@ -6,7 +6,8 @@ a status (valid, not finite, wrong length). A link's A matrix:
 * standard DH:  Rz(theta) Tz(d) Tx(a) Rx(alpha)
 * modified DH:  Rx(alpha) Tx(a) Rz(theta) Tz(d)   (row i holds a_{i-1}, alpha_{i-1})
 
-All of a robot's parameters travel in one packed float64 vector (see :func:`pack`), so a
+All of a robot's parameters travel in one packed float64 vector (model data:
+``robot.compiled.fk_packed``, see :func:`armkit.model.compiled.pack_fk`), so a
 call passes three arrays: numba's dispatch cost grows with the argument count. The
 kernels are compiled eagerly for C-contiguous float64 arrays only (q typed read-only, which
 writable arrays convert to); any other layout raises ``TypeError`` at dispatch, and the
@@ -18,7 +19,9 @@ Batches run link by link over blocks of configurations (:func:`_rows`), so that 
 compiler vectorises the arithmetic across configurations; sine and cosine come from
 :func:`_sincos` (fdlibm's kernels, branch-free, so they vectorise too) and agree with libm
 to 1.2e-16 absolute. One configuration runs the same operations in the same order
-(:func:`_chain`), so a batch row and a single call give bit-identical results.
+(:func:`_chain`), so a batch row and a single call give bit-identical results. The
+elementary DH step and the sine are :mod:`armkit.kinematics.dh_kernels`' (shared with the
+Jacobian, link-frame, IK and dynamics kernels).
 
 Without numba (or with ``ARMKIT_NO_NUMBA=1``) the same functions run as plain Python; the
 public ``fk`` then uses the vectorised numpy path instead.
@@ -32,98 +35,26 @@ from typing import Any
 import numpy as np
 
 from armkit._accel import ENABLED, njit, prange
+from armkit.kinematics.dh_kernels import SINCOS_MAX
+from armkit.kinematics.dh_kernels import dh_row as _dh_row
+from armkit.kinematics.dh_kernels import sincos as _sincos
+from armkit.kinematics.dh_kernels import sincos_poly as _sincos_poly
+from armkit.model.compiled import (FK_BASE, FK_BASE_ID, FK_LINKS, FK_MOD, FK_N, FK_STRIDE,
+                                   FK_TOOL, FK_TOOL_ID, pack_fk)
 
-# layout of the packed parameter vector
-_N, _MOD, _BASE_ID, _TOOL_ID = 0, 1, 2, 3
-_BASE = 4  # base, rows 0..2, 12 values row-major
-_TOOL = 16  # tool, rows 0..2, 12 values
-_LINKS = 28  # then per link: a, cos alpha, sin alpha, d, theta, offset, prismatic
-_STRIDE = 7
+# layout of the packed parameter vector (made by armkit.model.compiled.pack_fk, model data)
+_N, _MOD, _BASE_ID, _TOOL_ID = FK_N, FK_MOD, FK_BASE_ID, FK_TOOL_ID
+_BASE, _TOOL, _LINKS, _STRIDE = FK_BASE, FK_TOOL, FK_LINKS, FK_STRIDE
+pack = pack_fk  # the record's fk vector is robot.compiled.fk_packed; this packs a record
 
 #: below this many configurations (about 0.6 ms of work) a batch runs on one thread: on a
 #: busy machine a thread that waits for a core can stall a threaded call by a time slice
 PARALLEL_MIN = 16384
 
 
-def pack(p: Any) -> np.ndarray:
-    """One float64 vector holding a KinematicParams (see the layout constants above)."""
-    n = p.a.shape[0]
-    P = np.zeros(_LINKS + _STRIDE * n)
-    P[_N] = n
-    P[_MOD] = 1.0 if p.modified else 0.0
-    P[_BASE_ID] = 1.0 if p.base_is_identity else 0.0
-    P[_TOOL_ID] = 1.0 if p.tool_is_identity else 0.0
-    P[_BASE:_BASE + 12] = np.asarray(p.base, dtype=np.float64)[:3].ravel()
-    P[_TOOL:_TOOL + 12] = np.asarray(p.tool, dtype=np.float64)[:3].ravel()
-    P[_LINKS:] = np.column_stack([p.a, p.ca, p.sa, p.d, p.theta, p.offset,
-                                  p.prismatic]).ravel()
-    return P
-
-
-# sin and cos: argument reduction by pi/2 in three parts (Cody-Waite, fdlibm's constants;
-# exact for |k| < 2**20) and fdlibm's minimax polynomials on [-pi/4, pi/4].
-_INVPIO2 = 6.36619772367581382433e-01
-_PIO2_1, _PIO2_2, _PIO2_3 = 1.57079632673412561417e+00, 6.07710050630396597660e-11, \
-    2.02226624871116645580e-21
-_S1, _S2, _S3, _S4, _S5, _S6 = (-1.66666666666666324348e-01, 8.33333333332248946124e-03,
-                                -1.98412698298579493134e-04, 2.75573137070700676789e-06,
-                                -2.50507602534068634195e-08, 1.58969099521155010221e-10)
-_C1, _C2, _C3, _C4, _C5, _C6 = (4.16666666666666019037e-02, -1.38888888888741095749e-03,
-                                2.48015872894767294178e-05, -2.75573143513906633035e-07,
-                                2.08757232129817482790e-09, -1.13596475577881948265e-11)
-#: |angle| up to which the polynomial path is used (libm beyond, NaN and inf included)
-SINCOS_MAX = 1.0e5
 #: a block of a batch takes the vector path when every |q| and every |theta| + |offset|
 #: is at most this (so that every angle is within SINCOS_MAX)
 _BLOCK_Q_MAX = 4.0e4
-
-
-@njit(inline="always")
-def _sincos_poly(x):  # type: ignore[no-untyped-def]
-    """(sin x, cos x) for |x| <= SINCOS_MAX, branch-free (absolute error <= 1.2e-16)."""
-    k = np.rint(x * _INVPIO2)
-    r = ((x - k * _PIO2_1) - k * _PIO2_2) - k * _PIO2_3
-    z = r * r
-    s = r + r * z * (_S1 + z * (_S2 + z * (_S3 + z * (_S4 + z * (_S5 + z * _S6)))))
-    c = 1.0 - (0.5 * z - z * z * (_C1 + z * (_C2 + z * (_C3 + z * (_C4 + z * (_C5 + z * _C6))))))
-    m = int(k) & 3
-    sn = c if m & 1 else s
-    cs = s if m & 1 else c
-    if m == 1 or m == 2:
-        cs = -cs
-    if m >= 2:
-        sn = -sn
-    return sn, cs
-
-
-@njit(inline="always")
-def _sincos(x):  # type: ignore[no-untyped-def]
-    """(sin x, cos x): the polynomial path, libm for |x| > SINCOS_MAX (and NaN, inf)."""
-    if abs(x) <= SINCOS_MAX:
-        return _sincos_poly(x)
-    return np.sin(x), np.cos(x)
-
-
-@njit(inline="always")
-def _dh_row(x, y, z, p, st, ct, ai, ca, sa, di, twist, modified):  # type: ignore
-    """One row (x, y, z, p) of the running 3x4 transform, times one link's A matrix: the
-    one statement of the elementary factors, in the order every kernel applies them.
-
-    standard DH: Rz(theta) Tz(d) Tx(a) Rx(alpha); modified DH: Rx(alpha) Tx(a) Rz(theta)
-    Tz(d). ``st, ct`` are sin and cos of theta (joint value and offset included), ``di``
-    is d (likewise), ``twist`` is False when alpha is zero (Rx is then skipped)."""
-    if modified:
-        if twist:
-            y, z = ca * y + sa * z, ca * z - sa * y
-        p += ai * x
-        x, y = ct * x + st * y, ct * y - st * x
-        p += di * z
-    else:
-        x, y = ct * x + st * y, ct * y - st * x
-        p += di * z + ai * x
-        if twist:
-            y, z = ca * y + sa * z, ca * z - sa * y
-    return x, y, z, p
 
 
 @njit(inline="always")

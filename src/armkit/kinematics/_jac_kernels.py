@@ -2,16 +2,18 @@
 
 The one compiled implementation of the geometric Jacobian: :func:`armkit.kinematics.
 jacobian.jacobian` calls it (and falls back to vectorised numpy without numba), and the
-numeric IK solver iterates with it. Parameter pack ``P`` (10, n): a, cos alpha, sin alpha,
-d, theta, offset, prismatic flag, lower limit, upper limit, revolute flag; ``BT``
-(2, 4, 4): base and tool (see :func:`armkit.kinematics.ik.numeric.pack`).
+numeric IK solver iterates with it. ``P`` (10, n) is the robot's ``compiled.joint_table``
+(a, cos alpha, sin alpha, d, theta, offset, prismatic flag, lower limit, upper limit,
+revolute flag; only the first seven rows are read here), ``BT`` (2, 4, 4) its
+``compiled.base_tool`` (see :mod:`armkit.model.compiled`).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from armkit._accel import njit
-from armkit.kinematics._fk_kernels import _dh_row, _sincos
+from armkit.kinematics.dh_kernels import dh_row as _dh_row
+from armkit.kinematics.dh_kernels import sincos as _sincos
 
 
 @njit

@@ -7,7 +7,8 @@ the base and after each link, so the last frame is bit-identical to fk without t
 from __future__ import annotations
 
 from armkit._accel import njit
-from armkit.kinematics._fk_kernels import _BASE, _BASE_ID, _MOD, _N, _dh_row, _link
+from armkit.kinematics._fk_kernels import _BASE, _BASE_ID, _MOD, _N, _link
+from armkit.kinematics.dh_kernels import dh_row as _dh_row
 
 
 @njit

@@ -58,69 +58,79 @@ def fk(robot: "Robot", q: object) -> np.ndarray:
     """
     # hot path: a few type tests, one allocation, one compiled call. The length and
     # finiteness checks are fused into the kernel, which returns 0 when q was valid; any
-    # other case (and the path without numba) goes to _fk_checked.
-    try:
-        P = robot._p._fk_packed
-    except AttributeError:
-        P = _packed(robot)
+    # other case (and the path without numba, whose stand-in kernel returns NO_KERNEL)
+    # goes to _fk_checked.
+    P = robot.compiled.fk_packed
     if type(q) is not _NDARRAY or (q.dtype is not _F64 and q.dtype != _F64):
         q = _as_q(robot, q)
-    if P is not None:
-        if q.ndim == 1:
-            out = _EMPTY(_SHAPE44)
-            try:
-                status = _ONE(q, P, out)
-            except TypeError:  # not C-contiguous: the kernel is compiled for that only
-                status = _ONE(np.ascontiguousarray(q), P, out)
-            if not status:
-                return out
-        elif q.ndim == 2:
-            out = _EMPTY((q.shape[0], 4, 4))
-            kernel = _SERIAL if q.shape[0] < _PARALLEL_MIN else _parallel()
-            if not q.flags.c_contiguous:  # a failed typed dispatch costs ~0.3 ms: avoid it
-                q = np.ascontiguousarray(q)
-            try:
-                status = kernel(q, P, out)
-            except TypeError:
-                status = kernel(np.ascontiguousarray(q), P, out)
-            if not status:
-                return out
+    if q.ndim == 1:
+        out = _EMPTY(_SHAPE44)
+        try:
+            status = _ONE(q, P, out)
+        except TypeError:  # not C-contiguous: the kernel is compiled for that only
+            status = _ONE(np.ascontiguousarray(q), P, out)
+        if not status:
+            return out
+    elif q.ndim == 2:
+        out = _EMPTY((q.shape[0], 4, 4))
+        kernel = _SERIAL if q.shape[0] < _PARALLEL_MIN else _parallel()
+        if not q.flags.c_contiguous:  # a failed typed dispatch costs ~0.3 ms: avoid it
+            q = np.ascontiguousarray(q)
+        try:
+            status = kernel(q, P, out)
+        except TypeError:
+            status = kernel(np.ascontiguousarray(q), P, out)
+        if not status:
+            return out
     return _fk_checked(robot, q)
 
 
 # --- private helpers of fk: lazy kernel loading, packed parameters, numpy path ----------
 def _load_kernels(q: np.ndarray, P: np.ndarray, out: np.ndarray) -> int:
-    """Stand-in for the kernels until the first call: import numba and the kernels."""
+    """Stand-in for the kernels until the first call: import numba and the kernels (or,
+    without numba, put :func:`_no_kernel` in their place)."""
     global _ONE, _SERIAL, _PARALLEL_MIN
+    from armkit import _accel
+
+    if not _accel.ENABLED:
+        _ONE = _SERIAL = _no_kernel
+        return NO_KERNEL
     from armkit.kinematics import _fk_kernels as K
 
     _ONE, _SERIAL, _PARALLEL_MIN = K.fk_one, K.fk_serial, K.PARALLEL_MIN
     return int(K.fk_one(q, P, out) if q.ndim == 1 else K.fk_serial(q, P, out))
 
 
+#: the status of the stand-in kernel without numba (the kernels' own codes are 0, 1, 2)
+NO_KERNEL = 3
+
+
+def _no_kernel(q: np.ndarray, P: np.ndarray, out: np.ndarray) -> int:
+    """The kernels' place without numba: always sends fk to the numpy path."""
+    return NO_KERNEL
+
+
 _NDARRAY, _EMPTY, _SHAPE44 = np.ndarray, np.empty, (4, 4)
 _ONE: Any = _load_kernels
 _SERIAL: Any = _load_kernels
 _PARALLEL_MIN = 1 << 62  # until the kernels are loaded
+#: [True] once the compiled kernels are loaded, [False] without numba, [] before
+_ENABLED: list[bool] = []
+
+
+def _kernels_enabled() -> bool:
+    """True when the compiled kernels run (numba imported on the first call)."""
+    if not _ENABLED:
+        from armkit import _accel
+
+        _ENABLED.append(_accel.ENABLED)
+    return _ENABLED[0]
 
 
 def _parallel() -> Any:
     from armkit.kinematics import _fk_kernels as K
 
     return K.fk_parallel()
-
-
-def _packed(robot: Robot) -> np.ndarray | None:
-    """The packed parameter vector of the kernels, cached on robot._p; None without numba."""
-    from armkit import _accel
-
-    P = None
-    if _accel.ENABLED:
-        from armkit.kinematics._fk_kernels import pack
-
-        P = pack(robot._p)  # left writable: numba's fast dispatch path needs that
-    object.__setattr__(robot._p, "_fk_packed", P)  # a cache on a frozen private record
-    return P
 
 
 def _as_q(robot: Robot, q: object) -> np.ndarray:
@@ -144,7 +154,7 @@ def _fk_checked(robot: Robot, q: np.ndarray) -> np.ndarray:
 
 def link_matrices(robot: "Robot", q: np.ndarray) -> np.ndarray:
     """A_i(q_i) for every link: q (..., n) -> (..., n, 4, 4) (vectorised numpy)."""
-    p = robot._p
+    p = robot.compiled
     th = np.where(p.prismatic > 0.5, p.theta, p.theta + q + p.offset)
     dd = np.where(p.prismatic > 0.5, p.d + q + p.offset, p.d)
     ct, st = np.cos(th), np.sin(th)
@@ -197,11 +207,8 @@ def link_poses(robot: "Robot", q: object) -> np.ndarray:
     >>> F.shape, bool(np.allclose(F[0, -1] @ puma.tool, fk(puma, np.zeros(6))))
     ((2, 7, 4, 4), True)
     """
-    try:
-        P = robot._p._fk_packed
-    except AttributeError:
-        P = _packed(robot)
-    if P is not None:
+    if _kernels_enabled():
+        P = robot.compiled.fk_packed
         a = q if type(q) is _NDARRAY and q.dtype is _F64 else _as_q(robot, q)
         if 1 <= a.ndim <= 2 and a.shape[-1] == robot.n:
             a2 = a if a.ndim == 2 and a.flags.c_contiguous else \

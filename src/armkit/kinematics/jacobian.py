@@ -41,16 +41,14 @@ def joint_axes(robot: "Robot", q: np.ndarray) -> tuple[np.ndarray, np.ndarray, n
     return sel[..., :3, 2], sel[..., :3, 3], T
 
 
-_HOT: tuple[object, object] | None = None
+_HOT: list[object] = []
 
 
 def _load_hot() -> None:
-    """Bind the compiled kernel and the parameter pack once (imports cost ~0.5 us each)."""
-    global _HOT
+    """Bind the compiled kernel once (an import costs ~0.5 us)."""
     from armkit.kinematics._jac_kernels import jac_one
-    from armkit.kinematics.ik.numeric import pack
 
-    _HOT = (jac_one, pack)
+    _HOT.append(jac_one)
 
 
 def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
@@ -72,20 +70,19 @@ def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
     if (_accel.ENABLED and frame == "base" and type(q) is np.ndarray and q.ndim == 1
             and q.dtype == np.float64 and q.shape[0] == robot.n and q.flags.c_contiguous):
         # hot path: one compiled call, finiteness checked inside the kernel
-        if _HOT is None:
+        if not _HOT:
             _load_hot()
-        jac_one, pack = _HOT  # type: ignore[misc]
-        P, BT, _ = pack(robot)
+        c = robot.compiled
         T = np.empty((4, 4))
-        J = np.empty((6, robot.n))
-        if jac_one(q, P, BT, robot._p.modified, T, J):
+        J = np.empty((6, c.n))
+        if _HOT[0](q, c.joint_table, c.base_tool, c.modified, T, J):  # type: ignore
             return J
     qa = check_q(robot, q)
     if _accel.ENABLED:
         return _compiled(robot, qa, frame)
     z, o, T = joint_axes(robot, qa)
     p = T[..., None, :3, 3]
-    prism = robot._p.prismatic.astype(bool)
+    prism = robot.compiled.prismatic.astype(bool)
     lin = np.where(prism[:, None], z, np.cross(z, p - o))
     ang = np.where(prism[:, None], 0.0, z)
     J = np.concatenate([np.swapaxes(lin, -1, -2), np.swapaxes(ang, -1, -2)], axis=-2)
@@ -98,15 +95,13 @@ def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
 def _compiled(robot: "Robot", qa: np.ndarray, frame: str) -> np.ndarray:
     """The Jacobian from the compiled fk + Jacobian kernel (same maths as the numpy path)."""
     from armkit.kinematics import _jac_kernels as K
-    from armkit.kinematics.ik.numeric import pack
 
-    P, BT, _ = pack(robot)
-    n = robot.n
-    modified = robot.convention == "modified"
+    c = robot.compiled
+    n = c.n
     Q = np.ascontiguousarray(qa.reshape(-1, n))
     T = np.empty((Q.shape[0], 4, 4))
     J = np.empty((Q.shape[0], 6, n))
-    K.jac_many(Q, P, BT, modified, T, J)
+    K.jac_many(Q, c.joint_table, c.base_tool, c.modified, T, J)
     if frame == "tool":
         Rt = np.swapaxes(T[:, :3, :3], -1, -2)
         J = np.concatenate([Rt @ J[:, :3, :], Rt @ J[:, 3:, :]], axis=-2)

@@ -35,7 +35,12 @@ def _exact_angle(x: float) -> Any:
     return sp.Float(x)
 
 
-def _exact_length(x: float) -> Any:
+def exact_length(x: float) -> Any:
+    """x as an exact sympy rational when it has at most six decimals, else a sympy Float.
+
+    >>> exact_length(0.4318), exact_length(0.0)
+    (2159/5000, 0)
+    """
     import sympy as sp
 
     return sp.nsimplify(x, rational=True) if abs(x * 1e6 - round(x * 1e6)) < 1e-6 else sp.Float(x)
@@ -101,8 +106,16 @@ def _table(label: str, M: Any) -> str:
     return label + " =\n" + "\n".join(rows)
 
 
-def _shorthand(expr: Any, jsyms: list[Any], table: dict[Any, Any]) -> Any:
-    """Replace cos/sin of sums of revolute joint symbols by c1, s12, ..."""
+def shorthand(expr: Any, jsyms: list[Any], table: dict[Any, Any]) -> Any:
+    """Replace cos/sin of sums of the joint symbols ``jsyms`` by c1, s12, ... (the
+    notes' shorthand); each new symbol and the function it stands for go into ``table``.
+
+    >>> import sympy as sp
+    >>> t1, t2 = sp.symbols("theta1 theta2", real=True)
+    >>> table = {}
+    >>> shorthand(sp.cos(t1 + t2) + sp.sin(t1), [t1, t2], table)
+    c12 + s1
+    """
     import sympy as sp
 
     index = {s: i for i, s in enumerate(jsyms, 1)}
@@ -134,17 +147,17 @@ def fk_symbolic(robot: "Robot", *, numeric: bool = False) -> SymbolicFK:
 
     qs, rev_syms, A_list = [], [], []
     for i, lk in enumerate(robot.links, 1):
-        a = _exact_length(lk.a) if numeric or lk.a == 0 else sp.Symbol(f"a{i}", real=True)
+        a = exact_length(lk.a) if numeric or lk.a == 0 else sp.Symbol(f"a{i}", real=True)
         alpha = _exact_angle(lk.alpha)
         if lk.revolute:
             qi = sp.Symbol(f"theta{i}", real=True)
             rev_syms.append(qi)
             theta = qi + _exact_angle(lk.theta + lk.offset)
-            d = _exact_length(lk.d) if numeric or lk.d == 0 else sp.Symbol(f"d{i}", real=True)
+            d = exact_length(lk.d) if numeric or lk.d == 0 else sp.Symbol(f"d{i}", real=True)
         else:
             qi = sp.Symbol(f"d{i}", real=True)
             theta = _exact_angle(lk.theta)
-            d = qi + _exact_length(lk.offset)
+            d = qi + exact_length(lk.offset)
         qs.append(qi)
         ct, st = sp.cos(theta), sp.sin(theta)
         ca, sa = sp.cos(alpha), sp.sin(alpha)
@@ -157,7 +170,7 @@ def fk_symbolic(robot: "Robot", *, numeric: bool = False) -> SymbolicFK:
         A_list.append(A)
 
     def mat(M: np.ndarray) -> Any:
-        return sp.Matrix(4, 4, [_exact_length(float(v)) for v in M.ravel()])
+        return sp.Matrix(4, 4, [exact_length(float(v)) for v in M.ravel()])
 
     T = mat(robot.base) if not np.array_equal(robot.base, np.eye(4)) else sp.eye(4)
     for A in A_list:
@@ -167,7 +180,7 @@ def fk_symbolic(robot: "Robot", *, numeric: bool = False) -> SymbolicFK:
     T = T.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
     A_list = [A.applyfunc(sp.simplify) for A in A_list]
     table: dict[Any, Any] = {}
-    A_short = [A.applyfunc(lambda e: _shorthand(e, rev_syms, table)) for A in A_list]
-    T_short = T.applyfunc(lambda e: sp.factor_terms(_shorthand(e, rev_syms, table)))
+    A_short = [A.applyfunc(lambda e: shorthand(e, rev_syms, table)) for A in A_list]
+    T_short = T.applyfunc(lambda e: sp.factor_terms(shorthand(e, rev_syms, table)))
     return SymbolicFK(A=A_short, T=T_short, A_trig=A_list, T_trig=T, q=tuple(qs),
                       shorthand=table)

@@ -102,7 +102,7 @@ def jacobian_symbolic(robot: Robot, *, task: object = "all", numeric: bool = Fal
     """
     import sympy as sp
 
-    from armkit.kinematics.symbolic import _shorthand, fk_symbolic
+    from armkit.kinematics.symbolic import shorthand, fk_symbolic
 
     fks = fk_symbolic(robot, numeric=numeric)
     q = fks.q
@@ -130,5 +130,5 @@ def jacobian_symbolic(robot: Robot, *, task: object = "all", numeric: bool = Fal
         J = J.xreplace(ren)
     rev = [s for s, lk in zip(q, robot.links) if lk.revolute]
     table: dict[Any, Any] = {}
-    Js = J.applyfunc(lambda e: _shorthand(e, rev, table))
+    Js = J.applyfunc(lambda e: shorthand(e, rev, table))
     return SymbolicJacobian(Js, J, tuple(q), tuple(ROWS[i] for i in idx), table)

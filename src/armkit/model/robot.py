@@ -21,28 +21,62 @@ from typing import TYPE_CHECKING, Any, Iterable, Mapping
 import numpy as np
 
 from armkit.errors import ParameterError, ShapeError, UnknownNameError
+from armkit.model.compiled import CompiledModel
 from armkit.model.link import Link
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.kinematics.ik.result import IKResult
 
 
-#: armkit.kinematics.fk.fk, bound by Robot.fk on first use (kinematics is the layer above)
-_FK: list[Any] = [None]
-_JAC: list[Any] = [None]
-_BOUND: dict[str, Any] = {}
-
-
-def _fn(module: str, name: str) -> Any:
-    """The layer function ``module.name``, imported once (an import inside a method costs
+def _lazy(module: str, name: str, alias: str) -> Any:
+    """A stand-in for the layer function ``module.name`` that, on its first call, imports
+    it and puts it in this module's global ``alias``, so that every later call of the Robot
+    method that forwards to it costs one global lookup (an import inside a method costs
     ~0.6 us per call, more than some of the calls it forwards to)."""
-    key = module + "." + name
-    f = _BOUND.get(key)
-    if f is None:
+
+    def first_call(*args: Any, **kw: Any) -> Any:
         import importlib
 
-        f = _BOUND[key] = getattr(importlib.import_module(module), name)
-    return f
+        f = getattr(importlib.import_module(module), name)
+        globals()[alias] = f
+        return f(*args, **kw)
+
+    first_call.__name__ = alias
+    return first_call
+
+
+# the layer functions Robot's methods forward to (kinematics and dynamics are the layers
+# above model: bound on first use, see tests/test_layers.py's ALLOWED)
+_check_q = _lazy("armkit.kinematics.check", "check_q", "_check_q")
+_link_transform = _lazy("armkit.kinematics.fk", "link_transform", "_link_transform")
+_fk = _lazy("armkit.kinematics.fk", "fk", "_fk")
+_link_poses = _lazy("armkit.kinematics.fk", "link_poses", "_link_poses")
+_fk_symbolic = _lazy("armkit.kinematics.symbolic", "fk_symbolic", "_fk_symbolic")
+_jacobian = _lazy("armkit.kinematics.jacobian", "jacobian", "_jacobian")
+_ik = _lazy("armkit.kinematics.ik", "ik", "_ik")
+_ik_all = _lazy("armkit.kinematics.ik", "ik_all", "_ik_all")
+_config_of = _lazy("armkit.kinematics.ik", "config_of", "_config_of")
+_inverse_dynamics = _lazy("armkit.dynamics.rne", "inverse_dynamics", "_inverse_dynamics")
+_mass_matrix = _lazy("armkit.dynamics.rne", "mass_matrix", "_mass_matrix")
+_gravity_torque = _lazy("armkit.dynamics.rne", "gravity_torque", "_gravity_torque")
+_coriolis = _lazy("armkit.dynamics.rne", "coriolis", "_coriolis")
+_forward_dynamics = _lazy("armkit.dynamics.rne", "forward_dynamics", "_forward_dynamics")
+_robot_html = _lazy("armkit.model.display", "robot_html", "_robot_html")
+_robot_text = _lazy("armkit.model.display", "robot_text", "_robot_text")
+
+#: the Robot methods that forward to a layer function (tests check the signatures match)
+FORWARDED = {
+    "A": "armkit.kinematics.fk.link_transform", "fk": "armkit.kinematics.fk.fk",
+    "link_poses": "armkit.kinematics.fk.link_poses",
+    "fk_symbolic": "armkit.kinematics.symbolic.fk_symbolic",
+    "jacobian": "armkit.kinematics.jacobian.jacobian", "ik": "armkit.kinematics.ik.ik",
+    "ik_all": "armkit.kinematics.ik.ik_all", "config_of": "armkit.kinematics.ik.config_of",
+    "inverse_dynamics": "armkit.dynamics.rne.inverse_dynamics",
+    "mass_matrix": "armkit.dynamics.rne.mass_matrix",
+    "gravity_torque": "armkit.dynamics.rne.gravity_torque",
+    "coriolis": "armkit.dynamics.rne.coriolis",
+    "forward_dynamics": "armkit.dynamics.rne.forward_dynamics",
+}
 
 
 def _matrix(x: object, name: str) -> np.ndarray:
@@ -77,10 +111,13 @@ class Robot:
     poses : mapping of name -> ndarray (n,); always has ``"ready"``
     family : str or None
         The closed-form kinematic family (``"planar2"``, ``"puma"``, ...), or None.
+    compiled : CompiledModel
+        The flat arrays the compiled kernels read, made once with the robot, and the slots
+        where the layers keep what they derive from them (:mod:`armkit.model.compiled`).
     """
 
     __slots__ = ("links", "convention", "name", "description", "base", "tool", "gravity",
-                 "poses", "family", "n", "qlim", "qd_max", "qdd_max", "_p", "__weakref__")
+                 "poses", "family", "n", "qlim", "qd_max", "qdd_max", "compiled", "__weakref__")
     links: tuple[Link, ...]
     convention: str
     name: str
@@ -94,7 +131,7 @@ class Robot:
     qlim: np.ndarray
     qd_max: np.ndarray
     qdd_max: np.ndarray
-    _p: Any
+    compiled: CompiledModel
 
     def __init__(self, links: Iterable[Link], *, convention: str = "standard", name: str = "",
                  description: str = "", base: object = None, tool: object = None,
@@ -147,9 +184,7 @@ class Robot:
         sset(self, "qlim", qlim)
         sset(self, "qd_max", qd)
         sset(self, "qdd_max", qdd)
-        from armkit.model.params import KinematicParams
-
-        sset(self, "_p", KinematicParams.of(self))
+        sset(self, "compiled", CompiledModel(self))
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -195,6 +230,12 @@ class Robot:
             raise ParameterError(f"replace: unknown field(s) {sorted(unknown)}")
         kw.update(changes)
         return Robot(kw.pop("links"), **kw)
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        """Pickle the model's own data; unpickling rebuilds the robot (and its compiled
+        record, which is never pickled)."""
+        return (_rebuild, (self.links, self.convention, self.name, self.description,
+                           self.base, self.tool, self.gravity, dict(self.poses), self.family))
 
     def __setattr__(self, key: str, value: object) -> None:
         raise AttributeError(f"Robot is frozen: cannot set {key!r} (use robot.replace(...))")
@@ -252,9 +293,11 @@ class Robot:
                                    f"{sorted(self.poses)}") from None
 
     def _check_q(self, q: object, name: str = "q") -> np.ndarray:
-        return _fn("armkit.kinematics.check", "check_q")(self, q, name)
+        return _check_q(self, q, name)  # type: ignore[no-any-return]
 
     # ------------------------------------------------------------------ kinematics
+    # Each method below forwards to one layer function (named in FORWARDED) with the same
+    # parameters; tests/model/test_robot_methods.py checks that the signatures agree.
     def A(self, i: int, qi: float) -> np.ndarray:
         """Link i's A matrix (i from 1 to n, as in the notes) at joint value ``qi``.
 
@@ -262,7 +305,7 @@ class Robot:
         >>> get("planar2").A(1, 0.0)[:3, 3]
         array([1., 0., 0.])
         """
-        return _fn("armkit.kinematics.fk", "link_transform")(self, i, qi)
+        return _link_transform(self, i, qi)  # type: ignore[no-any-return]
 
     def fk(self, q: object) -> np.ndarray:
         """Forward kinematics T = base . A1 ... An . tool.
@@ -275,12 +318,7 @@ class Robot:
         -------
         ndarray, shape (4, 4) or (N, 4, 4)
         """
-        f = _FK[0]
-        if f is None:  # bind once: a function-level import costs ~0.6 us per call
-            from armkit.kinematics.fk import fk as f
-
-            _FK[0] = f
-        return f(self, q)
+        return _fk(self, q)  # type: ignore[no-any-return]
 
     def link_poses(self, q: object) -> np.ndarray:
         """Base frame then each link frame: shape (n + 1, 4, 4) (or (N, n + 1, 4, 4)); no tool.
@@ -289,7 +327,7 @@ class Robot:
         >>> get("planar2").link_poses([0, 0])[-1][:3, 3]
         array([2., 0., 0.])
         """
-        return _fn("armkit.kinematics.fk", "link_poses")(self, q)
+        return _link_poses(self, q)  # type: ignore[no-any-return]
 
     def fk_symbolic(self, *, numeric: bool = False) -> Any:
         """Symbolic A matrices and T in the notes' shorthand (needs sympy).
@@ -297,52 +335,164 @@ class Robot:
         ``numeric=True`` substitutes the link lengths; by default non-zero constant lengths
         appear as symbols ``a_i``, ``d_i`` as in the notes.
         """
-        return _fn("armkit.kinematics.symbolic", "fk_symbolic")(self, numeric=numeric)
+        return _fk_symbolic(self, numeric=numeric)
 
     def jacobian(self, q: object, frame: str = "base") -> np.ndarray:
-        """Geometric Jacobian (6, n) of the tool point, rows (vx, vy, vz, wx, wy, wz);
-        (N, 6, n) for q of shape (N, n). ``frame`` is "base" or "tool"."""
-        f = _JAC[0]
-        if f is None:  # bind once, as for fk
-            from armkit.kinematics.jacobian import jacobian as f
+        """Geometric Jacobian of the tool point, rows (vx, vy, vz, wx, wy, wz).
 
-            _JAC[0] = f
-        return f(self, q, frame)
+        Parameters
+        ----------
+        q : array_like, shape (n,) or (N, n)
+        frame : {"base", "tool"}
+            Express the velocities in the world (base) frame or in the tool frame.
 
-    def ik(self, T: object, *, q0: object = None, config: object = None, **kw: Any) -> "IKResult":
-        """Inverse kinematics (closed form where the robot has one, numeric otherwise)."""
-        return _fn("armkit.kinematics.ik", "ik")(self, T, q0=q0, config=config, **kw)
+        Returns
+        -------
+        ndarray, shape (6, n) or (N, 6, n)
+        """
+        return _jacobian(self, q, frame)  # type: ignore[no-any-return]
 
-    def ik_all(self, T: object, **kw: Any) -> list["IKResult"]:
-        """Every closed-form branch for pose T, each verified by fk."""
-        return _fn("armkit.kinematics.ik", "ik_all")(self, T, **kw)
+    def ik(self, T: object, *, q0: object = None, config: object = None, tol: float = 1e-9,
+           rot_tol: float = 1e-9, limit_tol: float = 1e-9, singular_tol: float = 1e-9,
+           method: str | None = None, weights: object = None, position_only: bool = False,
+           max_iter: int = 20, restarts: int = 100, seed: int = 0, lam: float = 0.1,
+           mu: float = 1e-10, warm_start: bool = False, **unknown: Any) -> "IKResult":
+        """Inverse kinematics: the closed form where the robot has one, numeric otherwise
+        (:func:`armkit.kinematics.ik.ik`).
+
+        Parameters
+        ----------
+        T : array_like, shape (4, 4) or (N, 4, 4)
+        q0 : array_like, shape (n,), optional
+            Start / reference joint vector; None means the ``ready`` pose. The closed form
+            returns the branch nearest q0 (among those ``config`` names).
+        config : str or collection of str, optional
+            Labels such as ``"LEFTY ABOVE NOFLIP"`` (closed form only).
+        tol, rot_tol : float
+            Position (m) and rotation (rad) tolerance for ``ok``.
+        limit_tol : float
+            A joint this close outside a limit is put on the limit.
+        singular_tol : float
+            Below this (sine of a joint angle, or distance in m) a configuration is
+            singular.
+        method : {None, "closed", "numeric"}
+            Force a solver; None picks the closed form when there is one and neither
+            ``weights`` nor ``position_only`` is given.
+        weights : array_like, shape (6,), optional
+            Numeric solver: weights of (x, y, z, rx, ry, rz) (default all 1).
+        position_only : bool
+            Numeric solver: solve for the tool position only.
+        max_iter, restarts, seed : int
+            Numeric solver: iterations per attempt, further attempts from seeded random
+            starts within the limits, and the seed.
+        lam, mu : float
+            Numeric solver: damping lam * E + mu (E half the weighted squared error).
+        warm_start : bool
+            Numeric solver, batches: each target starts from the previous solution.
+
+        Returns
+        -------
+        IKResult for one pose, IKBatchResult for (N, 4, 4).
+
+        Raises
+        ------
+        ParameterError
+            An unknown option or a bad value.
+        """
+        return _ik(self, T, q0=q0, config=config, tol=tol,  # type: ignore[no-any-return]
+                   rot_tol=rot_tol, limit_tol=limit_tol, singular_tol=singular_tol,
+                   method=method, weights=weights, position_only=position_only,
+                   max_iter=max_iter, restarts=restarts, seed=seed, lam=lam, mu=mu,
+                   warm_start=warm_start, **unknown)
+
+    def ik_all(self, T: object, *, q0: object = None, tol: float = 1e-9, rot_tol: float = 1e-9,
+               limit_tol: float = 1e-9, singular_tol: float = 1e-9,
+               unique: bool = True) -> list["IKResult"]:
+        """Every closed-form branch for pose T, each verified by fk
+        (:func:`armkit.kinematics.ik.ik_all`).
+
+        Parameters
+        ----------
+        T : array_like, shape (4, 4) or (N, 4, 4)
+        q0 : array_like, shape (n,), optional
+            Reference for wrapping angles into the limits and the value held by a joint
+            that is free at a singular target. Default: ``ready``.
+        tol, rot_tol, limit_tol, singular_tol : float
+            As for :meth:`ik`.
+        unique : bool
+            For one pose, drop branches whose q equals an earlier one.
+
+        Returns
+        -------
+        list of IKResult
+            One per branch (out-of-limit ones with status JOINT_LIMITS); empty when T is
+            out of reach; one IKBatchResult per branch for (N, 4, 4).
+
+        Raises
+        ------
+        NoClosedFormError
+            The robot has no closed form.
+        """
+        return _ik_all(self, T, q0=q0, tol=tol, rot_tol=rot_tol,  # type: ignore[no-any-return]
+                       limit_tol=limit_tol, singular_tol=singular_tol, unique=unique)
 
     def config_of(self, q: object) -> Any:
-        """The configuration labels (LEFTY/RIGHTY, ABOVE/BELOW, FLIP/NOFLIP, ...) of q."""
-        return _fn("armkit.kinematics.ik", "config_of")(self, q)
+        """The configuration labels (LEFTY/RIGHTY, ABOVE/BELOW, FLIP/NOFLIP, ...) of q:
+        a frozenset for q (n,), a list of them for (N, n)."""
+        return _config_of(self, q)
 
     # ------------------------------------------------------------------ dynamics
-    def inverse_dynamics(self, q: object, qd: object, qdd: object, *,
-                         gravity: object = None, **kw: Any) -> np.ndarray:
-        """Joint torques/forces (n,) (Newton-Euler), with motor inertia and friction."""
-        f = _fn("armkit.dynamics.rne", "inverse_dynamics")
-        return f(self, q, qd, qdd, gravity=gravity, **kw)
+    def inverse_dynamics(self, q: object, qd: object, qdd: object, *, gravity: object = None,
+                         payload: object = None, friction: bool = True,
+                         motor_inertia: bool = True) -> np.ndarray:
+        """Joint torques/forces by recursive Newton-Euler, with motor inertia and friction
+        (:func:`armkit.dynamics.rne.inverse_dynamics`).
 
-    def mass_matrix(self, q: object, **kw: Any) -> np.ndarray:
-        """Joint-space mass matrix (n, n)."""
-        return _fn("armkit.dynamics.rne", "mass_matrix")(self, q, **kw)
+        Parameters
+        ----------
+        q, qd, qdd : array_like, shape (n,) or (N, n)
+        gravity : array_like, shape (3,), optional
+            World-frame gravity (m/s^2); default ``robot.gravity``.
+        payload : Payload or float or (mass, com), optional
+            Carried at the tool (com in the tool frame).
+        friction, motor_inertia : bool
+            Include the viscous/Coulomb friction and the G^2 Jm motor inertia of the rows.
 
-    def gravity_torque(self, q: object, **kw: Any) -> np.ndarray:
-        """Torque that holds the arm still, ``inverse_dynamics(q, 0, 0)``."""
-        return _fn("armkit.dynamics.rne", "gravity_torque")(self, q, **kw)
+        Returns
+        -------
+        ndarray, shape (n,) or (N, n)
+        """
+        return _inverse_dynamics(self, q, qd, qdd,  # type: ignore[no-any-return]
+                                 gravity=gravity, payload=payload, friction=friction,
+                                 motor_inertia=motor_inertia)
 
-    def coriolis(self, q: object, qd: object, **kw: Any) -> np.ndarray:
-        """Coriolis/centrifugal matrix C (n, n) with C @ qd the velocity torques."""
-        return _fn("armkit.dynamics.rne", "coriolis")(self, q, qd, **kw)
+    def mass_matrix(self, q: object, *, payload: object = None,
+                    motor_inertia: bool = True) -> np.ndarray:
+        """Joint-space mass matrix M(q), shape (n, n) or (N, n, n); ``payload`` and
+        ``motor_inertia`` as for :meth:`inverse_dynamics`."""
+        return _mass_matrix(self, q, payload=payload,  # type: ignore[no-any-return]
+                            motor_inertia=motor_inertia)
 
-    def forward_dynamics(self, q: object, qd: object, tau: object, **kw: Any) -> np.ndarray:
-        """Joint accelerations (n,) from torques."""
-        return _fn("armkit.dynamics.rne", "forward_dynamics")(self, q, qd, tau, **kw)
+    def gravity_torque(self, q: object, *, gravity: object = None,
+                       payload: object = None) -> np.ndarray:
+        """The torque that holds the arm still, ``inverse_dynamics(q, 0, 0)``; ``gravity``
+        and ``payload`` as for :meth:`inverse_dynamics`."""
+        return _gravity_torque(self, q, gravity=gravity,  # type: ignore[no-any-return]
+                               payload=payload)
+
+    def coriolis(self, q: object, qd: object, *, payload: object = None) -> np.ndarray:
+        """Coriolis/centrifugal matrix C (n, n) with C @ qd the velocity torques;
+        ``payload`` as for :meth:`inverse_dynamics`."""
+        return _coriolis(self, q, qd, payload=payload)  # type: ignore[no-any-return]
+
+    def forward_dynamics(self, q: object, qd: object, tau: object, *, gravity: object = None,
+                         payload: object = None, friction: bool = True,
+                         motor_inertia: bool = True) -> np.ndarray:
+        """Joint accelerations (n,) or (N, n) from torques, the exact inverse of
+        :meth:`inverse_dynamics` (same options)."""
+        return _forward_dynamics(self, q, qd, tau,  # type: ignore[no-any-return]
+                                 gravity=gravity, payload=payload, friction=friction,
+                                 motor_inertia=motor_inertia)
 
     # ------------------------------------------------------------------ files & display
     def save(self, path: str) -> None:
@@ -361,7 +511,7 @@ class Robot:
         return [lk.to_mapping() for lk in self.links]
 
     def _repr_html_(self) -> str:
-        return _fn("armkit.model.display", "robot_html")(self)
+        return _robot_html(self)  # type: ignore[no-any-return]
 
     def describe(self, *, deg: bool = True) -> str:
         """A text table of the DH parameters and limits (degrees by default).
@@ -370,7 +520,15 @@ class Robot:
         >>> print(get("planar2").describe().splitlines()[0])
         planar2: two-link planar arm (a1 = a2 = 1 m) in the vertical x-y plane, gravity along -y
         """
-        return _fn("armkit.model.display", "robot_text")(self, deg=deg)
+        return _robot_text(self, deg=deg)  # type: ignore[no-any-return]
+
+
+def _rebuild(links: tuple[Link, ...], convention: str, name: str, description: str,
+             base: np.ndarray, tool: np.ndarray, gravity: np.ndarray,
+             poses: dict[str, np.ndarray], family: str | None) -> Robot:
+    """The unpickler of :class:`Robot`."""
+    return Robot(links, convention=convention, name=name, description=description, base=base,
+                 tool=tool, gravity=gravity, poses=poses, family=family)
 
 
 def _finite_or_none(x: float) -> float | None:

@@ -28,7 +28,6 @@ import numpy as np
 from armkit import _accel
 from armkit.errors import ParameterError, PlanningError, ShapeError
 from armkit.trajectory import _checks
-from armkit.trajectory._branch_ik import branch_of, solve_branch
 from armkit.trajectory._core import Samples, Trajectory, _make
 from armkit.trajectory.collision import first_collision
 from armkit.trajectory.lspb import lspb
@@ -251,24 +250,18 @@ def _joint_checks(q: np.ndarray, qs: np.ndarray, lo_tol: np.ndarray, hi_tol: np.
     return good, jl, ks, js
 
 
-_CONST: dict[int, tuple[Any, tuple[np.ndarray, ...]]] = {}
-
-
 def _constants(robot: Any) -> tuple[np.ndarray, ...]:
-    """Per-robot arrays of the checks (cached): the revolute mask, the limits, the limits
-    widened by 1e-9, qd_max and where it is finite."""
-    hit = _CONST.get(id(robot))
-    if hit is not None and hit[0] is robot:
-        return hit[1]
-    lo = np.ascontiguousarray(robot.qlim[:, 0], dtype=np.float64)
-    hi = np.ascontiguousarray(robot.qlim[:, 1], dtype=np.float64)
-    qd = np.asarray(robot.qd_max, dtype=np.float64)
-    out = (np.array([lk.revolute for lk in robot.links]), lo, hi, lo - 1e-9, hi + 1e-9, qd,
-           np.isfinite(qd))
-    if len(_CONST) > 64:
-        _CONST.clear()
-    _CONST[id(robot)] = (robot, out)
-    return out
+    """Per-robot arrays of the checks (made once, kept in the robot's compiled record,
+    slot ``cartesian``): the revolute mask, the limits, the limits widened by 1e-9, qd_max
+    and where it is finite."""
+    c = robot.compiled
+    out = c.derived.cartesian
+    return out if out is not None else c.slot("cartesian", _make_constants, c)
+
+
+def _make_constants(c: Any) -> tuple[np.ndarray, ...]:
+    lo, hi, qd = c.lo, c.hi, c.qd_max
+    return (c.revolute, lo, hi, lo - 1e-9, hi + 1e-9, qd, np.isfinite(qd))
 
 
 def _unwrap(rev: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -295,6 +288,7 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
           q0: Any, config: Any, profile: str, floor: float | None, self_collision: bool,
           max_step: float, max_deviation: float | None, T_first: np.ndarray,
           start_tol: float = 1e-6) -> CartesianPlan:
+    from armkit.kinematics.ik.branch import branch_of, solve_branch
     from armkit.spatial import angvec2r, r2angvec
 
     T = _checks.duration(duration, "duration")
@@ -453,7 +447,7 @@ def _poses(T0: Any, T1: Any) -> tuple[np.ndarray, np.ndarray]:
     except (TypeError, ValueError):
         a = b = None
     if a is not None and a.shape == (4, 4) and b.shape == (4, 4) and _accel.ENABLED:
-        from armkit.kinematics.ik._verify import first_bad_transform
+        from armkit.kinematics.ik import first_bad_transform
 
         # finite, last row and R^T R within 1e-7, det > 0: then |det - 1| < 1e-6 too, so
         # check_transform (tol 1e-6) accepts both; anything else goes to check_transform

@@ -73,24 +73,9 @@ def _segments(robot: Any, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.nda
     return starts, ends, radii
 
 
-_PAIRS: dict[int, tuple[Any, bytes, tuple[np.ndarray, np.ndarray]]] = {}
-
-
 def _free_pairs(robot: Any, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Index arrays (I, J) of the non-neighbour capsule pairs that do not touch in the
-    ready pose (cached per robot and radii)."""
-    key = radii.tobytes()
-    hit = _PAIRS.get(id(robot))
-    if hit is not None and hit[0] is robot and hit[1] == key:
-        return hit[2]
-    out = _pairs_for(robot, radii)
-    if len(_PAIRS) > 64:
-        _PAIRS.clear()
-    _PAIRS[id(robot)] = (robot, key, out)
-    return out
-
-
-def _pairs_for(robot: Any, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    ready pose (for these radii)."""
     m = radii.size
     pairs = [(i, j) for i in range(m) for j in range(i + 2, m) if radii[i] > 0 and radii[j] > 0]
     if not pairs:
@@ -151,23 +136,25 @@ def first_collision(robot: Any, q: np.ndarray, *, floor: float | None = 0.0,
 
 
 _NONE, _NO_REACH = np.zeros(0, dtype=np.intp), np.zeros(0)
-_SETUP: dict[tuple[int, float], tuple[Any, tuple[np.ndarray, ...]]] = {}
 
 
 def _setup(robot: Any, margin: float) -> tuple[np.ndarray, ...]:
-    """Radii, tool point, the checked pairs I, J and their reach (sums of radii), cached
-    per robot and margin."""
-    key = (id(robot), float(margin))
-    hit = _SETUP.get(key)
-    if hit is not None and hit[0] is robot:
-        return hit[1]
-    radii = _radii(robot, margin)
-    I, J = _free_pairs(robot, radii)
-    out = (radii, _tool_point(robot), I, J, radii[I] + radii[J])
-    if len(_SETUP) > 64:
-        _SETUP.clear()
-    _SETUP[key] = (robot, out)
-    return out
+    """Radii, tool point, the checked pairs I, J and their reach (sums of radii), made
+    once per margin (kept by margin in the robot's compiled record, slot ``collision``)."""
+    c = robot.compiled
+    by_margin = c.derived.collision
+    if by_margin is None:
+        by_margin = c.slot("collision", dict)
+    key = float(margin)
+    out = by_margin.get(key)
+    if out is None:
+        radii = _radii(robot, margin)
+        I, J = _free_pairs(robot, radii)
+        out = (radii, _tool_point(robot), I, J, radii[I] + radii[J])
+        if len(by_margin) > 64:
+            by_margin.clear()
+        by_margin[key] = out
+    return out  # type: ignore[no-any-return]
 
 
 def _radii(robot: Any, margin: float) -> np.ndarray:

@@ -5,6 +5,9 @@
   (or an :class:`IKBatchResult` for N targets).
 * :func:`ik_all` (``robot.ik_all``): every closed-form branch, each verified by fk.
 * :func:`config_of` (``robot.config_of``): the configuration labels of a joint vector.
+* :func:`first_bad_transform`: the compiled check of a batch of poses ``ik`` runs (for
+  callers that check poses the way ``ik`` does); :data:`DEFAULT_TOL`: the default of every
+  IK tolerance; :mod:`.branch`: a path solved on one closed-form branch.
 
 ``ok`` means: within the joint limits, and fk(q) matches T on ``result.task`` within the
 tolerance (default 1e-9 m and 1e-9 rad). See ``docs/ik.md``.
@@ -14,17 +17,20 @@ tolerance (default 1e-9 m and 1e-9 rad). See ``docs/ik.md``.
 >>> [sorted(r.config) for r in ik_all(arm, arm.fk([0.4, 0.8]))]
 [['ABOVE'], ['BELOW']]
 """
+from armkit.kinematics.ik._verify import first_bad_transform
 from armkit.kinematics.ik.configs import config_of
 from armkit.kinematics.ik.labels import LABELS, parse_config
 from armkit.kinematics.ik.result import IKBatchResult, IKResult, IKStatus
-from armkit.kinematics.ik.solve import ik, ik_all
+from armkit.kinematics.ik.solve import DEFAULT_TOL, ik, ik_all
 
 __all__ = [
+           "DEFAULT_TOL",
            "LABELS",
            "IKBatchResult",
            "IKResult",
            "IKStatus",
            "config_of",
+           "first_bad_transform",
            "ik",
            "ik_all",
            "parse_config",

@@ -12,8 +12,9 @@ attempt ends when the error is within tolerance (verified again by armkit's fk c
 start is drawn from a xorshift generator seeded with ``seed`` (uniform within the limits),
 so the same call always gives the same answer.
 
-Parameter pack ``P`` (10, n): a, cos alpha, sin alpha, d, theta, offset, prismatic flag,
-lower limit, upper limit, revolute flag. ``BT`` (2, 4, 4): base and tool.
+``P`` (10, n) is the robot's ``compiled.joint_table`` (a, cos alpha, sin alpha, d, theta,
+offset, prismatic flag, lower limit, upper limit, revolute flag), ``BT`` (2, 4, 4) its
+``compiled.base_tool`` (base and tool).
 """
 from __future__ import annotations
 

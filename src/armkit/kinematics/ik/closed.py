@@ -14,7 +14,6 @@ the numeric solver.
 from __future__ import annotations
 
 import math
-import weakref
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
@@ -66,6 +65,8 @@ class ClosedForm:
     arrays : dict
         Per-robot arrays the solver passes to the compiled kernels (limits, revolute mask,
         fk's packed parameters, base and tool inverses), made once.
+    matches : dict
+        Which branches carry a set of labels (frozenset -> bool array), filled by ``ik``.
     """
 
     family: str
@@ -77,6 +78,7 @@ class ClosedForm:
     const: np.ndarray
     bare: bool = True
     arrays: dict[str, Any] = field(default_factory=dict, repr=False)
+    matches: dict[frozenset[str], np.ndarray] = field(default_factory=dict, repr=False)
 
     @property
     def fid(self) -> int:
@@ -159,12 +161,10 @@ def _wrist(robot: Robot, first: str) -> tuple[float, float]:
 
 def _arm3(robot: Robot) -> np.ndarray:
     """The DH constants of joints 1-3, then those three links packed for the fk chain."""
-    from armkit.kinematics._fk_kernels import pack
-    from armkit.model.params import KinematicParams
     from armkit.model.robot import Robot
 
     sub = Robot(robot.links[:3], name=robot.name + "[1:3]")
-    return np.concatenate([_const(robot)[:3], pack(KinematicParams.of(sub))])
+    return np.concatenate([_const(robot)[:3], sub.compiled.fk_packed])
 
 
 def _puma(robot: Robot) -> ClosedForm:
@@ -248,35 +248,48 @@ BUILDERS: dict[str, Callable[[Robot], ClosedForm]] = {
     "spherical3": _spherical3, "cartesian3": _cartesian3,
 }
 
-_CACHE: dict[int, tuple[Any, ClosedForm | NoClosedFormError]] = {}
-
-
 def _arrays(robot: Robot) -> dict[str, Any]:
-    from armkit.kinematics._fk_kernels import pack
     from armkit.spatial import trinv
 
-    p = robot._p
-    return {"lo": np.ascontiguousarray(robot.qlim[:, 0]),
-            "hi": np.ascontiguousarray(robot.qlim[:, 1]),
-            "rev": np.ascontiguousarray(p.prismatic < 0.5), "PF": pack(p),
-            "use_base": not p.base_is_identity, "use_tool": not p.tool_is_identity,
-            "binv": trinv(robot.base), "tinv": trinv(robot.tool)}
+    c = robot.compiled
+    return {"lo": c.lo, "hi": c.hi, "rev": np.ascontiguousarray(c.prismatic < 0.5),
+            "PF": c.fk_packed, "use_base": not c.base_is_identity,
+            "use_tool": not c.tool_is_identity, "binv": trinv(robot.base),
+            "tinv": trinv(robot.tool)}
+
+
+def _build(robot: Robot) -> ClosedForm | NoClosedFormError:
+    """The checked closed-form solver of ``robot``, or the error that says why there is
+    none (kept in the robot's compiled record, slot ``closed_form``)."""
+    fam = robot.family
+    if not fam:
+        return NoClosedFormError(f"{robot.name} has no closed-form IK (no kinematic family)"
+                                 f"; use robot.ik, which solves numerically")
+    if fam not in BUILDERS:
+        return NoClosedFormError(f"{robot.name}: unknown kinematic family {fam!r}; known: "
+                                 f"{', '.join(sorted(BUILDERS))}")
+    try:
+        out = BUILDERS[fam](robot)
+    except NoClosedFormError as e:
+        return e
+    out.arrays.update(_arrays(robot))
+    out.arrays["fid"] = out.fid
+    out.arrays["R4"] = np.ascontiguousarray(np.stack(
+        [out.const, out.arrays["rev"].astype(float), out.arrays["lo"], out.arrays["hi"]]))
+    return out
 
 
 def closed_form_or_none(robot: Robot) -> ClosedForm | None:
-    """The checked closed-form solver of ``robot``, or None (no exception, cached)."""
-    hit = _CACHE.get(id(robot))
-    if hit is not None and hit[0]() is robot:
-        out = hit[1]
-        return None if isinstance(out, NoClosedFormError) else out
-    try:
-        return closed_form(robot)
-    except NoClosedFormError:
-        return None
+    """The checked closed-form solver of ``robot``, or None (no exception, made once)."""
+    out = robot.compiled.derived.closed_form
+    if out is None:
+        out = robot.compiled.slot("closed_form", _build, robot)
+    return None if isinstance(out, NoClosedFormError) else out
 
 
 def closed_form(robot: Robot) -> ClosedForm:
-    """The checked closed-form solver of ``robot`` (cached per robot object).
+    """The checked closed-form solver of ``robot`` (made once per robot, kept in its
+    compiled record).
 
     Raises
     ------
@@ -289,28 +302,9 @@ def closed_form(robot: Robot) -> ClosedForm:
     ...
     armkit.errors.NoClosedFormError: panda has no closed-form IK (no kinematic family); use robot.ik, which solves numerically
     """
-    hit = _CACHE.get(id(robot))
-    if hit is not None and hit[0]() is robot:
-        out = hit[1]
-    else:
-        fam = robot.family
-        if not fam:
-            out = NoClosedFormError(f"{robot.name} has no closed-form IK (no kinematic family)"
-                                    f"; use robot.ik, which solves numerically")
-        elif fam not in BUILDERS:
-            out = NoClosedFormError(f"{robot.name}: unknown kinematic family {fam!r}; known: "
-                                    f"{', '.join(sorted(BUILDERS))}")
-        else:
-            try:
-                out = BUILDERS[fam](robot)
-                out.arrays.update(_arrays(robot))
-                out.arrays["fid"] = out.fid
-                out.arrays["R4"] = np.ascontiguousarray(np.stack(
-                    [out.const, out.arrays["rev"].astype(float), out.arrays["lo"],
-                     out.arrays["hi"]]))
-            except NoClosedFormError as e:
-                out = e
-        _CACHE[id(robot)] = (weakref.ref(robot), out)
+    out = robot.compiled.derived.closed_form
+    if out is None:
+        out = robot.compiled.slot("closed_form", _build, robot)
     if isinstance(out, NoClosedFormError):
         raise NoClosedFormError(str(out))
     return out

@@ -92,8 +92,8 @@ def config_of(robot: Robot, q: object) -> frozenset[str] | list[frozenset[str]]:
     except NoClosedFormError:
         out = [frozenset() for _ in range(rows.shape[0])]
     else:
-        th = rows + robot._p.theta * (1 - robot._p.prismatic) + robot._p.offset \
-            + robot._p.d * robot._p.prismatic
+        c = robot.compiled
+        th = rows + c.theta * (1 - c.prismatic) + c.offset + c.d * c.prismatic
         out = labels_of(cf, th)
     return out[0] if qa.ndim == 1 else out
 

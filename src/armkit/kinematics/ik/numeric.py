@@ -24,37 +24,24 @@ position only, and per-component weights. Every tolerance and cap is a named par
 from __future__ import annotations
 
 import math
-import weakref
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from armkit.errors import ParameterError, ShapeError
-from armkit.kinematics._fk_kernels import pack as fk_pack
 from armkit.kinematics.ik import _lm_kernel as K
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
 
-_PACKS: dict[int, tuple[Any, np.ndarray, np.ndarray, np.ndarray]] = {}
-
 DEFAULTS = {"max_iter": 20, "restarts": 100, "seed": 0, "lam": 0.1, "mu": 1e-10}
 
 
 def pack(robot: Robot) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The LM kernel's parameter pack P (10, n), base/tool BT (2, 4, 4) and fk's packed
-    vector PF, cached per robot."""
-    hit = _PACKS.get(id(robot))
-    if hit is not None and hit[0]() is robot:
-        return hit[1], hit[2], hit[3]
-    p = robot._p
-    rev = 1.0 - p.prismatic
-    P = np.ascontiguousarray(np.stack([p.a, p.ca, p.sa, p.d, p.theta, p.offset, p.prismatic,
-                                       robot.qlim[:, 0], robot.qlim[:, 1], rev]))
-    BT = np.ascontiguousarray(np.stack([robot.base, robot.tool]))
-    PF = fk_pack(p)
-    _PACKS[id(robot)] = (weakref.ref(robot), P, BT, PF)
-    return P, BT, PF
+    """The arrays the LM kernel takes, all the robot's model data (``robot.compiled``):
+    the joint table P (10, n), base and tool BT (2, 4, 4) and fk's packed vector PF."""
+    c = robot.compiled
+    return c.joint_table, c.base_tool, c.fk_packed
 
 
 _POSE_W = np.ones(6)
@@ -108,8 +95,9 @@ def solve_one(robot: Robot, T: np.ndarray, q0: np.ndarray, w: np.ndarray, tol: f
 
     Returns (q, ok, iterations, attempts, position error, rotation error)."""
     max_iter, restarts, seed, lam, mu = check_caps(max_iter, restarts, seed, lam, mu)
-    P, BT, PF = pack(robot)
-    return K.lm_solve(T, q0, P, BT, PF, robot._p.modified, w, tol, rot_tol, max_iter,
+    c = robot.compiled
+    return K.lm_solve(T, q0, c.joint_table, c.base_tool, c.fk_packed, c.modified, w, tol,
+                      rot_tol, max_iter,
                       restarts, seed, lam, mu)
 
 
@@ -130,9 +118,8 @@ def solve_numeric(robot: Robot, T: np.ndarray, q0: np.ndarray, *, weights: objec
     """
     w = weights_of(weights, position_only)
     max_iter, restarts, seed, lam, mu = check_caps(max_iter, restarts, seed, lam, mu)
-    P, BT, PF = pack(robot)
-    modified = robot.convention == "modified"
-    return K.lm_many(T, q0, P, BT, PF, modified, w, float(tol), float(rot_tol), max_iter,
+    c = robot.compiled
+    return K.lm_many(T, q0, c.joint_table, c.base_tool, c.fk_packed, c.modified, w, float(tol), float(rot_tol), max_iter,
                      restarts, seed, lam, mu, bool(warm_start))
 
 

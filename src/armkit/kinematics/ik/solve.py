@@ -35,6 +35,10 @@ _STATUS = tuple(IKStatus)
 _NUMERIC_KW = ("weights", "position_only", "max_iter", "restarts", "seed", "lam", "mu",
                "warm_start")
 
+#: the default of every IK tolerance (``tol`` m, ``rot_tol`` rad, ``limit_tol``,
+#: ``singular_tol``): the one value ``ik``, ``ik_all`` and :mod:`.branch` use
+DEFAULT_TOL = 1e-9
+
 
 # ----------------------------------------------------------------------------- inputs
 def targets(T: object, check: bool = True) -> tuple[np.ndarray, bool]:
@@ -120,13 +124,13 @@ def _fmt(x: float) -> str:
     return f"{x:.3f}" if abs(x) >= 1e-3 else f"{x:.3g}"
 
 
-_LIMIT_TEXT: dict[tuple[int, int], str] = {}
-
-
 def _limits_text(robot: Robot, mask: int) -> str:
-    """"joint 3 is outside its limits [lo, hi] rad; ..." for the joints in the bit mask."""
-    key = (id(robot), mask)
-    txt = _LIMIT_TEXT.get(key)
+    """"joint 3 is outside its limits [lo, hi] rad; ..." for the joints in the bit mask
+    (kept by mask in the robot's compiled record, slot ``ik_messages``)."""
+    texts = robot.compiled.derived.ik_messages
+    if texts is None:
+        texts = robot.compiled.slot("ik_messages", dict)
+    txt = texts.get(mask)
     if txt is None:
         parts = []
         for j, lk in enumerate(robot.links):
@@ -134,10 +138,7 @@ def _limits_text(robot: Robot, mask: int) -> str:
                 lo, hi = robot.qlim[j]
                 parts.append(f"joint {j + 1} is outside its limits [{lo:.4g}, {hi:.4g}] "
                              f"{'rad' if lk.revolute else 'm'}")
-        txt = "; ".join(parts) or "a joint is outside its limits"
-        if len(_LIMIT_TEXT) > 4096:
-            _LIMIT_TEXT.clear()
-        _LIMIT_TEXT[key] = txt
+        txt = texts[mask] = "; ".join(parts) or "a joint is outside its limits"
     return txt
 
 
@@ -182,9 +183,9 @@ def _result(robot: Robot, cf: ClosedForm, b: int, qk: np.ndarray, rp: float, rr:
                           cf.solver)
 
 
-def ik_all(robot: Robot, T: object, *, q0: object = None, tol: float = 1e-9,
-           rot_tol: float = 1e-9, limit_tol: float = 1e-9, singular_tol: float = 1e-9,
-           unique: bool = True) -> Any:
+def ik_all(robot: Robot, T: object, *, q0: object = None, tol: float = DEFAULT_TOL,
+           rot_tol: float = DEFAULT_TOL, limit_tol: float = DEFAULT_TOL,
+           singular_tol: float = DEFAULT_TOL, unique: bool = True) -> Any:
     """Every closed-form branch for T, each verified by fk.
 
     Parameters
@@ -283,13 +284,9 @@ def _batch(robot: Robot, task: tuple[str, ...], solver: str, q: np.ndarray, rp: 
                          explain=explain)
 
 
-_MATCH: dict[tuple[int, frozenset[str]], np.ndarray] = {}
-
-
 def _match(cf: ClosedForm, wanted: frozenset[str]) -> np.ndarray:
-    """Which branches of cf carry every label in ``wanted`` (cached)."""
-    key = (id(cf), wanted)
-    m = _MATCH.get(key)
+    """Which branches of cf carry every label in ``wanted`` (kept in ``cf.matches``)."""
+    m = cf.matches.get(wanted)
     if m is None:
         m = np.array([wanted <= lab for lab in cf.labels])
         if not m.any():
@@ -297,15 +294,21 @@ def _match(cf: ClosedForm, wanted: frozenset[str]) -> np.ndarray:
             raise ParameterError(f"config {' '.join(sorted(wanted))} names no configuration of "
                                  f"this arm ({cf.family}); its labels are: "
                                  f"{', '.join(known) if known else 'none'}")
-        if len(_MATCH) > 4096:
-            _MATCH.clear()
-        _MATCH[key] = m
+        if len(cf.matches) > 4096:
+            cf.matches.clear()
+        cf.matches[wanted] = m
     return m
 
 
 def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
-       tol: float = 1e-9, rot_tol: float = 1e-9, limit_tol: float = 1e-9,
-       singular_tol: float = 1e-9, method: str | None = None, **numeric: Any) -> Any:
+       tol: float = DEFAULT_TOL, rot_tol: float = DEFAULT_TOL, limit_tol: float = DEFAULT_TOL,
+       singular_tol: float = DEFAULT_TOL, method: str | None = None, weights: object = None,
+       position_only: bool = False,
+       max_iter: int = NUM.DEFAULTS["max_iter"],  # type: ignore[assignment]
+       restarts: int = NUM.DEFAULTS["restarts"],  # type: ignore[assignment]
+       seed: int = NUM.DEFAULTS["seed"],  # type: ignore[assignment]
+       lam: float = NUM.DEFAULTS["lam"], mu: float = NUM.DEFAULTS["mu"],
+       warm_start: bool = False, **unknown: Any) -> Any:
     """Inverse kinematics: the closed form where the robot has one, numeric otherwise.
 
     Parameters
@@ -323,10 +326,20 @@ def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
     method : {None, "closed", "numeric"}
         Force a solver; None picks the closed form when there is one and no numeric-only
         option (``weights``, ``position_only``) is given.
-    **numeric
-        ``weights`` (6,), ``position_only``, ``max_iter``, ``restarts``, ``seed``, ``lam``,
-        ``mu``, ``warm_start`` (a batch solved as a path: each target starts from the
-        previous solution): see :mod:`armkit.kinematics.ik.numeric`.
+    weights : array_like, shape (6,), optional
+        Numeric solver: weights of (x, y, z, rx, ry, rz), each >= 0 (default all 1).
+    position_only : bool
+        Numeric solver: solve for the tool position only.
+    max_iter, restarts, seed : int
+        Numeric solver: iterations per attempt, further attempts from random starts within
+        the limits, and the seed of those starts (target k of a batch uses seed + k).
+    lam, mu : float
+        Numeric solver: the damping lam * E + mu (E half the weighted squared error).
+    warm_start : bool
+        Numeric solver, batches: a batch solved as a path, each target starting from the
+        previous solution. See :mod:`armkit.kinematics.ik.numeric`.
+    **unknown
+        Refused with a ParameterError that lists the known options.
 
     Returns
     -------
@@ -342,7 +355,6 @@ def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
     >>> ik(r, far).message
     'target is 0.132 m beyond the reach of puma560'
     """
-    unknown = set(numeric) - set(_NUMERIC_KW)
     if unknown:
         raise ParameterError(f"ik: unknown option(s) {sorted(unknown)}; known: tol, rot_tol, "
                              f"limit_tol, singular_tol, method, {', '.join(_NUMERIC_KW)}")
@@ -353,8 +365,7 @@ def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
     tol, rot_tol, limit_tol, singular_tol = _tols(tol, rot_tol, limit_tol, singular_tol)
     qs = _q0(robot, q0)
     cf: ClosedForm | None = None
-    if method != "numeric" and not (numeric and (numeric.get("weights") is not None
-                                                 or numeric.get("position_only"))):
+    if method != "numeric" and weights is None and not position_only:
         cf = closed_form(robot) if method == "closed" else closed_form_or_none(robot)
     if cf is None:
         if wanted:
@@ -363,7 +374,9 @@ def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
         bad = V.first_bad_transform(A, 1e-6)
         if bad >= 0:
             bad_transform(A, bad, single)
-        return _ik_numeric(robot, A, single, qs, tol, rot_tol, numeric)
+        return _ik_numeric(robot, A, single, qs, tol, rot_tol, weights, position_only,
+                           dict(max_iter=max_iter, restarts=restarts, seed=seed, lam=lam,
+                                mu=mu), warm_start)
     q, rp, rr, st, why, amount, bad, _ = _run_closed(robot, cf, A, qs, tol, rot_tol, limit_tol,
                                                      singular_tol)
     pick = V.pick(q, st, qs, _match(cf, wanted))
@@ -380,13 +393,12 @@ def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
 
 
 def _ik_numeric(robot: Robot, A: np.ndarray, single: bool, q0: np.ndarray, tol: float,
-                rot_tol: float, kw: dict[str, Any]) -> Any:
+                rot_tol: float, weights: object, position_only: object, opts: dict[str, Any],
+                warm_start: object) -> Any:
     N = A.shape[0]
-    opts = {k: kw[k] for k in _NUMERIC_KW if k in kw}
-    w = NUM.weights_of(opts.pop("weights", None), bool(opts.pop("position_only", False)))
+    w = NUM.weights_of(weights, bool(position_only))
     task = NUM.task_of(w)
     if single:
-        opts.pop("warm_start", None)
         qk, okk, itk, attk, epk, erk = NUM.solve_one(robot, A[0], q0, w, tol, rot_tol, **opts)
         st1 = V.SOLVED if okk else V.NOT_CONVERGED
         msg = "" if okk else _message(robot, V.NOT_CONVERGED, 0, 0.0, qk, epk, erk, tol, rot_tol,
@@ -395,11 +407,12 @@ def _ik_numeric(robot: Robot, A: np.ndarray, single: bool, q0: np.ndarray, tol: 
         return IKResult(bool(okk), qk, _STATUS[st1], (epk, erk), task, frozenset(), itk, msg,
                         "numeric:lm")
     q, ok, it, _att, ep, er = NUM.solve_numeric(robot, A, np.ascontiguousarray(
-        np.broadcast_to(q0, (N, robot.n))), weights=w, tol=tol, rot_tol=rot_tol, **opts)
+        np.broadcast_to(q0, (N, robot.n))), weights=w, tol=tol, rot_tol=rot_tol,
+        warm_start=warm_start, **opts)  # type: ignore[arg-type]
     st = np.where(ok, V.SOLVED, V.NOT_CONVERGED).astype(np.int8)
     why = np.zeros(N, dtype=np.int8)
     return _batch(robot, task, "numeric:lm", q, ep, er, st, why, np.zeros(N),
                   [frozenset()] * N, it, tol, rot_tol)
 
 
-__all__ = ["ik", "ik_all", "targets"]
+__all__ = ["DEFAULT_TOL", "ik", "ik_all", "targets"]

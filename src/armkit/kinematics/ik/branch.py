@@ -1,13 +1,24 @@
-"""IK of a path on one closed-form branch (private; used by :mod:`.cartesian`).
+"""IK of a path on one closed-form branch (the Cartesian planner's fast path,
+:mod:`armkit.trajectory.cartesian`).
 
 When the configuration labels name exactly one branch of the robot's closed form, ``ik``
 returns that branch at every target whatever its status (``_verify.pick`` has a single
 candidate), so only that branch needs the wrapping into the limits and the fk check:
-this runs the family kernel and then :func:`armkit.kinematics.ik._verify.finish` on the
-one branch, which is what ``robot.ik(poses, q0=q0, config=config)`` computes for it, at
+this runs the family kernel and then the wrapping and fk check of ``ik`` on the one
+branch, which is what ``robot.ik(poses, q0=q0, config=config)`` computes for it, at
 a fraction of the cost (fk verification of one branch instead of all eight). Every other
 case (no closed form, labels naming several branches, no numba) returns None and the
-caller uses ``robot.ik``.
+caller uses ``robot.ik``. The tolerances are ``ik``'s defaults,
+:data:`armkit.kinematics.ik.solve.DEFAULT_TOL`.
+
+>>> import numpy as np
+>>> from armkit.models import get
+>>> puma = get("puma560")
+>>> q = np.array([0.3, 0.5, -2.0, 0.1, -0.4, 0.2])
+>>> one = branch_of(puma, puma.config_of(q))
+>>> if one is not None:      # with numba
+...     qs, ok = solve_branch(one[0], one[1], puma.fk(q[None]), q)
+...     assert ok[0] and np.allclose(qs[0], q)
 """
 from __future__ import annotations
 
@@ -15,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-_TOL = 1e-9            # robot.ik's defaults: tol, rot_tol, limit_tol, singular_tol
+from armkit.kinematics.ik.solve import DEFAULT_TOL as _TOL
 
 
 def branch_of(robot: Any, config: Any) -> tuple[Any, int] | None:
@@ -61,3 +72,6 @@ def solve_branch(cf: Any, b: int, poses: np.ndarray, qref: np.ndarray
                                      R4[1] > 0.5, R4[2], R4[3], qref, _TOL, ar["PF"], A,
                                      cf.rotmode, _TOL, _TOL)
     return q[:, 0], st[:, 0] <= V.SINGULAR
+
+
+__all__ = ["branch_of", "solve_branch"]
