@@ -3,8 +3,11 @@
 Every ``import`` and ``from ... import`` of every module is read with :mod:`ast`, at any
 depth (imports inside functions count), relative imports resolved; so are calls whose first
 argument is a literal dotted module name ``"armkit.x.y"`` (``importlib.import_module`` and
-the ``Robot`` forwarders' ``_fn("armkit.kinematics.fk", ...)``). Only imports under
+the ``Robot`` forwarders' ``_lazy("armkit.kinematics.fk", ...)``). Only imports under
 ``if TYPE_CHECKING:`` are skipped: they never run and exist for annotations.
+
+A second rule (STYLE.md, "Layers"): no package imports another package's private
+(``_name``) module or name.
 """
 from __future__ import annotations
 
@@ -40,11 +43,22 @@ ROOT_LAZY = {"Robot": "model", "load_robot": "model", "simulate": "dynamics"}
 
 #: (importing module, imported top-level layer): deliberate upward imports, each documented
 ALLOWED = {
-    # Robot's methods forward to the layer functions (STYLE.md, "Layers": "a method on Robot
-    # that merely forwards to a function in a layer module is fine"); armkit.model.robot
-    # imports them lazily, inside the methods.
+    # Still needed, and only for this: Robot's methods (robot.fk, robot.ik,
+    # robot.inverse_dynamics, ...) forward to the layer functions with their real
+    # signatures (STYLE.md, "Layers": "a method on Robot that merely forwards to a function
+    # in a layer module is fine"). armkit.model.robot binds each one on its first call
+    # (``_lazy``); nothing in model computes with them, and what the layers derive per
+    # robot they keep in the robot's compiled record (armkit.model.compiled), so no other
+    # module of model imports upward.
     ("armkit.model.robot", "kinematics"),
     ("armkit.model.robot", "dynamics"),
+}
+
+#: (importing module, imported private module or name): imports of another package's
+#: private module, grandfathered for the areas other work owns; nothing else may be added
+PRIVATE_GRANDFATHERED = {
+    ("armkit.cli.cell", "armkit.store._db"),
+    ("armkit.pendant.engine", "armkit.store._common"),
 }
 
 _MODULE_NAME = re.compile(r"armkit(\.[A-Za-z_]\w*)+")
@@ -152,3 +166,64 @@ def test_no_import_goes_up_a_layer(path: Path) -> None:
         if not ok:
             bad.append(f"line {line}: {target}")
     assert not bad, f"{name} ({own}) imports from a layer above its own: {sorted(bad)}"
+
+
+def private_imports_of(path: Path) -> Iterator[tuple[str, int]]:
+    """(imported private armkit module or name, line) for each import of the file at
+    ``path`` that reaches into another top-level package's private parts: a ``_name``
+    module below the package (``armkit.store._db``) or a ``_name`` imported from it
+    (``from armkit.kinematics.symbolic import _helper``). The root package's own private
+    modules (``armkit._accel``, STYLE.md's "one small shim" for the compiled kernels) are
+    shared by every package and not counted."""
+    name, is_pkg = _module_of(path)
+    yield from _private_in(ast.parse(path.read_text(encoding="utf-8"), str(path)), name,
+                           is_pkg)
+
+
+def _private_in(tree: ast.AST, name: str, is_pkg: bool) -> Iterator[tuple[str, int]]:
+    own = _layer(name)
+    for node in _nodes(tree):
+        targets: list[str] = []
+        if isinstance(node, ast.ImportFrom):
+            mod = resolve(name, is_pkg, node.level, node.module)
+            targets = [mod] + [f"{mod}.{a.name}" for a in node.names]
+        elif isinstance(node, ast.Import):
+            targets = [a.name for a in node.names]
+        elif isinstance(node, ast.Call) and node.args:
+            a0 = node.args[0]
+            if (isinstance(a0, ast.Constant) and isinstance(a0.value, str)
+                    and _MODULE_NAME.fullmatch(a0.value)):
+                targets = [a0.value]
+        for t in dict.fromkeys(targets):
+            parts = t.split(".")
+            if parts[0] != "armkit" or len(parts) < 3 or _layer(t) == own:
+                continue
+            if any(p.startswith("_") and not p.startswith("__") for p in parts[2:]):
+                yield t, node.lineno
+
+
+def test_the_private_scan_sees_private_imports() -> None:
+    src = ("from armkit.store import _db\n"
+           "from armkit.kinematics.symbolic import _helper, fk_symbolic\n"
+           "import armkit.dynamics._kernels\n"
+           "from armkit import _accel\n"
+           "from armkit._accel import njit\n"
+           "from ._core import Trajectory\n"
+           "f = _lazy('armkit.kinematics.ik._verify', 'x')\n")
+    found = {t for t, _ in _private_in(ast.parse(src), "armkit.trajectory.mod", False)}
+    assert found == {"armkit.store._db", "armkit.kinematics.symbolic._helper",
+                     "armkit.dynamics._kernels", "armkit.kinematics.ik._verify"}
+
+
+def _grandfathered(importer: str, target: str) -> bool:
+    return any(importer == a and (target == b or target.startswith(b + "."))
+               for a, b in PRIVATE_GRANDFATHERED)
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: str(p.relative_to(SRC)))
+def test_no_package_imports_another_packages_private_module(path: Path) -> None:
+    name, _ = _module_of(path)
+    bad = sorted(f"line {line}: {t}" for t, line in private_imports_of(path)
+                 if not _grandfathered(name, t))
+    assert not bad, (f"{name} imports another package's private module or name (make it a "
+                     f"public name of its owner): {bad}")
