@@ -55,6 +55,11 @@ class Derived:
     :meth:`CompiledModel.slot` (hot paths read the attribute directly)."""
 
     __slots__ = tuple(SLOTS)
+    closed_form: Any
+    ik_messages: Any
+    dynamics: Any
+    collision: Any
+    cartesian: Any
 
     def __init__(self) -> None:
         for k in SLOTS:
