@@ -16,13 +16,14 @@ from typing import Any
 
 import numpy as np
 
+import armkit.cell as cells
+from armkit.cell import Cell
 from armkit.controller._checks import (
     _actuation,
     _logs_faults,
     _percent,
     _transform,
 )
-from armkit.controller.cell import Cell, load_cell
 from armkit.controller.gripper import Gripper, GripperAction, GripperState
 from armkit.controller.io import Signals
 from armkit.controller.motion import (
@@ -38,13 +39,14 @@ from armkit.controller.parts import Parts, PartState
 from armkit.controller.reactions import Reaction, Watches
 from armkit.controller.record import Event, Recorder, SampleRecord
 from armkit.errors import ControllerFault, NonFiniteError, ParameterError, ShapeError
+from armkit.kinematics.ik.labels import PAIRS
 from armkit.spatial import check_transform, pose_error
 from armkit.trajectory import Trajectory
 
 NOMINAL_TOOL_SPEED = 0.5     # m/s: straight-line speed at SPEED 100 before SPEED v MMPS
 NOMINAL_TURN_SPEED = 1.0     # rad/s: reorientation rate at SPEED 100 (then joint-limited)
 MIN_TOOL_SPEED = 1e-5        # m/s: smallest straight-line speed accepted
-CONFIG_PAIRS = (("LEFTY", "RIGHTY"), ("ABOVE", "BELOW"), ("FLIP", "NOFLIP"))
+CONFIG_PAIRS = PAIRS  # owned by armkit.kinematics.ik.labels
 
 
 class Controller:
@@ -54,7 +56,7 @@ class Controller:
     ----------
     robot : Robot
     cell : Cell, mapping, YAML path or None
-        The work cell (see :func:`armkit.controller.load_cell`); None for an empty cell.
+        The work cell (see :func:`armkit.cell.load_cell`); None for an empty cell.
         The floor check uses the cell's ``floor_z``; with no cell, or a cell without
         ``floor_z``, there is no floor (the planar arms, which lie in z = 0, can move).
     speed : float
@@ -99,7 +101,8 @@ class Controller:
         self.robot = robot
         self.line_tolerance = float(line_tolerance)
         self.plan_dt = float(plan_dt)
-        self.cell: Cell = Cell() if cell is None else load_cell(cell)
+        self.cell: Cell = (Cell() if cell is None else cell if isinstance(cell, Cell)
+                           else cells.load_cell(cell))
         self._monitor = _percent(speed, "monitor speed")
         try:
             dt = float(sample_dt)
