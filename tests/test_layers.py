@@ -61,7 +61,6 @@ ALLOWED = {
 #: (importing module, imported private module or name): imports of another package's
 #: private module, grandfathered for the areas other work owns; nothing else may be added
 PRIVATE_GRANDFATHERED = {
-    ("armkit.cli.cell", "armkit.store._db"),
     ("armkit.pendant.engine", "armkit.store._common"),
 }
 
