@@ -34,6 +34,7 @@ import numpy as np
 from armkit.dynamics import _kernels as K
 from armkit.dynamics._params import params
 from armkit.errors import NonFiniteError, ParameterError, ShapeError
+from armkit.spatial import real_array
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
@@ -56,8 +57,8 @@ def _states(robot: Robot, names: Sequence[str], values: Sequence[object]) -> lis
     arrs = []
     for name, v in zip(names, values):
         try:
-            a = np.array(v, dtype=np.float64, order="C", copy=True)
-        except (TypeError, ValueError):
+            a = np.ascontiguousarray(real_array(v, name, copy=True))
+        except ShapeError:
             raise ShapeError(f"{name}: expected {n} numbers per state for {robot.name}, got "
                              f"{v!r}") from None
         if a.ndim not in (1, 2) or a.shape[-1] != n:

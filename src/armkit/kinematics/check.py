@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from armkit.errors import NonFiniteError, ShapeError
+from armkit.spatial import real_array
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
@@ -14,8 +15,8 @@ if TYPE_CHECKING:  # pragma: no cover
 def check_q(robot: "Robot", q: object, name: str = "q") -> np.ndarray:
     """q as float64 of shape (n,) or (N, n), finite; raise ShapeError / NonFiniteError."""
     try:
-        a = np.asarray(q, dtype=np.float64)
-    except (TypeError, ValueError):
+        a = real_array(q, name)
+    except ShapeError:
         raise ShapeError(f"{name}: expected {robot.n} joint values for {robot.name}, got "
                          f"{q!r}") from None
     if a.ndim not in (1, 2) or a.shape[-1] != robot.n:

@@ -16,6 +16,7 @@ import numpy as np
 
 from armkit.errors import ParameterError, ShapeError
 from armkit.kinematics.check import check_q, nonfinite
+from armkit.spatial import real_array
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
@@ -135,8 +136,8 @@ def _parallel() -> Any:
 
 def _as_q(robot: Robot, q: object) -> np.ndarray:
     try:
-        return np.asarray(q, dtype=np.float64)
-    except (TypeError, ValueError):
+        return real_array(q, "q")
+    except ShapeError:
         raise ShapeError(f"q: expected {robot.n} joint values for {robot.name}, got "
                          f"{q!r}") from None
 

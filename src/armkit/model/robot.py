@@ -210,6 +210,9 @@ class Robot:
         if isinstance(rows, Mapping):
             raise ParameterError("rows: expected a sequence of DH rows (mappings), got a "
                                  "single mapping")
+        if isinstance(rows, (str, bytes)) or not isinstance(rows, Iterable):
+            raise ParameterError(f"rows: expected a sequence of DH rows (mappings), got "
+                                 f"{type(rows).__name__}")
         links = [Link.from_mapping(r, i + 1) for i, r in enumerate(rows)]
         return cls(links, convention=convention, name=name, base=base, tool=tool,
                    gravity=gravity, poses=poses, description=description, family=family)

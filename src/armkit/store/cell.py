@@ -42,8 +42,8 @@ class CellStore(LocationsMixin, HistoryMixin):
         if not isinstance(path, (str, os.PathLike)):
             from armkit.errors import ParameterError
 
-            raise ParameterError(f"a work cell is opened by its file's path (a str or "
-                                 f"os.PathLike), got {type(path).__name__}")
+            raise ParameterError(f"a work cell is opened by its file's path: expected a str "
+                                 f"or os.PathLike, got {type(path).__name__}")
         kw: dict[str, Any] = {} if timeout is None else {"timeout": timeout}
         self._db = Database(path, create=create, check=check, **kw)
         self.filename = self._db.path

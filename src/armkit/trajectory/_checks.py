@@ -7,12 +7,13 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import NonFiniteError, ParameterError, ShapeError
+from armkit.spatial import real_array
 
 
 def joints(q0: Any, qf: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Start, end (float64 arrays of one shape, scalar or any) and the displacement qf - q0."""
-    a = np.asarray(q0, dtype=np.float64)
-    b = np.asarray(qf, dtype=np.float64)
+    a = real_array(q0, "q0")
+    b = real_array(qf, "qf")
     if a.shape != b.shape:
         raise ShapeError(
             f"q0 and qf must have the same shape (one entry per joint); got q0 of shape "
@@ -31,7 +32,7 @@ def per_joint(value: Any, shape: tuple[int, ...], name: str) -> Any:
         if not math.isfinite(value):
             raise NonFiniteError(f"{name} must be finite; got {value}")
         return float(value)
-    v = np.asarray(value, dtype=np.float64)
+    v = real_array(value, name)
     if v.shape != shape:
         try:
             v = np.broadcast_to(v, shape)
@@ -82,7 +83,7 @@ def limit_list(value: Any, shape: tuple[int, ...], name: str) -> list[float]:
         return [v] * n
     if value is None:
         raise ParameterError(f"{name} is required (a positive number or one per joint)")
-    arr = np.asarray(value, dtype=np.float64)
+    arr = real_array(value, name)
     if arr.shape != shape:
         try:
             arr = np.broadcast_to(arr, shape)

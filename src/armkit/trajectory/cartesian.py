@@ -27,6 +27,7 @@ import numpy as np
 
 from armkit import _accel
 from armkit.errors import ParameterError, PlanningError, ShapeError
+from armkit.spatial import real_array
 from armkit.trajectory import _checks
 from armkit.trajectory._core import Samples, Trajectory, _make
 from armkit.trajectory.collision import first_collision
@@ -494,8 +495,8 @@ def _poses(T0: Any, T1: Any) -> tuple[np.ndarray, np.ndarray]:
     """T0 and T1 checked as :func:`~armkit.spatial.check_transform` does (one test of
     both; each on its own to name the one that fails)."""
     try:
-        a, b = np.asarray(T0, dtype=np.float64), np.asarray(T1, dtype=np.float64)
-    except (TypeError, ValueError):
+        a, b = real_array(T0, "T0"), real_array(T1, "T1")
+    except ShapeError:
         a = b = None
     if a is not None and a.shape == (4, 4) and b.shape == (4, 4) and _accel.ENABLED:
         from armkit.kinematics.ik import first_bad_transform

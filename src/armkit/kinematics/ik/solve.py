@@ -26,6 +26,7 @@ from armkit.kinematics.ik import numeric as NUM
 from armkit.kinematics.ik.closed import ClosedForm, closed_form, closed_form_or_none
 from armkit.kinematics.ik.labels import parse_config
 from armkit.kinematics.ik.result import IKBatchResult, IKResult, IKStatus
+from armkit.spatial import real_array
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
@@ -48,8 +49,8 @@ def targets(T: object, check: bool = True) -> tuple[np.ndarray, bool]:
     :func:`bad_transform`)."""
     if type(T) is not np.ndarray or T.dtype != _F64:
         try:
-            T = np.asarray(T, dtype=np.float64)
-        except (TypeError, ValueError):
+            T = real_array(T, "T")
+        except ShapeError:
             raise ShapeError(f"T: expected a 4x4 pose or an (N, 4, 4) array, got {T!r}") \
                 from None
     if T.shape == (4, 4):
