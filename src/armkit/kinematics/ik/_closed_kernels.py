@@ -40,28 +40,53 @@ TWO_PI = 2.0 * math.pi
 
 
 @njit
-def two_link(x, y, a1, a2, D, sign):  # type: ignore
+def two_link(x, y, a2, D, S, E, sign):  # type: ignore
     """Planar two-link arm (Fig. 11.2): theta2 = atan2(sign sqrt(1 - D^2), D) and
     theta1 = atan2(y, x) - atan2(a2 s2, a1 + a2 c2) (atan2, where the notes print
-    tan^-1(y / x)). D is cos(theta2), already clipped. sign = -1 is the notes' elbow up,
-    +1 elbow down. Returns (theta1, theta2, s2)."""
-    s2 = sign * math.sqrt(max(0.0, 1.0 - D * D))
+    tan^-1(y / x)). D, S = sqrt(1 - D^2) and E = a1 + a2 D come from :func:`reach_check`,
+    which computes them without cancellation. sign = -1 is the notes' elbow up, +1 elbow
+    down. Returns (theta1, theta2, s2)."""
+    s2 = sign * S
     t2 = math.atan2(s2, D)
-    t1 = math.atan2(y, x) - math.atan2(a2 * s2, a1 + a2 * D)
+    t1 = math.atan2(y, x) - math.atan2(a2 * s2, E)
     return t1, t2, s2
 
 
 @njit
 def reach_check(rho, a1, a2, tol):  # type: ignore
-    """(why, amount, D) for a two-link reach rho: law of cosines with D clipped within tol."""
+    """(why, amount, D, S, E) for a two-link reach rho: the law of cosines
+    D = cos(theta2) = (rho^2 - a1^2 - a2^2) / (2 a1 a2), clipped within tol of the reach,
+    with S = sin(theta2) >= 0 and E = a1 + a2 D.
+
+    Near full stretch or full fold, 1 - D^2 computed from D loses half the digits (an
+    elbow angle wrong by 1e-8 rad at D = -1 + 1e-16); here it is the product of the
+    factors (hi - rho)(hi + rho) and (rho - lo)(rho + lo), which keeps the distance of the
+    target from the reach boundary exact, and E is taken from the smaller factor so the
+    folded arm with equal links (E -> 0) keeps its digits too."""
     hi = a1 + a2
     lo = abs(a1 - a2)
     if rho > hi + tol:
-        return 1, rho - hi, 1.0
+        return 1, rho - hi, 1.0, 0.0, hi
     if rho < lo - tol:
-        return 2, lo - rho, -1.0
-    D = (rho * rho - a1 * a1 - a2 * a2) / (2.0 * a1 * a2)
-    return 0, 0.0, min(1.0, max(-1.0, D))
+        return 2, lo - rho, -1.0, 0.0, a1 - a2
+    den = 2.0 * a1 * a2
+    u = max(0.0, hi - rho) * (hi + rho) / den      # 1 - D
+    v = max(0.0, rho - lo) * (rho + lo) / den      # 1 + D
+    if u <= v:
+        D = 1.0 - u
+        E = hi - a2 * u
+    else:
+        D = v - 1.0
+        E = (a1 - a2) + a2 * v
+    return 0, 0.0, D, math.sqrt(u * v), E
+
+
+@njit
+def hold_tol(tol, sing):  # type: ignore
+    """Below this distance (m) or sine a free joint is held at its q0 value: holding it
+    moves the tool by at most twice the distance, which stays within tol / 2. Between it
+    and ``sing`` the target is singular (status SINGULAR) but every joint is computed."""
+    return min(sing, 0.25 * tol)
 
 
 @njit
@@ -69,10 +94,11 @@ def planar2(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
     """Two-link planar arm: branch 0 elbow up (ABOVE, theta2 < 0), 1 elbow down (BELOW).
     g = (a1, a2, z_plane)."""
     a1, a2, zp = g[0], g[1], g[2]
+    heps = hold_tol(tol, sing)
     for k in range(Tb.shape[0]):
         x, y, z = Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3]
         rho = math.hypot(x, y)
-        w, am, D = reach_check(rho, a1, a2, tol)
+        w, am, D, S, E = reach_check(rho, a1, a2, tol)
         why[k] = w
         amount[k] = am
         if w == 0 and abs(z - zp) > tol:
@@ -82,11 +108,12 @@ def planar2(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
             if w != 0:
                 code[k, b] = 2
                 continue
-            t1, t2, s2 = two_link(x, y, a1, a2, D, -1.0 if b == 0 else 1.0)
+            t1, t2, s2 = two_link(x, y, a2, D, S, E, -1.0 if b == 0 else 1.0)
             c = 0
-            if rho < sing:  # folded onto the base (a1 = a2): theta1 is free
-                t1 = hold[0]
+            if rho < sing:  # folded onto the base (a1 = a2): theta1 is free there
                 c = 1
+                if rho <= heps:
+                    t1 = hold[0]
             if abs(s2) < sing:  # fully stretched or fully folded: one solution
                 c = 1
             cand[k, b, 0] = t1
@@ -117,17 +144,18 @@ def elbow_position(x, y, z, g, hold1, hold2, tol, sing, out, codes):  # type: ig
     e2 = r * r - delta * delta
     ext = math.sqrt(e2) if e2 > 0.0 else 0.0   # sqrt(r^2 - d^2): the reach in the arm plane
     rho = math.hypot(ext, s)
-    w, am, D = reach_check(rho, a2, L, tol)
+    w, am, D, S, E = reach_check(rho, a2, L, tol)
     if w != 0:
         for b in range(4):
             codes[b] = 2
         return w, am
     phi = math.atan2(y, x)
     singular_shoulder = ext < sing
+    heps = hold_tol(tol, sing)
     for b in range(4):
         lefty = b >= 2
         X = -hand * ext if lefty else hand * ext
-        if r < sing and abs(delta) < sing:
+        if r <= heps and abs(delta) < sing:
             # wrist centre on z0 (Fig. 11.5): infinitely many theta1; hold it
             t1 = hold1 + (math.pi if lefty else 0.0)
         else:
@@ -140,14 +168,14 @@ def elbow_position(x, y, z, g, hold1, hold2, tol, sing, out, codes):  # type: ig
         up_sign = -1.0 if above else 1.0
         fwd = 1.0 if X * sa >= 0.0 else -1.0
         Y = sa * s
-        t2, t3p, s3 = two_link(X, Y, a2, L, D, up_sign * fwd)
-        if rho < sing:  # folded onto the shoulder: theta2 is free; hold it
+        t2, t3p, s3 = two_link(X, Y, L, D, S, E, up_sign * fwd)
+        if rho <= heps:  # folded onto the shoulder: theta2 is free; hold it
             t2 = hold2
         out[b, 0] = t1
         out[b, 1] = t2
         out[b, 2] = t3p - beta
         c = 0
-        if singular_shoulder or abs(s3) < sing or rho < sing:
+        if singular_shoulder or abs(s3) < sing or rho < sing or r < sing:
             c = 1
         codes[b] = c
     return 0, 0.0
@@ -170,23 +198,62 @@ def elbow3(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
 
 
 @njit
-def spherical_wrist(M, sigma, hold4, sing, flip, out):  # type: ignore
+def _adist(x, y):  # type: ignore
+    """|x - y| as angles (modulo 2 pi)."""
+    return abs(x - y - TWO_PI * round((x - y) / TWO_PI))
+
+
+@njit
+def free_wrist_angle(pref4, pref6, S, wl):  # type: ignore
+    """theta4 for a wrist at theta5 = 0, where only theta4 + theta6 = S is fixed.
+
+    ``pref4`` (q0's theta4) itself when theta4 = pref4 and theta6 = S - pref4 lie within
+    the limits wl = (lo4, hi4, lo6, hi6) modulo 2 pi (DH values), or when no theta4 does;
+    otherwise theta4 moved just enough to bring both within them, to whichever side puts
+    (theta4, theta6) nearer (pref4, pref6)."""
+    best = pref4
+    bestc = math.inf
+    k0 = math.floor((pref4 - wl[0]) / TWO_PI)
+    m0 = math.floor((pref4 - (S - wl[3])) / TWO_PI)
+    for k in range(k0 - 2, k0 + 3):
+        lo4 = wl[0] + TWO_PI * k
+        hi4 = wl[1] + TWO_PI * k
+        for m in range(m0 - 2, m0 + 3):
+            lo = max(lo4, S - wl[3] + TWO_PI * m)
+            hi = min(hi4, S - wl[2] + TWO_PI * m)
+            if lo <= hi:
+                if lo <= pref4 <= hi:
+                    return pref4
+                x = min(max(pref4, lo), hi)
+                cost = _adist(x, pref4) ** 2 + _adist(S - x, pref6) ** 2
+                if cost < bestc:
+                    bestc = cost
+                    best = x
+    return best
+
+
+@njit
+def spherical_wrist(M, sigma, hold4, hold6, sing, heps, flip, wl, out):  # type: ignore
     """Wrist angles for R_3^6 = M = Rz(t4) Ry(sigma t5) Rz(t6) (ZYZ, spherical wrist).
 
     t4 = atan2(M12, M02) (NOFLIP: the middle ZYZ angle >= 0) or that + pi (FLIP), as
     roboticstoolbox-python's ``eul()`` / ``eul(flip=True)``; then, with N = Rz(-t4) M,
     the middle angle atan2(N02, N22) and t6 = atan2(N10, N11). Taking t5 and t6 from t4
     this way makes Rz Ry Rz reproduce M to rounding even when sin t5 is tiny. At the
-    singularity (sin t5 < sing) t4 is held at hold4. Returns 1 when singular, else 0."""
+    singularity (sin t5 < sing) the result is marked singular; where sin t5 <= heps, t4 is
+    free (only t4 + t6 is fixed) and is held at hold4 (+ pi for FLIP), moved just enough
+    to keep t4 and t6 within their limits wl = (lo4, hi4, lo6, hi6) when the held value
+    would put one outside (:func:`free_wrist_angle`; hold6 breaks the tie). Returns 1 when singular, else 0."""
     sb = math.hypot(M[0, 2], M[1, 2])
-    c = 0
-    if sb < sing:
-        a = hold4
-        c = 1
+    c = 1 if sb < sing else 0
+    if sb <= heps:
+        S = math.atan2(M[1, 0] - M[0, 1], M[0, 0] + M[1, 1])   # t4 + t6
+        f = math.pi if flip else 0.0
+        a = free_wrist_angle(hold4 + f, hold6 + f, S, wl)
     else:
         a = math.atan2(M[1, 2], M[0, 2])
-    if flip:
-        a = a + math.pi
+        if flip:
+            a = a + math.pi
     ca, sa = math.cos(a), math.sin(a)
     b = math.atan2(ca * M[0, 2] + sa * M[1, 2], M[2, 2])
     cc = math.atan2(-sa * M[0, 0] + ca * M[1, 0], -sa * M[0, 1] + ca * M[1, 1])
@@ -197,7 +264,8 @@ def spherical_wrist(M, sigma, hold4, sing, flip, out):  # type: ignore
 
 
 @njit
-def _wrist_branches(Tb, k, q3, P3, sigma, hold4, sing, cand, code, b0, b1):  # type: ignore
+def _wrist_branches(Tb, k, q3, P3, sigma, hold4, hold6, sing, heps, wl, cand,  # type: ignore
+                    code, b0, b1):
     """Fill branches b0 (NOFLIP) and b1 (FLIP) of target k from the arm's joint values q3:
     R_3^6 = R_0^3^T R with R_0^3 from armkit's fk chain (P3: the first three links packed)."""
     _, R = _chain(q3, 0, P3)
@@ -208,7 +276,7 @@ def _wrist_branches(Tb, k, q3, P3, sigma, hold4, sing, cand, code, b0, b1):  # t
     w = np.empty(3)
     for f in range(2):
         b = b0 if f == 0 else b1
-        cs = spherical_wrist(M, sigma, hold4, sing, f == 1, w)
+        cs = spherical_wrist(M, sigma, hold4, hold6, sing, heps, f == 1, wl, w)
         cand[k, b, 3] = w[0]
         cand[k, b, 4] = w[1]
         cand[k, b, 5] = w[2]
@@ -219,12 +287,15 @@ def _wrist_branches(Tb, k, q3, P3, sigma, hold4, sing, cand, code, b0, b1):  # t
 @njit
 def puma(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
     """PUMA 560: 4 arm solutions x NOFLIP/FLIP = 8 branches, branch = 2 * arm + flip,
-    arm as in elbow_position. g = (elbow g (6), d6, sigma, the DH constants of joints
-    1-3 (3), then the first three links packed for the fk chain)."""
+    arm as in elbow_position. g = (elbow g (6), d6, sigma, the wrist limits (lo4, hi4,
+    lo6, hi6) as DH values, the DH constants of joints 1-3 (3), then the first three
+    links packed for the fk chain)."""
     ge = g[0:6]
     d6, sigma = g[6], g[7]
-    c3 = g[8:11]
-    P3 = g[11:]
+    wl = g[8:12]
+    c3 = g[12:15]
+    P3 = g[15:]
+    heps = hold_tol(tol, sing)
     out = np.empty((4, 3))
     codes = np.empty(4, dtype=np.int8)
     q3 = np.empty(3)
@@ -245,8 +316,8 @@ def puma(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
                 continue
             for j in range(3):
                 q3[j] = out[arm, j] - c3[j]   # joint values for the fk chain
-            _wrist_branches(Tb, k, q3, P3, sigma, hold[3], sing, cand, code, 2 * arm,
-                            2 * arm + 1)
+            _wrist_branches(Tb, k, q3, P3, sigma, hold[3], hold[5], sing, heps, wl, cand,
+                            code, 2 * arm, 2 * arm + 1)
 
 
 @njit
@@ -255,11 +326,13 @@ def stanford(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
 
     Wrist centre: x = c1 rho - s1 h, y = s1 rho + c1 h, z = d1 + d3 c2, rho = d3 s2, with
     the lateral offset h = d2 + a3 sin(theta3) (Corke's a3 = 0.0203 m on the prismatic
-    joint, theta3 = -90 deg). g = (d1, h, d6, sigma, the DH constants of joints 1-3 (3),
-    then the first three links packed for the fk chain)."""
+    joint, theta3 = -90 deg). g = (d1, h, d6, sigma, the wrist limits (lo4, hi4, lo6, hi6)
+    as DH values, the DH constants of joints 1-3 (3), then the first three links packed
+    for the fk chain)."""
     d1, h, d6, sigma = g[0], g[1], g[2], g[3]
-    c3 = g[4:7]
-    P3 = g[7:]
+    wl = g[4:8]
+    c3 = g[8:11]
+    P3 = g[11:]
     q3 = np.empty(3)
     for k in range(Tb.shape[0]):
         x = Tb[k, 0, 3] - d6 * Tb[k, 0, 2]
@@ -277,21 +350,24 @@ def stanford(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
         e2 = r * r - h * h
         ext = math.sqrt(e2) if e2 > 0.0 else 0.0
         s = z - d1
+        heps = hold_tol(tol, sing)
         for arm in range(2):
             # RIGHTY: the offset h lies to the right of the reach, i.e. rho h < 0
             rho = -ext if (arm == 0) == (h >= 0.0) else ext
             c = 0
-            if r < sing and abs(h) < sing:
+            if r <= heps and abs(h) < sing:
                 t1 = hold[0] + (0.0 if arm == 0 else math.pi)
-                c = 1
             else:
                 t1 = math.atan2(y, x) - math.atan2(h, rho)
-            dd = math.hypot(rho, s)
-            if dd < sing:
-                t2 = hold[1]
+            if r < sing and abs(h) < sing:
                 c = 1
+            dd = math.hypot(rho, s)
+            if dd <= heps:
+                t2 = hold[1]
             else:
                 t2 = math.atan2(rho, s)
+            if dd < sing:
+                c = 1
             if ext < sing:
                 c = 1
             for f in range(2):
@@ -303,8 +379,8 @@ def stanford(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
             q3[0] = t1 - c3[0]
             q3[1] = t2 - c3[1]
             q3[2] = dd - c3[2]
-            _wrist_branches(Tb, k, q3, P3, sigma, hold[3], sing, cand, code, 2 * arm,
-                            2 * arm + 1)
+            _wrist_branches(Tb, k, q3, P3, sigma, hold[3], hold[5], sing, heps, wl, cand,
+                            code, 2 * arm, 2 * arm + 1)
 
 
 @njit
@@ -312,10 +388,11 @@ def scara(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
     """SCARA RRPR: branch 0 RIGHTY (theta2 > 0), 1 LEFTY (theta2 < 0).
     g = (a1, a2, z0) with z0 = d1 + d2 - d4 the tool height at d3 = 0."""
     a1, a2, z0 = g[0], g[1], g[2]
+    heps = hold_tol(tol, sing)
     for k in range(Tb.shape[0]):
         x, y, z = Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3]
         rho = math.hypot(x, y)
-        w, am, D = reach_check(rho, a1, a2, tol)
+        w, am, D, S, E = reach_check(rho, a1, a2, tol)
         why[k] = w
         amount[k] = am
         tilt = math.acos(min(1.0, max(-1.0, -Tb[k, 2, 2])))  # tool z must point down
@@ -327,11 +404,12 @@ def scara(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
             if w != 0:
                 code[k, b] = 2
                 continue
-            t1, t2, s2 = two_link(x, y, a1, a2, D, 1.0 if b == 0 else -1.0)
+            t1, t2, s2 = two_link(x, y, a2, D, S, E, 1.0 if b == 0 else -1.0)
             c = 0
             if rho < sing:
-                t1 = hold[0]
                 c = 1
+                if rho <= heps:
+                    t1 = hold[0]
             if abs(s2) < sing:
                 c = 1
             cand[k, b, 0] = t1
@@ -352,10 +430,9 @@ def cylindrical3(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: igno
         why[k] = 0
         amount[k] = 0.0
         r = math.hypot(x, y)
-        c = 0
-        if r < sing:
+        c = 1 if r < sing else 0
+        if r <= hold_tol(tol, sing):
             t = hold[0]
-            c = 1
         else:
             t = math.atan2(sa2 * x, -sa2 * y) - th2
         cand[k, 0, 0] = t
@@ -376,15 +453,14 @@ def spherical3(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
         amount[k] = 0.0
         r = math.hypot(x, y)
         dd = math.sqrt(r * r + z * z)
-        c = 0
-        if r < sing:
+        c = 1 if r < sing or dd < sing else 0
+        heps = hold_tol(tol, sing)
+        if r <= heps:
             t1 = hold[0]
-            c = 1
         else:
             t1 = math.atan2(y, x)
-        if dd < sing:
+        if dd <= heps:
             t2 = hold[1]
-            c = 1
         else:
             t2 = sg * math.atan2(r, z)
         for b in range(2):

@@ -3,6 +3,11 @@
 Calling the family kernel, :func:`._verify.finish` and :func:`._verify.keep_mask` from
 one compiled function saves two dispatches and the allocations on the Python side, which
 is most of the cost of solving a single pose.
+
+numba's on-disk cache of this module is keyed by this file alone: it does not see a change
+in the kernels it calls, so a change there must come with a change here (or a cleared
+``__pycache__``). Last kernel change: the singular closed forms of issue 14 (g of the
+wrist families gained the wrist limits).
 """
 from __future__ import annotations
 

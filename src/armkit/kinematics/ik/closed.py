@@ -157,6 +157,13 @@ def _wrist(robot: Robot, first: str) -> tuple[float, float]:
     return l6.d, -math.copysign(1.0, math.sin(l4.alpha))
 
 
+def _wrist_limits(robot: Robot) -> np.ndarray:
+    """(lo4, hi4, lo6, hi6) as DH values: where a singular wrist may put theta4 and theta6."""
+    c = _const(robot)
+    return np.array([robot.qlim[3, 0] + c[3], robot.qlim[3, 1] + c[3],
+                     robot.qlim[5, 0] + c[5], robot.qlim[5, 1] + c[5]])
+
+
 def _arm3(robot: Robot) -> np.ndarray:
     """The DH constants of joints 1-3, then those three links packed for the fk chain."""
     from armkit.kinematics._fk_kernels import pack
@@ -173,7 +180,8 @@ def _puma(robot: Robot) -> ClosedForm:
     _need(_close(abs(l3.alpha), math.pi / 2), robot, "alpha3 = +-90 deg")
     d6, sigma = _wrist(robot, "puma")
     # the effective forearm: sqrt(a3^2 + d4^2), at beta = atan2(d4, a3) to x3
-    g = np.concatenate([_elbow_geom(robot, l3.a, l4.d, l3.alpha), [d6, sigma], _arm3(robot)])
+    g = np.concatenate([_elbow_geom(robot, l3.a, l4.d, l3.alpha), [d6, sigma],
+                        _wrist_limits(robot), _arm3(robot)])
     return ClosedForm("puma", K.puma, g, WRIST_LABELS, POSE, 1, _const(robot))
 
 
@@ -189,7 +197,7 @@ def _stanford(robot: Robot) -> ClosedForm:
           "(d3 >= 0)")
     d6, sigma = _wrist(robot, "stanford")
     h = l2.d + l3.a * math.sin(l3.theta)
-    g = np.concatenate([[l1.d, h, d6, sigma], _arm3(robot)])
+    g = np.concatenate([[l1.d, h, d6, sigma], _wrist_limits(robot), _arm3(robot)])
     labels = tuple(_fs(arm, w) for arm in (R, L) for w in (N, F))
     return ClosedForm("stanford", K.stanford, g, labels, POSE, 1, _const(robot))
 
