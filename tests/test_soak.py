@@ -94,3 +94,27 @@ def test_val_mutated_programs_3000():
         if not res.ok:
             assert isinstance(res.error, ValError) and res.error.line >= 0
     assert all(v > 0 for v in outcomes.values()), outcomes
+
+
+def test_closed_form_ik_every_branch_at_singularities_260k(capsys):
+    """Issue 14, item 4: 10,000 targets per robot and singular class (26 classes), each
+    solved by ik (from ready and from a random q0) and ik_all; every ok verified."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "tests" / "kinematics" / "ik"))
+    import ik_fuzz
+
+    lines: list[str] = []
+    counts = ik_fuzz.fuzz(10_000, 2026, report=lines.append)
+    with capsys.disabled():
+        print("\n" + "\n".join(lines))
+    # known residual: with the boom within 1e-9 rad of vertical the wrist centre's
+    # sqrt(r^2 - h^2) is below rounding, so theta2 is taken as 0; with the wrist also
+    # within 1e-8 of theta5 = 0 the exact wrist for that arm may fall just outside the
+    # theta4/theta6 limits (1 target in 10,000; the set within tol is a continuum in
+    # theta2 there, which the closed form does not search)
+    known = {("stanford", "wrist and boom vertical"): 1e-3}
+    for key, c in counts.items():
+        assert c["wrong"] == 0, (key, c)
+        need = c["n"] * (1.0 - known.get(key, 0.0))
+        assert min(c["ik"], c["ik_q0"], c["all"]) >= need, (key, c)

@@ -344,7 +344,10 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
             np.asarray(sol.q, dtype=np.float64)
         if first_bad < K:
             r = sol[first_bad]
-            failure = (first_bad, _status_of(r), r.message or r.status.name)
+            failure = (first_bad, _status_of(r), _reach_reason(robot, r, poses, first_bad, qs,
+                                                               config)
+                       if r.status.name in ("OUT_OF_REACH", "NOT_CONVERGED") and first_bad < K - 1
+                       else r.message or r.status.name)
     if _accel.ENABLED:                   # unwrap, limits and steps in one compiled pass
         from armkit.trajectory._plan_kernels import joint_checks
 
@@ -421,6 +424,25 @@ def _near(Ta: np.ndarray, Tb: np.ndarray, tol: float) -> bool:
 
     dp, dr = pose_error(Ta, Tb)
     return not (dp > tol or dr > tol)
+
+
+def _reach_reason(robot: Any, r: Any, poses: np.ndarray, k: int, qs: np.ndarray,
+                  config: Any) -> str:
+    """Why sample k (result r) failed, when it is out of reach: how far the *end* of the
+    path is out (the first sample out of reach is only a hair beyond the boundary, which
+    says nothing about a target metres away), else the sample's own message."""
+    from armkit.kinematics.ik.reach import beyond_reach
+
+    end = robot.ik(poses[-1], q0=qs, config=config)
+    along = float(np.linalg.norm(poses[k, :3, 3] - poses[0, :3, 3]))
+    if end.status.name == "OUT_OF_REACH":
+        return f"{end.message} (the path leaves the reach {along:.3f} m from its start)"
+    far = beyond_reach(robot, poses[-1]) if not end.ok else 0.0
+    if far > 0.0:
+        name = robot.name or "the robot"
+        return (f"target is at least {far:.3f} m beyond the reach of {name} (farther from its "
+                f"shoulder than its links reach; IK fails {along:.3f} m from the start)")
+    return r.message or r.status.name
 
 
 def _status_of(r: Any) -> PlanStatus:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -89,7 +90,7 @@ def _wrong(robot, T: np.ndarray, q: np.ndarray, task: tuple[str, ...],
 
 
 def fuzz(N: int, seed: int, robots: tuple[str, ...] = ROBOTS,
-         report: Callable[[str], None] | None = None) -> dict[tuple[str, str], dict[str, int]]:
+         report: Callable[[str], None] | None = None) -> dict[tuple[str, str], dict[str, Any]]:
     """Solve every class of every robot; {(robot, class): counts}.
 
     counts: ``n`` targets, ``ik`` solved by ``ik`` from the ready pose, ``ik_q0`` solved by
@@ -106,6 +107,7 @@ def fuzz(N: int, seed: int, robots: tuple[str, ...] = ROBOTS,
             T = r.fk(Q)
             Q0 = rng.uniform(lo, hi, Q.shape)
             c = {"n": len(Q), "ik": 0, "ik_q0": 0, "all": 0, "wrong": 0}
+            failed: list[tuple[list[float], list[float]]] = []   # (q, q0) of the first few
             for key, res in (("ik", r.ik(T)), ("ik_q0", None)):
                 if res is None:
                     res = [ik(r, T[k], q0=Q0[k]) for k in range(len(Q))]
@@ -113,12 +115,14 @@ def fuzz(N: int, seed: int, robots: tuple[str, ...] = ROBOTS,
                     if s.ok:
                         c[key] += 1
                         c["wrong"] += _wrong(r, T[k], s.q, s.task, 1.5 * tol)
+                    elif len(failed) < 5:
+                        failed.append((Q[k].tolist(), Q0[k].tolist()))
             for k in range(len(Q)):
                 sols = ik_all(r, T[k], q0=Q0[k])
                 good = [s for s in sols if s.ok]
                 c["all"] += bool(good)
                 c["wrong"] += sum(_wrong(r, T[k], s.q, s.task, 1.5 * tol) for s in good)
-            out[(name, cls)] = c
+            out[(name, cls)] = dict(c, failed=failed)
             if report is not None:
                 report(f"{name:14s} {cls:26s} ik {c['ik'] / c['n']:8.3%}  ik(q0) "
                        f"{c['ik_q0'] / c['n']:8.3%}  ik_all {c['all'] / c['n']:8.3%}  "

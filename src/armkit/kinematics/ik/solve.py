@@ -25,6 +25,7 @@ from armkit.kinematics.ik import _verify as V
 from armkit.kinematics.ik import numeric as NUM
 from armkit.kinematics.ik.closed import ClosedForm, closed_form, closed_form_or_none
 from armkit.kinematics.ik.labels import parse_config
+from armkit.kinematics.ik.reach import beyond_reach
 from armkit.kinematics.ik.result import IKBatchResult, IKResult, IKStatus
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -168,8 +169,10 @@ def _message(robot: Robot, status: int, why: int, amount: float, q: np.ndarray |
             lo, hi = robot.qlim[:, 0], robot.qlim[:, 1]
             bad = int(sum(1 << j for j in np.flatnonzero((q < lo) | (q > hi))))
         return _limits_text(robot, bad) + extra
+    far = "" if why != 1 else (f": the target is at least {_fmt(amount)} m beyond the reach "
+                               f"of {name} (farther from its shoulder than its links reach)")
     return (f"no solution reproduced T within tolerance (best residual {rp:.3g} m, {rr:.3g} "
-            f"rad; tol {tol:g} m, {rot_tol:g} rad){extra}")
+            f"rad; tol {tol:g} m, {rot_tol:g} rad){extra}{far}")
 
 
 def _result(robot: Robot, cf: ClosedForm, b: int, qk: np.ndarray, rp: float, rr: float,
@@ -389,16 +392,19 @@ def _ik_numeric(robot: Robot, A: np.ndarray, single: bool, q0: np.ndarray, tol: 
         opts.pop("warm_start", None)
         qk, okk, itk, attk, epk, erk = NUM.solve_one(robot, A[0], q0, w, tol, rot_tol, **opts)
         st1 = V.SOLVED if okk else V.NOT_CONVERGED
-        msg = "" if okk else _message(robot, V.NOT_CONVERGED, 0, 0.0, qk, epk, erk, tol, rot_tol,
-                                      f" after {attk} attempts and {itk} iterations (the "
-                                      f"target may be out of reach)")
+        far = 0.0 if okk else beyond_reach(robot, A[0])
+        msg = "" if okk else _message(robot, V.NOT_CONVERGED, 1 if far > 0 else 0, far, qk, epk,
+                                      erk, tol, rot_tol,
+                                      f" after {attk} attempts and {itk} iterations"
+                                      + ("" if far > 0 else " (the target may be out of reach)"))
         return IKResult(bool(okk), qk, _STATUS[st1], (epk, erk), task, frozenset(), itk, msg,
                         "numeric:lm")
     q, ok, it, _att, ep, er = NUM.solve_numeric(robot, A, np.ascontiguousarray(
         np.broadcast_to(q0, (N, robot.n))), weights=w, tol=tol, rot_tol=rot_tol, **opts)
     st = np.where(ok, V.SOLVED, V.NOT_CONVERGED).astype(np.int8)
-    why = np.zeros(N, dtype=np.int8)
-    return _batch(robot, task, "numeric:lm", q, ep, er, st, why, np.zeros(N),
+    far = np.where(ok, 0.0, beyond_reach(robot, A))
+    why = (far > 0).astype(np.int8)
+    return _batch(robot, task, "numeric:lm", q, ep, er, st, why, far,
                   [frozenset()] * N, it, tol, rot_tol)
 
 
