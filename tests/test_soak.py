@@ -118,3 +118,15 @@ def test_closed_form_ik_every_branch_at_singularities_260k(capsys):
         assert c["wrong"] == 0, (key, c)
         need = c["n"] * (1.0 - known.get(key, 0.0))
         assert min(c["ik"], c["ik_q0"], c["all"]) >= need, (key, c)
+
+
+def test_puma_at_rest_stays_at_rest_for_10000_s():
+    import armkit
+
+    r = models.get("puma560")
+    q0 = r.poses["ready"]
+    for method in ("rk4", "adaptive"):
+        run = armkit.simulate(r, q0, np.zeros(6), t_end=1e4, dt=2e-2, method=method,
+                              record_every=5000)
+        assert run.ok and run.t[-1] == 1e4
+        assert np.abs(run.q - q0).max() < 1e-9 and np.abs(run.qd).max() < 1e-9

@@ -1,7 +1,7 @@
 """The simulated robot controller: motions planned and checked, gripper, I/O, parts, cell.
 
-VAL and AML programs drive a :class:`Controller`; a :class:`Cell` (YAML, see
-``docs/cell.md``) predefines locations, scripts the inputs and places the parts.
+VAL and AML programs drive a :class:`Controller`; a :class:`Cell` (:mod:`armkit.cell`; YAML,
+see ``docs/cell.md``) predefines locations, scripts the inputs and places the parts.
 
 >>> from armkit.models import get
 >>> from armkit.controller import Controller
@@ -9,7 +9,7 @@ VAL and AML programs drive a :class:`Controller`; a :class:`Cell` (YAML, see
 >>> ctl.wait_input(12), ctl.time
 (True, 1.0)
 """
-from armkit.controller.cell import (
+from armkit.cell import (
     Cell,
     GripperSpec,
     InputSpec,
@@ -20,6 +20,7 @@ from armkit.controller.cell import (
 from armkit.controller.controller import Controller, Event, Reaction, SampleRecord
 from armkit.controller.gripper import GripperState
 from armkit.controller.parts import PartState
+from armkit.controller.targets import JointTarget, PoseTarget
 
 __all__ = [
     "Cell",
@@ -28,9 +29,11 @@ __all__ = [
     "GripperSpec",
     "GripperState",
     "InputSpec",
+    "JointTarget",
     "Location",
     "PartSpec",
     "PartState",
+    "PoseTarget",
     "Reaction",
     "SampleRecord",
     "load_cell",

@@ -16,13 +16,15 @@ from typing import Any
 
 import numpy as np
 
+import armkit.cell as cells
+from armkit.cell import Cell
 from armkit.controller._checks import (
     _actuation,
     _logs_faults,
     _percent,
     _transform,
 )
-from armkit.controller.cell import Cell, load_cell
+from armkit.controller.faults import ik_fault_kind
 from armkit.controller.gripper import Gripper, GripperAction, GripperState
 from armkit.controller.io import Signals
 from armkit.controller.motion import (
@@ -37,8 +39,16 @@ from armkit.controller.motion import (
 from armkit.controller.parts import Parts, PartState
 from armkit.controller.reactions import Reaction, Watches
 from armkit.controller.record import Event, Recorder, SampleRecord
-from armkit.errors import ControllerFault, NonFiniteError, ParameterError, ShapeError
+from armkit.controller.targets import JointTarget, as_target
+from armkit.errors import (
+    ControllerFault,
+    FaultKind,
+    NonFiniteError,
+    ParameterError,
+    ShapeError,
+)
 from armkit.kinematics.ik.labels import PAIRS
+from armkit.model.limits import motion_limits
 from armkit.spatial import check_transform, pose_error
 from armkit.trajectory import Trajectory
 
@@ -55,7 +65,7 @@ class Controller:
     ----------
     robot : Robot
     cell : Cell, mapping, YAML path or None
-        The work cell (see :func:`armkit.controller.load_cell`); None for an empty cell.
+        The work cell (see :func:`armkit.cell.load_cell`); None for an empty cell.
         The floor check uses the cell's ``floor_z``; with no cell, or a cell without
         ``floor_z``, there is no floor (the planar arms, which lie in z = 0, can move).
     speed : float
@@ -83,8 +93,9 @@ class Controller:
     Examples
     --------
     >>> from armkit.models import get
+    >>> from armkit.controller import JointTarget
     >>> ctl = Controller(get("puma560"))
-    >>> ctl.move(("joints", [0.3, 1.2, -1.6, 0.0, 0.5, 0.0]))
+    >>> ctl.move(JointTarget([0.3, 1.2, -1.6, 0.0, 0.5, 0.0]))
     >>> ctl.q.round(3).tolist(), round(ctl.time, 2)
     ([0.3, 1.2, -1.6, 0.0, 0.5, 0.0], 0.59)
     """
@@ -100,7 +111,8 @@ class Controller:
         self.robot = robot
         self.line_tolerance = float(line_tolerance)
         self.plan_dt = float(plan_dt)
-        self.cell: Cell = Cell() if cell is None else load_cell(cell)
+        self.cell: Cell = (Cell() if cell is None else cell if isinstance(cell, Cell)
+                           else cells.load_cell(cell))
         self._monitor = _percent(speed, "monitor speed")
         try:
             dt = float(sample_dt)
@@ -126,6 +138,9 @@ class Controller:
         self._pose: np.ndarray | None = None
         self._line, self._instruction = 0, ""
         self.log: list[Event] = []
+        self._motion = motion_limits(robot)   # the robot's, else armkit's stated defaults
+        if self._motion.defaulted:
+            self._log(self._motion.note())
         poses = {k: v.value for k, v in self.cell.locations.items() if v.kind == "pose"}
         self._parts = Parts(self.cell.parts, poses, angle_tol=grasp_angle_tol)
         self._signals = Signals(self.cell.inputs, self._parts)
@@ -345,7 +360,9 @@ class Controller:
 
         Parameters
         ----------
-        target : ndarray (4, 4) pose, ("pose", T), ("joints", q) or q (n,)
+        target : JointTarget, PoseTarget, ndarray (4, 4) pose or q (n,)
+            (:mod:`armkit.controller.targets`; also the pairs ``("pose", T)`` and
+            ``("joints", q)``)
             A transformation is solved by ``robot.ik`` near the current joints (in the
             requested configuration, if any); a precision point is used as it is.
         via : same forms, optional
@@ -400,7 +417,7 @@ class Controller:
                 raise self._fault(f"a straight-line motion cannot change the configuration "
                                   f"({' '.join(sorted(current))} -> "
                                   f"{' '.join(sorted(self._config_request))}); use a joint "
-                                  f"motion (MOVE) first", "config")
+                                  f"motion (MOVE) first", FaultKind.CONFIG)
         frac = self._check_speed()
         dist, ang = (float(np.linalg.norm(e)) for e in pose_error(T0, T1))
         v = (self._tool_speed if self._tool_speed is not None
@@ -484,12 +501,12 @@ class Controller:
         frac = sp / 100.0 * self._monitor / 100.0
         if frac > 1.0 + 1e-12:
             raise self._fault(f"DRIVE at {sp:g}% x monitor {self._monitor:g}% exceeds joint "
-                              f"{joint}'s rated speed", "speed")
+                              f"{joint}'s rated speed", FaultKind.SPEED)
         q1 = self._q.copy()
         q1[j] += float(change)
         check_limits(self.robot.qlim, q1[None], "DRIVE")
-        vmax = self.robot.qd_max * frac
-        amax = self.robot.qdd_max * frac * min(self._accel) / 100.0
+        vmax = self._motion.qd_max * frac
+        amax = self._motion.qdd_max * frac * min(self._accel) / 100.0
         self._run(joint_motion(self._q, q1, vmax, amax, self._dt, "drive",
                                max_duration=self._left()), "drive")
 
@@ -502,7 +519,7 @@ class Controller:
         >>> ctl.q.round(4).tolist()
         [0.0, 1.5708, -1.5708, 0.0, 0.0, 0.0]
         """
-        self.move(("joints", self.robot.poses["ready"]))
+        self.move(JointTarget(self.robot.poses["ready"]))
 
     @_logs_faults
     def delay(self, seconds: float) -> None:
@@ -662,14 +679,42 @@ class Controller:
         """
         return self._signals.input(self._port(n), self.time)
 
+    def set_input(self, n: int, on: bool, *, at: float | None = None) -> None:
+        """(+) Input ``n`` turns ``on`` (True) or off at simulated time ``at`` (default: now),
+        set from outside the cell's script (an operator, the studio): a WAIT for it
+        proceeds then, a REACT watching it fires then. From the first such change on, the
+        input follows only these changes. ``at`` may not lie before the present.
+
+        >>> from armkit.models import get
+        >>> ctl = Controller(get("puma560"))
+        >>> ctl.set_input(12, True, at=2.5); ctl.wait_input(12), ctl.time
+        (True, 2.5)
+        """
+        port = self._port(n)
+        t = self.time if at is None else float(at)
+        if not (math.isfinite(t) and t >= self.time - 1e-9):
+            raise ParameterError(f"input {port}: a change at {at!r} s lies before the "
+                                 f"present ({self.time:g} s); simulated time does not run "
+                                 "backwards")
+        self._signals.set_input(port, bool(on), max(t, self.time))
+        self._log(f"input {port} set {'on' if on else 'off'} at {t:.2f} s")
+        self._watches.scan_now(self.time)
+        self._watches.deliver()
+
     @_logs_faults
-    def wait_input(self, n: int, on: bool = True, *, timeout: float | None = None) -> bool:
+    def wait_input(self, n: int, on: bool = True, *, timeout: float | None = None,
+                   until: float | None = None, since: float | None = None) -> bool | None:
         """Advance simulated time until input ``n`` is ``on`` (True) or off (False).
 
         Returns True when it is (at once if it already is), False when a watched input
         interrupted the wait (see :meth:`watch`). After ``timeout`` seconds (default: the
         cell's ``wait_timeout``) time stands at the deadline and ``ControllerFault`` of kind
         ``"timeout"`` is raised; at the time budget, kind ``"time_budget"``.
+
+        ``until`` (+, s of simulated time) stops the wait there, without a fault, when it
+        would last longer: then time stands at ``until`` (rounded up to a tick) and the
+        result is None; call again with ``since``, the time the wait began, to go on
+        waiting (the timeout counts from ``since``). A resumable program machine uses this.
 
         >>> from armkit.models import get
         >>> ctl = Controller(get("puma560"), {"inputs": {12: [{"at": 2.0, "on": True}]}})
@@ -679,6 +724,8 @@ class Controller:
         Traceback (most recent call last):
         ...
         armkit.errors.ControllerFault: WAIT: input 13 did not turn on within 1.5 s (simulated)
+        >>> ctl.wait_input(13, until=4.0), ctl.time
+        (None, 4.0)
         """
         port = self._port(n)
         want = bool(on)
@@ -688,14 +735,19 @@ class Controller:
         if not (limit >= 0):
             raise ParameterError(f"WAIT: timeout must be >= 0 (s), got {timeout!r}")
         t0 = self.time
+        waited = 0 if since is None else max(0, self._tick - round(since / self._dt))
         k_max = self._max_ticks - self._tick
-        by_timeout = math.isfinite(limit) and self._ticks(limit) <= k_max
-        k_limit = self._ticks(limit) if by_timeout else k_max
+        by_timeout = math.isfinite(limit) and self._ticks(limit) - waited <= k_max
+        k_limit = max(0, self._ticks(limit) - waited) if by_timeout else k_max
         when = self._signals.first_state(port, want, t0, t0 + k_limit * self._dt)
         k_reach = None if when is None else min(self._tick_after(when - t0), k_limit)
         k = k_limit if k_reach is None else k_reach
         state = "on" if want else "off"
         stop = self._watches.first_trigger(self._tick, k)
+        k_until = None if until is None else self._ticks(float(until) - t0)
+        if k_until is not None and k_until < k and (stop is None or stop > k_until):
+            self._hold(k_until)
+            return None
         if stop is not None and (k_reach is None or stop < k_reach):
             self._hold(stop)
             self._log(f"wait for input {port} {state}: interrupted by a reaction")
@@ -703,14 +755,15 @@ class Controller:
             return False
         self._hold(k)
         if k_reach is not None:
-            self._log(f"input {port} {state} after {k * self._dt:.2f} s of waiting")
+            self._log(f"input {port} {state} after {(waited + k) * self._dt:.2f} s of "
+                      "waiting")
             self._watches.deliver()
             return True
         if by_timeout:
             raise self._fault(f"WAIT: input {port} did not turn {state} within "
-                              f"{limit:g} s (simulated)", "timeout")
+                              f"{limit:g} s (simulated)", FaultKind.TIMEOUT)
         raise self._fault(f"WAIT: input {port} did not turn {state} before the time budget "
-                          f"of {self.max_time:g} s ran out", "time_budget")
+                          f"of {self.max_time:g} s ran out", FaultKind.TIME_BUDGET)
 
     def watch(self, n: int, callback: Callable[[Reaction], Any] | None = None, *,
               on: bool = True, immediate: bool = False) -> None:
@@ -767,7 +820,7 @@ class Controller:
     def _log(self, message: str) -> None:
         self.log.append(Event(self.time, self._line, self._instruction, message))
 
-    def _fault(self, reason: str, kind: str) -> ControllerFault:
+    def _fault(self, reason: str, kind: FaultKind) -> ControllerFault:
         return ControllerFault(reason, kind)
 
     def _joints(self, q: object, name: str) -> np.ndarray:
@@ -825,48 +878,36 @@ class Controller:
         if frac > 1.0 + 1e-12:
             raise self._fault(f"speed {self._program_speed:g}% x monitor {self._monitor:g}% "
                               f"= {frac * 100:g}% of the rated joint speed; at most 100%",
-                              "speed")
+                              FaultKind.SPEED)
         return frac
 
     def _limits(self) -> tuple[np.ndarray, np.ndarray]:
         frac = self._check_speed()
-        return (self.robot.qd_max * frac,
-                self.robot.qdd_max * frac * min(self._accel) / 100.0)
+        return (self._motion.qd_max * frac,
+                self._motion.qdd_max * frac * min(self._accel) / 100.0)
 
     def _target(self, target: object, what: str) -> tuple[np.ndarray, bool]:
         """Joint vector for a motion target; True when it used the configuration request."""
-        kind, value = "pose", target
-        if isinstance(target, tuple) and len(target) == 2 and isinstance(target[0], str):
-            kind, value = target
-        try:
-            arr = np.asarray(value, dtype=np.float64)
-        except (TypeError, ValueError):
-            raise ShapeError(f"{what}: expected a (4, 4) pose or {self.robot.n} joint "
-                             f"values, got {value!r}") from None
-        if kind == "joints" or (kind == "pose" and arr.ndim == 1):
-            q = self._joints(arr, f"{what} target")
+        t = as_target(target, what, self.robot.n)
+        if isinstance(t, JointTarget):
+            q = self._joints(t.q, f"{what} target")
             check_limits(self.robot.qlim, q[None], f"{what} to the precision point")
             return q, False
-        if kind != "pose":
-            raise ParameterError(f"{what}: target kind must be 'pose' or 'joints', got "
-                                 f"{kind!r}")
-        T = _transform(arr, f"{what} target")
+        T = _transform(t.T, f"{what} target")
         request = self._config_request or None
         res = self._arm.ik(T, q0=self._q, config=request)
         if not res.ok:
             status = getattr(res.status, "name", str(res.status))
-            kind_ = {"OUT_OF_REACH": "unreachable", "JOINT_LIMITS": "joint_limit",
-                     "SINGULAR": "singular"}.get(status, "unreachable")
             cfg = f" in configuration {' '.join(sorted(request))}" if request else ""
             raise self._fault(f"{what}: {self._where(T)} cannot be reached{cfg}: "
-                              f"{res.message or status}", kind_)
+                              f"{res.message or status}", ik_fault_kind(res.status))
         return np.asarray(res.q, dtype=np.float64), bool(request)
 
     def _brake(self) -> np.ndarray:
         """Deceleration limits of a REACTI stop: those of the program speed (or the rated
         ones if the speed is above 100 %)."""
         frac = min(self.speed_fraction, 1.0)
-        return self.robot.qdd_max * frac * min(self._accel) / 100.0
+        return self._motion.qdd_max * frac * min(self._accel) / 100.0
 
     def _left(self) -> float:
         """Seconds left of the time budget."""
@@ -875,7 +916,8 @@ class Controller:
     def _budget(self, ticks: int, what: str) -> None:
         if self._tick + ticks > self._max_ticks:
             raise self._fault(f"{what} would end at {(self._tick + ticks) * self._dt:.2f} s, "
-                              f"past the time budget of {self.max_time:g} s", "time_budget")
+                              f"past the time budget of {self.max_time:g} s",
+                              FaultKind.TIME_BUDGET)
 
     def _run(self, m: Motion, what: str, *, consume_request: bool = False) -> None:
         """Check a planned motion, then perform it (gripper action, samples, reactions)."""
@@ -958,10 +1000,16 @@ class Controller:
         if g.holding is not None:
             g.set_closed(g.gap, force, g.holding)
             return
+        before = g.gap
         name = self._parts.pick(self.pose, self.time, g.gap, target)
         if name is None:
             g.set_closed(target, force if target == 0.0 else 0.0, None)
-            self._log(f"gripper closed on nothing (gap {target * 1e3:.1f} mm)")
+            if target > before:   # a servo gripper driven to a wider gap opens
+                self._log(f"gripper opened to a gap of {target * 1e3:.1f} mm")
+            elif target > 0.0:    # narrower, but still apart, holding nothing
+                self._log(f"gripper moved to a gap of {target * 1e3:.1f} mm")
+            else:
+                self._log(f"gripper closed on nothing (gap {target * 1e3:.1f} mm)")
         else:
             g.set_closed(self._parts.width(name), force, name)
             self._log(f"picked {name}")

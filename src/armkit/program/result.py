@@ -1,4 +1,4 @@
-"""The record of a VAL run: :class:`RunResult`."""
+"""The record of a run (VAL or AML): :class:`RunResult`."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -7,7 +7,7 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import RunFailedError, ValError
-from armkit.val.interpreter import Status
+from armkit.program.machine import Status
 
 __all__ = ["RunResult", "Status"]
 
@@ -21,10 +21,12 @@ class RunResult:
     ok : bool
         False after a run-time fault.
     status : Status
-        COMPLETED, PAUSED (at a PAUSE; the monitor's PROCEED continues) or FAULT.
+        COMPLETED, PAUSED (at a PAUSE, or stopped by the session's ``run_until``, ``step``
+        or ``pause``; ``proceed`` continues) or FAULT.
     error : ValError or None
-        The fault: ``.line``, ``.column``, ``.reason`` and ``.kind`` (the controller's fault
-        kind: "unreachable", "joint_limit", "floor", "timeout", "speed", "config",
+        The fault: ``.line``, ``.column``, ``.reason`` and ``.kind``, a
+        :class:`armkit.errors.FaultKind` (a ``str``: the controller's fault kind
+        "unreachable", "joint_limit", "singular", "floor", "timeout", "speed", "config",
         "time_budget"; "error" for a run-time error of the program, such as a division by
         zero or the instruction budget).
     q : ndarray, shape (n,)
@@ -88,7 +90,7 @@ class RunResult:
         >>> print(armkit.val.run("DELAY 1.5").summary().splitlines()[0])
         completed in 1.50 s (simulated), 1 instructions
         """
-        from armkit.val.locations import describe
+        from armkit.program.locations import describe
 
         head = (f"{self.status.value} in {self.time:.2f} s (simulated), "
                 f"{self.instructions} instructions")
