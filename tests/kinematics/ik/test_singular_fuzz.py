@@ -16,7 +16,7 @@ from armkit.kinematics.ik import IKStatus, ik, ik_all
 from armkit.models import get
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-import ik_fuzz  # noqa: E402
+import ik_fuzz
 
 
 @pytest.mark.parametrize("name", ik_fuzz.ROBOTS)

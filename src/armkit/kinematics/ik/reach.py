@@ -68,7 +68,7 @@ def beyond_reach(robot: Robot, T: object) -> Any:
         return np.maximum(out, 0.0)
     p = a[:3, 3] if a.shape == (4, 4) else a.reshape(3)
     d = float(np.linalg.norm(p - centre)) - radius
-    return d if d > 0.0 else 0.0
+    return max(0.0, d)
 
 
 __all__ = ["beyond_reach", "reach_ball"]
