@@ -259,6 +259,12 @@ def describe(v: Value, joint_types: str) -> str:
     'X 500.00  Y 0.00  Z 300.00  O 0.00  A 180.00  T 0.00'
     >>> describe(ppoint([10, 20], "RR"), "RR")
     '#  J1 10.00  J2 20.00'
+
+    Angles are printed in (-180, 180]: -180.00 (a half turn reached from below by
+    round-off) is printed 180.00, so the text does not depend on the last bit.
+
+    >>> describe(trans(500, 0, 300, -180, 180, 0), "RRRRRR")
+    'X 500.00  Y 0.00  Z 300.00  O 180.00  A 180.00  T 0.00'
     """
     if isinstance(v, PrecisionPoint):
         js = joints_user(v.q, joint_types)
@@ -266,4 +272,9 @@ def describe(v: Value, joint_types: str) -> str:
     if isinstance(v, Path):
         return f"PATH of {len(v)} points"
     d = decompose(v) + 0.0
-    return "  ".join(f"{k} {x:.2f}" for k, x in zip("XYZOAT", d)).replace("-0.00", "0.00")
+    out = []
+    for k, x in zip("XYZOAT", d):
+        s = f"{x:.2f}"
+        s = "0.00" if s == "-0.00" else "180.00" if (s == "-180.00" and k in "OAT") else s
+        out.append(f"{k} {s}")
+    return "  ".join(out)
