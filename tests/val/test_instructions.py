@@ -468,7 +468,7 @@ def test_floor_collision_is_checked_before_moving() -> None:
 def test_runaway_loop_hits_the_instruction_budget() -> None:
     r = run("10 GOTO 10", max_instructions=5000)
     assert not r.ok and "instruction budget of 5000 exceeded" in r.error.reason
-    assert r.instructions == 5001
+    assert r.instructions == 5000    # exactly the budget ran; the 5001st was refused
 
 
 def test_runaway_delays_hit_the_time_budget() -> None:

@@ -44,6 +44,10 @@ from armkit.spatial import rotz
 
 __all__ = ["DEFAULT_MAX_INSTRUCTIONS", "Machine", "Outcome", "Status"]
 
+#: The instruction budget of one run (``max_instructions``): a program that would run more
+#: instructions stops with a fault (kind ``error``, "instruction budget of N exceeded")
+#: after exactly this many, so a runaway loop (``10 GOTO 10``) ends in about a second of
+#: wall time instead of hanging. Raise it for a long motion-free computation.
 DEFAULT_MAX_INSTRUCTIONS = 1_000_000
 LB = 4.4482216152605       # N per pound-force
 IPS = 0.0254               # m/s per inch/s
@@ -92,6 +96,10 @@ class _Frame:
     block: str = ""
     data: Any = None        # CallSub: (saved slots, result slots, the call)
 
+
+#: instructions whose handlers never write the controller's log (nor change the running
+#: routine): the machine skips their ``ctl.context`` call, the largest cost of a tight loop
+_QUIET = frozenset({isa.Jump, isa.JumpIf, isa.SetReal, isa.Nop})
 
 #: no robot reaches farther than this (m): a target beyond it is unreachable at once
 FAR = 1e6
@@ -284,6 +292,8 @@ class Machine:
             return self.outcome or Outcome(Status.COMPLETED, None, self.cycles_done,
                                            self.count)
         ctl, dispatch, budget = self.ctl, self._dispatch, self.max_instructions
+        context, quiet = ctl.context, _QUIET
+        timed = until is not None
         horizon = math.inf if until is None else until - 1e-9
         left = -1 if steps is None else int(steps)
         self._until = until
@@ -292,27 +302,37 @@ class Machine:
                 try:
                     code = self.routine.code
                     while True:
-                        if self.pc >= len(code):
+                        # the hot loop: a few attribute reads per instruction; the clock
+                        # is read only under run_until, the controller's log context is
+                        # set only for instructions that may log (not those in _QUIET)
+                        pc = self.pc
+                        if pc >= len(code):
                             self._end_of_routine()
                             code = self.routine.code
                             continue
-                        if self._pause_requested or left == 0 or ctl.time >= horizon:
+                        if self._pause_requested or left == 0 or (timed and
+                                                                  ctl.time >= horizon):
                             return self._stopped(until, left)
-                        ins = code[self.pc]
+                        ins = code[pc]
                         self.current = ins
-                        self.pc += 1
-                        self.count += 1
-                        if left > 0:
-                            left -= 1
-                        if self.count > budget:
+                        if self.count >= budget:
                             raise ValError(f"instruction budget of {budget} exceeded: a "
                                            "runaway loop? (raise max_instructions if the "
                                            "program needs more)", ins.line, ins.col)
-                        ctl.context(ins.line, ins.text)
-                        dispatch[type(ins)](ins)
+                        self.pc = pc + 1
+                        self.count += 1
+                        if left > 0:
+                            left -= 1
+                        t = type(ins)
+                        if t in quiet:
+                            dispatch[t](ins)
+                        else:
+                            context(ins.line, ins.text)
+                            dispatch[t](ins)
+                            code = self.routine.code
                         if self.reacts:
                             self._check_reacts()
-                        code = self.routine.code
+                            code = self.routine.code
                 except _EndCycle:
                     self.cycles_done += 1
                     if self.cycles_left > 0:
