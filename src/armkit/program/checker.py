@@ -47,10 +47,14 @@ def expressions(e: isa.Expr) -> Iterator[isa.Expr]:
     >>> [type(x).__name__ for x in expressions(e)]
     ['Op', 'Const', 'Real']
     """
-    yield e
-    if isinstance(e, (isa.Fn, isa.Op)):
-        for a in e.args:
-            yield from expressions(a)
+    stack = [e]            # an explicit stack: no recursion, however deep the tree
+    pop, push, Fn, Op = stack.pop, stack.extend, isa.Fn, isa.Op
+    while stack:
+        x = pop()
+        yield x
+        t = type(x)
+        if t is Op or t is Fn:
+            push(reversed(x.args))  # type: ignore[attr-defined]
 
 
 def _const(e: isa.Expr | None) -> float | None:
@@ -101,7 +105,8 @@ def check_unit(unit: isa.Unit, *, locations: Iterable[str] = (), reals: Iterable
         for ins in r.code:
             for top in _exprs_of(ins):
                 for e in expressions(top):
-                    _check_expr(e, locs, nums, n_joints, rname)
+                    if type(e) is not isa.Const:     # nothing to check in a constant
+                        _check_expr(e, locs, nums, n_joints, rname)
             _check_instr(ins, r, unit, n_joints, rname, max_gap)
     return unit
 

@@ -25,6 +25,14 @@ from armkit.units import DEG as _DEG
 __all__ = ["Evaluator"]
 
 
+#: the numeric operators with two operands (COMPOSE, of locations, is not one)
+_BINARY = frozenset({"+", "-", "*", "/", "^", "MOD", "==", "<>", "<", ">", "<=", ">=",
+                     "AND", "OR"})
+_CMP: dict[str, Callable[[float, float], bool]] = {
+    "==": lambda p, q: p == q, "<>": lambda p, q: p != q, "<": lambda p, q: p < q,
+    ">": lambda p, q: p > q, "<=": lambda p, q: p <= q, ">=": lambda p, q: p >= q}
+
+
 def _finite(x: float, e: isa.Expr) -> float:
     if not math.isfinite(x):
         raise ValError("arithmetic overflow (the value is not a finite number)", e.line, e.col)
@@ -87,11 +95,30 @@ class Evaluator:
             return -self._num(a[0])
         if op == "NOT":
             return 0.0 if self._truth(a[0]) else 1.0
+        left = a[0]
+        if type(left) is not isa.Op or left.op not in _BINARY:  # type: ignore[attr-defined]
+            return self._apply(e, self._num(left))
+        # ``1 + 1 + ... + 1`` is a left-deep tree: walk its left spine with a list, then
+        # apply the operators from the bottom up (the same order and short-circuits as
+        # the recursion, without a Python frame per term)
+        spine = [e]
+        while type(left) is isa.Op and left.op in _BINARY:  # type: ignore[attr-defined]
+            spine.append(left)  # type: ignore[arg-type]
+            left = left.args[0]  # type: ignore[attr-defined]
+        acc = self._num(left)
+        apply = self._apply
+        for node in reversed(spine):
+            acc = apply(node, acc)
+        return acc
+
+    def _apply(self, e: isa.Op, x: float) -> float:
+        """``x op right`` for a binary numeric ``e``, ``x`` the value of its left operand."""
+        op, y_e = e.op, e.args[1]
         if op == "AND":
-            return 1.0 if self._truth(a[0]) and self._truth(a[1]) else 0.0
+            return 1.0 if x != 0.0 and self._truth(y_e) else 0.0
         if op == "OR":
-            return 1.0 if self._truth(a[0]) or self._truth(a[1]) else 0.0
-        x, y = self._num(a[0]), self._num(a[1])
+            return 1.0 if x != 0.0 or self._truth(y_e) else 0.0
+        y = self._num(y_e)
         if op == "+":
             return _finite(x + y, e)
         if op == "-":
@@ -112,10 +139,7 @@ class Evaluator:
                 raise ValError("a negative number to a fractional power has no real value",
                                e.line, e.col)
             return _finite(float(r), e)
-        cmp: dict[str, Callable[[float, float], bool]] = {
-            "==": lambda p, q: p == q, "<>": lambda p, q: p != q, "<": lambda p, q: p < q,
-            ">": lambda p, q: p > q, "<=": lambda p, q: p <= q, ">=": lambda p, q: p >= q}
-        return 1.0 if cmp[op](x, y) else 0.0
+        return 1.0 if _CMP[op](x, y) else 0.0
 
     def _fn(self, e: isa.Fn) -> float:
         n, a = e.name, e.args

@@ -16,6 +16,7 @@ from typing import Any
 
 from armkit.program import isa
 from armkit.program.checker import check_unit
+from armkit.program.gc_pause import paused_gc
 from armkit.val.compiler import compile_module
 from armkit.val.parser import parse
 
@@ -31,5 +32,6 @@ def check_source(source: str, *, locations: Iterable[str] = (), reals: Iterable[
         The first problem found, with its line and column.
     """
     locs = {str(n).upper() for n in locations}
-    unit = compile_module(parse(source), locs)
-    return check_unit(unit, locations=locs, reals=reals, robot=robot, max_gap=max_gap)
+    with paused_gc():        # a long program is a big tree of small records, no cycles
+        unit = compile_module(parse(source), locs)
+        return check_unit(unit, locations=locs, reals=reals, robot=robot, max_gap=max_gap)

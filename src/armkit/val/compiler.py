@@ -18,6 +18,7 @@ import dataclasses
 
 from armkit.errors import ValError
 from armkit.program import isa
+from armkit.program.gc_pause import paused_gc
 from armkit.val import ast
 
 __all__ = ["compile_module", "compile_statements", "location_names"]
@@ -74,9 +75,12 @@ class _Compiler:
 
     # ---------------------------------------------------------------------- expressions
     def num(self, e: ast.Expr, what: str) -> isa.Expr:
+        t = type(e)
+        if t is ast.Binary:
+            return self.chain(e, what)  # type: ignore[arg-type]
         L, C = e.line, e.col
-        if isinstance(e, ast.Num):
-            return isa.Const(L, C, e.value)
+        if t is ast.Num:
+            return isa.Const(L, C, e.value)  # type: ignore[attr-defined]
         if isinstance(e, ast.Name):
             if e.name in _CONSTANTS:
                 return isa.Const(L, C, _CONSTANTS[e.name])
@@ -105,9 +109,24 @@ class _Compiler:
             return isa.Fn(L, C, e.name, args)
         if isinstance(e, ast.Unary):
             return isa.Op(L, C, "NEG" if e.op == "-" else "NOT", (self.num(e.operand, what),))
-        if isinstance(e, ast.Binary):
-            return isa.Op(L, C, e.op, (self.num(e.left, what), self.num(e.right, what)))
         raise ValError(f"{what} needs a number", L, C)  # pragma: no cover
+
+    def chain(self, e: ast.Binary, what: str) -> isa.Expr:
+        """A binary operation and the ones down its left operand (``1 + 1 + ... + 1`` is
+        a left-deep tree): the spine walked with a list, not recursion, compiled in the
+        same order (leftmost operand first, then each right operand)."""
+        spine = [e]
+        left = e.left
+        while type(left) is ast.Binary:
+            spine.append(left)  # type: ignore[arg-type]
+            left = left.left  # type: ignore[attr-defined]
+        acc = self.num(left, what)
+        num, Op, Const, Num = self.num, isa.Op, isa.Const, ast.Num
+        for b in reversed(spine):
+            r = b.right
+            rc = Const(r.line, r.col, r.value) if type(r) is Num else num(r, what)  # type: ignore
+            acc = Op(b.line, b.col, b.op, (acc, rc))
+        return acc
 
     @staticmethod
     def arity(e: ast.Call, bounds: tuple[int, int]) -> None:
@@ -128,8 +147,16 @@ class _Compiler:
             return isa.Loc(L, C, e.name)
         if isinstance(e, ast.PName):
             return isa.Loc(L, C, e.name)
-        if isinstance(e, ast.Compound):
-            return isa.Op(L, C, "COMPOSE", (self.loc(e.left, what), self.loc(e.right, what)))
+        if isinstance(e, ast.Compound):   # A:B:C... walked down its left spine
+            spine = [e]
+            left = e.left
+            while isinstance(left, ast.Compound):
+                spine.append(left)
+                left = left.left
+            acc = self.loc(left, what)
+            for c in reversed(spine):
+                acc = isa.Op(c.line, c.col, "COMPOSE", (acc, self.loc(c.right, what)))
+            return acc
         if isinstance(e, ast.Shift):
             if len(e.offsets) != 3:
                 raise ValError(f"SHIFT needs three offsets dx, dy, dz after BY, got "
@@ -389,10 +416,11 @@ def compile_module(module: ast.Module, loc_names: set[str] | None = None) -> isa
     """
     names = location_names(module) | set(loc_names or ())
     routines: dict[str, isa.Routine] = {}
-    for p in module.programs:
-        c = _Compiler(names)
-        c.body(p.body)
-        routines[p.name] = c.finish(p.name, p.line)
+    with paused_gc():
+        for p in module.programs:
+            c = _Compiler(names)
+            c.body(p.body)
+            routines[p.name] = c.finish(p.name, p.line)
     return isa.Unit(routines, module.programs[0].name)
 
 

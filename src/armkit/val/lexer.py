@@ -15,18 +15,18 @@ directives.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from armkit.errors import ValError
 
 __all__ = ["Token", "tokenize"]
 
 
-@dataclass(frozen=True, slots=True)
-class Token:
+class Token(NamedTuple):
     """One token. ``kind`` is NAME, PNAME (``#name``), NUMBER, STRING, OP, DIRECTIVE,
     NEWLINE or EOF; ``value`` is the upper-cased name, the float, the string's text or the
-    operator; ``line`` and ``col`` are 1-based."""
+    operator; ``line`` and ``col`` are 1-based. (An immutable named tuple: a program of
+    10^5 terms has 2 x 10^5 tokens, and a tuple is the cheapest record to build.)"""
 
     kind: str
     value: str | float
@@ -35,9 +35,9 @@ class Token:
     text: str = ""
 
 
+_INF = float("inf")
 _NAME = r"[A-Za-z_][A-Za-z0-9_.]*(?:-[A-Za-z0-9_][A-Za-z0-9_.]*)*"
 _SPEC = [
-    ("WS", r"[ \t\r\f]+"),
     ("COMMENT", r";[^\n]*"),
     ("NEWLINE", r"\n"),
     ("NUMBER", r"(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?"),
@@ -46,8 +46,13 @@ _SPEC = [
     ("NAME", _NAME),
     ("STRING", r"\"[^\"\n]*\"|'[^'\n]*'"),
     ("OP", r"==|<>|!=|<=|>=|[-+*/^(),:=<>]"),
+    ("BAD", r"."),            # a character that starts no token
+    ("END", r"\Z"),           # blanks at the end of the text
 ]
-_RX = re.compile("|".join(f"(?P<{k}>{p})" for k, p in _SPEC), re.IGNORECASE)
+# Blanks are eaten in front of each token, and every position matches something (BAD,
+# END): one finditer pass over the text, linear in its length.
+_RX = re.compile(r"[ \t\r\f]*(?:" + "|".join(f"(?P<{k}>{p})" for k, p in _SPEC) + ")",
+                 re.IGNORECASE)
 
 
 def tokenize(source: str) -> list[Token]:
@@ -65,32 +70,33 @@ def tokenize(source: str) -> list[Token]:
     if not isinstance(source, str):
         raise ValError(f"VAL source must be a string, got {type(source).__name__}")
     out: list[Token] = []
-    line, start, pos, n = 1, 0, 0, len(source)
-    while pos < n:
-        m = _RX.match(source, pos)
-        col = pos - start + 1
-        if m is None:
-            ch = source[pos]
-            if ch in "\"'":
-                raise ValError("a string is not closed on this line", line, col)
-            raise ValError(f"unexpected character {ch!r}", line, col)
-        kind, text = m.lastgroup or "", m.group()
+    append = out.append
+    new = tuple.__new__          # Token(...) without the named tuple's Python __new__
+    line, start, pos = 1, 0, 0
+    for m in _RX.finditer(source):
+        kind = m.lastgroup
+        text = m.group(kind)  # type: ignore[arg-type]
         pos = m.end()
-        if kind == "NEWLINE":
-            if out and out[-1].kind != "NEWLINE":
-                out.append(Token("NEWLINE", "\n", line, col, text))
-            line, start = line + 1, pos
+        col = pos - len(text) - start + 1
+        if kind == "OP":
+            append(new(Token, (kind, "<>" if text == "!=" else text, line, col, text)))
         elif kind == "NUMBER":
             value = float(text)
-            if value == float("inf"):
+            if value == _INF:
                 raise ValError(f"the number {text} is too large", line, col)
-            out.append(Token(kind, value, line, col, text))
+            append(new(Token, (kind, value, line, col, text)))
+        elif kind == "NAME" or kind == "PNAME" or kind == "DIRECTIVE":
+            append(new(Token, (kind, text.upper(), line, col, text)))
+        elif kind == "NEWLINE":
+            if out and out[-1].kind != "NEWLINE":
+                append(Token("NEWLINE", "\n", line, col, text))
+            line, start = line + 1, pos
         elif kind == "STRING":
-            out.append(Token(kind, text[1:-1], line, col, text))
-        elif kind in ("NAME", "PNAME", "DIRECTIVE"):
-            out.append(Token(kind, text.upper(), line, col, text))
-        elif kind == "OP":
-            out.append(Token(kind, "<>" if text == "!=" else text, line, col, text))
+            append(Token(kind, text[1:-1], line, col, text))  # type: ignore[arg-type]
+        elif kind == "BAD":
+            if text in "\"'":
+                raise ValError("a string is not closed on this line", line, col)
+            raise ValError(f"unexpected character {text!r}", line, col)
     if out and out[-1].kind != "NEWLINE":
         out.append(Token("NEWLINE", "\n", line, pos - start + 1, ""))
     out.append(Token("EOF", "", line, pos - start + 1, ""))

@@ -20,21 +20,39 @@ import re
 from collections.abc import Callable
 
 from armkit.errors import ValError
+from armkit.program.gc_pause import paused_gc
 from armkit.val import ast
 from armkit.val.lexer import Token, tokenize
 
-__all__ = ["KEYWORDS", "parse", "parse_expression", "parse_statement"]
+__all__ = ["KEYWORDS", "MAX_NESTING", "parse", "parse_expression", "parse_statement"]
 
 KEYWORDS = frozenset(["MOVE", "MOVES", "APPRO", "APPROS", "DEPART", "DEPARTS", "DRAW", "READY", "ALIGN", "DELAY", "DMOVE", "DRIVE", "SPEED", "ACCEL", "LEFTY", "RIGHTY", "ABOVE", "BELOW", "FLIP", "NOFLIP", "TOOL", "BASE", "OPEN", "OPENI", "CLOSE", "CLOSEI", "CENTER", "RELAX", "GRASP", "OPERATE", "SIGNAL", "WAIT", "REACT", "REACTI", "IGNORE", "IFSIG", "GOTO", "IF", "THEN", "ELSE", "END", "DO", "UNTIL", "WHILE", "FOR", "TO", "STEP", "CALL", "GOSUB", "RETURN", "BRANCH", "SET", "SETI", "POINT", "DEFINE", "HERE", "TYPE", "PAUSE", "PROCEED", "STOP", "HALT", "NOP", "VIA", "BY", "AND", "OR", "NOT", "MOD", "ALWAYS"])
 _VALUE_WORDS = ("POINT", "HERE")      # instructions that are also location functions
 _JOINT_REF = re.compile(r"^J(\d+)$")
 _CMP = ("==", "=", "<>", "<", ">", "<=", ">=")
+_ADD = ("+", "-")
+_MUL = ("*", "/")
+_AFTER = {op: f"expected an expression after {op!r}" for op in ("+", "-", "*", "/")}
+
+def _binds(t: Token) -> bool:
+    """Whether ``t`` takes the operand before it (``*``, ``/``, ``MOD``, ``^``)."""
+    return (t.kind == "OP" and t.value in ("*", "/", "^")) or (t.kind == "NAME"
+                                                               and t.value == "MOD")
+
+
+#: How deeply a VAL program may nest: parentheses, function arguments, signs, exponents,
+#: the right operand of an operator of lower precedence, and blocks (IF, WHILE, FOR, DO,
+#: BRANCH) inside one another. Deeper is a :class:`ValError` at the place where the limit
+#: is crossed. Long flat chains (``1 + 1 + ... + 1``, ``A:B:C``) and long programs are not
+#: nesting: they have no limit. Documented in ``docs/val.md``.
+MAX_NESTING = 50
 
 
 class _Parser:
     def __init__(self, source: str) -> None:
         self.toks: list[Token] = tokenize(source)
         self.pos = 0
+        self.depth = 0
         self.lines = source.splitlines()
 
     # ------------------------------------------------------------------ token helpers
@@ -112,35 +130,56 @@ class _Parser:
         return s.split(";", 1)[0].strip()
 
     # -------------------------------------------------------------------- expressions
+    # Chains of one precedence (``1 + 1 + ... + 1``) are parsed by loops into left-deep
+    # trees, whatever their length; what recurses is real nesting (parentheses, function
+    # arguments, signs, exponents, the right operand of an operator of lower precedence,
+    # blocks), counted in ``depth`` and refused beyond MAX_NESTING before Python's
+    # recursion limit is near. (A syntax error ends the parse, so ``depth`` is not
+    # restored on the way out of one.)
+    def nest(self, t: Token) -> None:
+        self.depth += 1
+        if self.depth > MAX_NESTING:
+            raise ValError(f"the program is nested too deeply: nesting deeper than "
+                           f"{MAX_NESTING} levels (parentheses, function calls, operators, "
+                           "blocks); split it with variables", t.line, t.col)
+
     def expression(self, what: str = "expected an expression") -> ast.Expr:
         left = self.or_expr(what)
         while self.is_op(":"):
-            self.advance()
+            t = self.advance()
+            self.nest(t)
             right = self.or_expr("expected a location after ':'")
+            self.depth -= 1
             left = ast.Compound(left.line, left.col, left, right)
         return left
 
     def or_expr(self, what: str) -> ast.Expr:
         left = self.and_expr(what)
         while self.is_word("OR"):
-            self.advance()
-            left = ast.Binary(left.line, left.col, "OR", left, self.and_expr("expected an "
-                              "expression after OR"))
+            t = self.advance()
+            self.nest(t)
+            right = self.and_expr("expected an expression after OR")
+            self.depth -= 1
+            left = ast.Binary(left.line, left.col, "OR", left, right)
         return left
 
     def and_expr(self, what: str) -> ast.Expr:
         left = self.not_expr(what)
         while self.is_word("AND"):
-            self.advance()
-            left = ast.Binary(left.line, left.col, "AND", left, self.not_expr("expected an "
-                              "expression after AND"))
+            t = self.advance()
+            self.nest(t)
+            right = self.not_expr("expected an expression after AND")
+            self.depth -= 1
+            left = ast.Binary(left.line, left.col, "AND", left, right)
         return left
 
     def not_expr(self, what: str) -> ast.Expr:
         if self.is_word("NOT"):
             t = self.advance()
-            return ast.Unary(t.line, t.col, "NOT", self.not_expr("expected an expression "
-                             "after NOT"))
+            self.nest(t)
+            operand = self.not_expr("expected an expression after NOT")
+            self.depth -= 1
+            return ast.Unary(t.line, t.col, "NOT", operand)
         return self.comparison(what)
 
     def comparison(self, what: str) -> ast.Expr:
@@ -148,61 +187,89 @@ class _Parser:
         if self.is_op(*_CMP):
             t = self.advance()
             op = "==" if t.value == "=" else str(t.value)
-            left = ast.Binary(left.line, left.col, op, left,
-                              self.sum(f"expected an expression after {t.value!r}"))
+            self.nest(t)
+            right = self.sum(f"expected an expression after {t.value!r}")
+            self.depth -= 1
+            left = ast.Binary(left.line, left.col, op, left, right)
         return left
 
     def sum(self, what: str) -> ast.Expr:
         left = self.term(what)
-        while self.is_op("+", "-"):
-            t = self.advance()
-            left = ast.Binary(left.line, left.col, str(t.value), left,
-                              self.term(f"expected an expression after {t.value!r}"))
-        return left
+        toks = self.toks
+        while True:
+            t = toks[self.pos]
+            if t.kind != "OP" or t.value not in _ADD:
+                return left
+            self.pos += 1
+            o = toks[self.pos]
+            if o.kind == "NUMBER" and not _binds(toks[self.pos + 1]):
+                self.pos += 1        # a plain number: what term() would return, faster
+                right: ast.Expr = ast.Num(o.line, o.col, o.value)  # type: ignore[arg-type]
+            else:
+                self.nest(t)
+                right = self.term(_AFTER[t.value])  # type: ignore[index]
+                self.depth -= 1
+            left = ast.Binary(left.line, left.col, t.value, left, right)  # type: ignore
 
     def term(self, what: str) -> ast.Expr:
         left = self.unary(what)
-        while self.is_op("*", "/") or self.is_word("MOD"):
-            t = self.advance()
-            left = ast.Binary(left.line, left.col, str(t.value), left,
-                              self.unary(f"expected an expression after {t.value!r}"))
-        return left
+        toks = self.toks
+        while True:
+            t = toks[self.pos]
+            if not ((t.kind == "OP" and t.value in _MUL) or (t.kind == "NAME"
+                                                            and t.value == "MOD")):
+                return left
+            self.pos += 1
+            self.nest(t)
+            right = self.unary(_AFTER.get(t.value) or  # type: ignore[arg-type]
+                               f"expected an expression after {t.value!r}")
+            self.depth -= 1
+            left = ast.Binary(left.line, left.col, str(t.value), left, right)
 
     def unary(self, what: str) -> ast.Expr:
-        if self.is_op("-", "+"):
-            t = self.advance()
-            operand = self.unary(f"expected an expression after {t.value!r}")
+        t = self.toks[self.pos]
+        if t.kind == "OP" and t.value in _ADD:
+            self.pos += 1
+            self.nest(t)
+            operand = self.unary(_AFTER[t.value])  # type: ignore[index]
+            self.depth -= 1
             if t.value == "+":
                 return operand
             if isinstance(operand, ast.Num):
                 return ast.Num(t.line, t.col, -operand.value)
             return ast.Unary(t.line, t.col, "-", operand)
         base = self.primary(what)
-        if self.is_op("^"):
-            t = self.advance()
-            return ast.Binary(base.line, base.col, "^", base,
-                              self.unary("expected an exponent after '^'"))
+        t = self.toks[self.pos]
+        if t.kind == "OP" and t.value == "^":
+            self.pos += 1
+            self.nest(t)
+            exponent = self.unary("expected an exponent after '^'")
+            self.depth -= 1
+            return ast.Binary(base.line, base.col, "^", base, exponent)
         return base
 
     def primary(self, what: str) -> ast.Expr:
-        t = self.tok
-        if t.kind == "NUMBER":
-            self.advance()
+        t = self.toks[self.pos]
+        kind = t.kind
+        if kind == "NUMBER":
+            self.pos += 1
             return ast.Num(t.line, t.col, float(t.value))
-        if t.kind == "STRING":
+        if kind == "STRING":
             self.advance()
             return ast.Str(t.line, t.col, str(t.value))
-        if t.kind == "PNAME":
+        if kind == "PNAME":
             self.advance()
             if t.value == "#PPOINT" and self.is_op("("):
                 return self.call(Token("NAME", "PPOINT", t.line, t.col, t.text))
             return ast.PName(t.line, t.col, str(t.value))
         if self.is_op("("):
             self.advance()
+            self.nest(t)
             e = self.expression()
             self.expect_op(")", "unbalanced parentheses")
+            self.depth -= 1
             return e
-        if t.kind == "NAME" and (t.value not in KEYWORDS or t.value in _VALUE_WORDS):
+        if kind == "NAME" and (t.value not in KEYWORDS or t.value in _VALUE_WORDS):
             self.advance()
             if self.is_op("("):
                 return self.call(t)
@@ -211,7 +278,12 @@ class _Parser:
         raise self.fail(f"{what}, got {self.describe(t)}")
 
     def call(self, t: Token) -> ast.Expr:
-        self.advance()  # (
+        self.nest(self.advance())  # (
+        e = self._call(t)
+        self.depth -= 1
+        return e
+
+    def _call(self, t: Token) -> ast.Expr:
         fn = str(t.value)
         args: list[ast.Expr] = []
         if fn == "SHIFT":
@@ -259,15 +331,18 @@ class _Parser:
     def block(self, ends: Callable[[], bool], opener: Token, what: str,
               closer: str = "") -> list[ast.Stmt]:
         body: list[ast.Stmt] = []
+        self.nest(opener)
         while True:
             while self.tok.kind == "NEWLINE":
                 self.advance()
             if self.tok.kind == "EOF" or self.tok.kind == "DIRECTIVE":
                 if ends():
+                    self.depth -= 1
                     return body
                 need = f"needs {closer}" if closer else "is not closed"
                 raise ValError(f"{what} (opened here) {need}", opener.line, opener.col)
             if ends():
+                self.depth -= 1
                 return body
             body.extend(self.line())
 
@@ -733,8 +808,9 @@ def parse(source: str) -> ast.Module:
         With line and column, on a syntax error.
     """
     try:
-        return _Parser(source).module()
-    except RecursionError:
+        with paused_gc():
+            return _Parser(source).module()
+    except RecursionError:  # pragma: no cover - MAX_NESTING stops it first
         raise ValError("the program is nested too deeply (parentheses or blocks)") from None
 
 
