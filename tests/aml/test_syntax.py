@@ -117,10 +117,9 @@ def test_syntax_errors(src: str, line: int, col: int, text: str) -> None:
 @pytest.mark.parametrize("src", [
     "X = " + "(" * 500 + "1" + ")" * 500 + ";",
     "X = " + "- " * 500 + "1;",
-    "X = 1" + " + 1" * 500 + ";",
     "X = " + "<" * 300 + "1" + ">" * 300 + ";",
     "IF 1 THEN " * 300 + "X = 1;",
 ])
 def test_deep_nesting_is_an_error_not_a_crash(src: str) -> None:
-    with pytest.raises(AmlError, match="nested more than"):
+    with pytest.raises(AmlError, match="nesting deeper than 40 levels"):
         parse(src)

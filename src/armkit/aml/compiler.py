@@ -33,6 +33,7 @@ from armkit.aml import builtins as B
 from armkit.aml.types import FRAME, MON, NUM, STR, SUB, V, Var, kind_of, type_name
 from armkit.errors import AmlError
 from armkit.program import isa
+from armkit.program.gc_pause import paused_gc
 
 __all__ = ["Compiler", "assigned", "compile_program"]
 
@@ -95,6 +96,8 @@ class Compiler:
         self.line = self.col = 1
         self.slots: dict[str, str] = {}
         self.lines: list[str] = []
+        self._texts: dict[int, str] = {}
+        self._string_ids: dict[str, int] = {}
 
     # ------------------------------------------------------------------ helpers
     def error(self, msg: str, node: A.Node | None = None) -> AmlError:
@@ -115,10 +118,20 @@ class Compiler:
     def at(self) -> tuple[int, int, str]:
         return self.line, self.col, self.text
 
+    def line_text(self, line: int) -> str:
+        """The source line (stripped, at most 80 characters) for the log; cut once per
+        line, not once per statement (a long line may hold many statements)."""
+        text = self._texts.get(line)
+        if text is None:
+            text = self._texts[line] = self.lines[line - 1].strip()[:80]
+        return text
+
     def intern(self, s: str) -> float:
-        if s not in self.strings:
+        n = self._string_ids.get(s)
+        if n is None:
             self.strings.append(s)
-        return float(self.strings.index(s) + 1)
+            n = self._string_ids[s] = len(self.strings)
+        return float(n)
 
     def temp(self, t: Any) -> Var:
         v = self.scope.temp(t)
@@ -156,6 +169,7 @@ class Compiler:
 
     def routine(self, name: str, code: list[isa.Instr | None], line: int) -> isa.Routine:
         out = []
+        strings = tuple(self.strings)
         for ins in code:
             assert ins is not None
             if isinstance(ins, isa.CallSub):
@@ -163,7 +177,7 @@ class Compiler:
                 assert sc is not None
                 ins = dataclasses.replace(ins, saves=tuple(sc.slots.items()))
             elif isinstance(ins, isa.Display):
-                ins = dataclasses.replace(ins, strings=tuple(self.strings))
+                ins = dataclasses.replace(ins, strings=strings)
             out.append(ins)
         return isa.Routine(name, tuple(out), {}, {}, line)
 
@@ -171,7 +185,7 @@ class Compiler:
     def stmt(self, st: A.Stmt) -> None:
         self.line, self.col = st.line, st.col
         if 0 < st.line <= len(self.lines):
-            self.text = self.lines[st.line - 1].strip()[:80]
+            self.text = self.line_text(st.line)
         if isinstance(st, A.Declare):
             v = self.expr(st.value)
             if st.name in self.scope.vars:
@@ -417,7 +431,21 @@ class Compiler:
         raise self.error(f"{what} needs numbers, got {type_name(v.type)}", node)
 
     def binary(self, e: A.Binary) -> V:
-        a, b = self.expr(e.left), self.expr(e.right)
+        """An operator and the ones down its left operand (``1 + 1 + ... + 1`` is a
+        left-deep tree): the spine walked with a list, not recursion, in the same order
+        (the leftmost operand first, then each right operand)."""
+        spine = [e]
+        left = e.left
+        while type(left) is A.Binary:
+            spine.append(left)
+            left = left.left
+        a = self.expr(left)
+        for node in reversed(spine):
+            a = self.combine(node, a, self.expr(node.right))
+        return a
+
+    def combine(self, e: A.Binary, a: V, b: V) -> V:
+        """``a e.op b``, both operands compiled."""
         op = e.op
         if op in ("AND", "OR"):
             if a.type != NUM or b.type != NUM:
@@ -523,8 +551,9 @@ def compile_program(prog: A.Program, *, n_joints: int | None = None, robot_name:
     armkit.errors.AmlError: line 1, col 15: '+' cannot take an aggregate <number, number> and a number
     """
     try:
-        return Compiler(n_joints=n_joints, robot_name=robot_name,
-                        locations=locations).program(prog)
+        with paused_gc():    # a long program is a big tree of small records, no cycles
+            return Compiler(n_joints=n_joints, robot_name=robot_name,
+                            locations=locations).program(prog)
     except RecursionError:
         raise AmlError("the program nests too deeply to compile (subroutines calling "
                        "subroutines, or values within values): flatten it") from None

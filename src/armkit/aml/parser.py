@@ -26,16 +26,23 @@ from __future__ import annotations
 from armkit.aml import ast as A
 from armkit.aml.lexer import Token, tokenize
 from armkit.errors import AmlError
+from armkit.program.gc_pause import paused_gc
 
-__all__ = ["parse"]
+__all__ = ["MAX_EXPR_DEPTH", "MAX_NESTING", "parse"]
 
 COMPARISONS = {"EQ", "NE", "LT", "LE", "GT", "GE"}
 #: words that cannot name a variable
 RESERVED = {"IF", "THEN", "ELSE", "BEGIN", "END", "WHILE", "DO", "REPEAT", "UNTIL",
             "RETURN", "SUBR", "NEW", "STATIC", "AND", "OR", "NOT", "EULER", "ROT",
             *COMPARISONS}
-_MAX_DEPTH = 40                 # statements / parentheses nested
-MAX_EXPR_DEPTH = 60             # levels of one expression tree (the evaluator recurses)
+#: How deeply an AML program may nest: statements in statements (IF, WHILE, BEGIN, ...),
+#: parentheses, aggregates, signs, NOT and ``**``. Deeper is an :class:`AmlError` at the
+#: place where the limit is crossed. Long flat chains (``1 + 1 + ... + 1``) and long
+#: programs are not nesting: they have no limit. Documented in ``docs/aml.md``.
+MAX_NESTING = 40
+#: levels of one expression tree, a chain of operators (its left-deep spine) counting as
+#: one level: the compiler and the evaluator recurse on the rest
+MAX_EXPR_DEPTH = 60
 
 
 def _show(t: Token) -> str:
@@ -98,8 +105,10 @@ class _Parser:
 
     def enter(self, t: Token) -> None:
         self.depth += 1
-        if self.depth > _MAX_DEPTH:
-            raise AmlError(f"nested more than {_MAX_DEPTH} deep", t.line, t.col)
+        if self.depth > MAX_NESTING:
+            raise AmlError(f"nesting deeper than {MAX_NESTING} levels (statements, "
+                           "parentheses, aggregates, signs): split it with variables or "
+                           "subroutines", t.line, t.col)
 
     # ------------------------------------------------------------------ statements
     def program(self, source: str) -> A.Program:
@@ -339,7 +348,11 @@ class _Parser:
         base = self.postfix()
         if self.is_op("**"):
             t = self.next()
-            return A.Binary(t.line, t.col, "**", base, self.unary())
+            self.enter(t)
+            try:
+                return A.Binary(t.line, t.col, "**", base, self.unary())
+            finally:
+                self.depth -= 1
         return base
 
     def postfix(self) -> A.Expr:
@@ -414,11 +427,17 @@ class _Parser:
 
 
 def _tree_depth(e: A.Node) -> int:
-    """Depth of an expression tree (iterative: the tree may be deep)."""
+    """Depth of an expression tree, the left operand of an operator at its operator's
+    level (a left-deep chain ``1 + 1 + ... + 1`` is one level: the compiler walks it with a
+    list). Iterative: the tree may be long."""
     best, stack = 0, [(e, 1)]
     while stack:
         n, d = stack.pop()
         best = max(best, d)
+        if type(n) is A.Binary:
+            stack.append((n.left, d))
+            stack.append((n.right, d + 1))
+            continue
         for f in getattr(n, "__dataclass_fields__", {}):
             v = getattr(n, f)
             for x in (v if isinstance(v, tuple) else (v,)):
@@ -438,4 +457,5 @@ def parse(source: str) -> A.Program:
     >>> [type(s).__name__ for s in parse("P: NEW <1, 2>; F: SUBR(A); RETURN(A); END;").body]
     ['Declare', 'Subr']
     """
-    return _Parser(source).program(source)
+    with paused_gc():        # a long program is a big tree of small records, no cycles
+        return _Parser(source).program(source)

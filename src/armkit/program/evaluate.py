@@ -226,7 +226,18 @@ class Evaluator:
         raise ValError("expected a location, got a number", e.line, e.col)
 
     def _compose(self, e: isa.Op) -> L.Value:
-        a, b = self._loc(e.args[0]), self._loc(e.args[1])
+        # ``A:B:C:...`` is a left-deep tree: its spine walked with a list (left first)
+        spine = [e]
+        left = e.args[0]
+        while type(left) is isa.Op and left.op == "COMPOSE":  # type: ignore[attr-defined]
+            spine.append(left)  # type: ignore[arg-type]
+            left = left.args[0]  # type: ignore[attr-defined]
+        acc = self._loc(left)
+        for node in reversed(spine):
+            acc = self._compose2(node, acc, self._loc(node.args[1]))
+        return acc
+
+    def _compose2(self, e: isa.Op, a: L.Value, b: L.Value) -> L.Value:
         if isinstance(a, L.PrecisionPoint) or isinstance(b, L.PrecisionPoint):
             raise ValError("a precision point cannot be part of a compound transformation",
                            e.line, e.col)

@@ -133,7 +133,8 @@ class _Compiler:
         lo, hi = bounds
         n = len(e.args)
         if not lo <= n <= hi:
-            want = f"{lo}" if lo == hi else (f"{lo} to {hi}" if hi < 99 else f"at least {lo}")
+            want = f"{lo}" if lo == hi else (f"{lo} to {hi}" if hi < 99 else
+                                             f"at least {lo}" if n < lo else f"at most {hi}")
             raise ValError(f"{e.name} takes {want} argument{'s' if hi != 1 else ''}, got {n}",
                            e.line, e.col)
 
