@@ -14,6 +14,9 @@ examples/cells/palletise.yaml), with its trajectory sampled at 100 Hz, to simula
 * interpreter throughput on a motion-free loop (FOR, arithmetic, IF), in instructions per
   second, against CPython running the equivalent loop (no peer library has a VAL
   interpreter, so plain Python is the reference; ``x armkit`` < 1 means armkit is slower).
+* language limits (issue 14): parse + compile + check of a flat 10^5-term expression
+  (``N = 1 + 1 + ... + 1``, target under 1 s), and the wall time a runaway loop
+  (``10 GOTO 10``) takes to reach the default instruction budget (target under 2 s).
 """
 from __future__ import annotations
 
@@ -110,6 +113,29 @@ def main(argv: Sequence[str] | None = None) -> None:
                 ["motion-free program", "instructions", "armkit.val ms", "CPython ms",
                  "instructions/s", "x armkit"],
                 title="VAL: interpreter throughput")
+    language_limits(rounds)
+
+
+def language_limits(rounds: int) -> None:
+    """The rows of issue 14, item 10: a long flat expression, a runaway loop."""
+    from armkit import val
+    from armkit.program.machine import DEFAULT_MAX_INSTRUCTIONS
+    from armkit.val.checker import check_source
+
+    n = 100_000
+    src = "N = " + " + ".join(["1"] * n)
+    w_chk, c_chk, _ = best(lambda: check_source(src), rounds)
+    r = val.run(src)
+    assert r.ok and r.variables["N"] == n
+    w_loop, c_loop, lr = best(lambda: val.run("10 GOTO 10"), max(1, rounds // 2))
+    assert lr.instructions == DEFAULT_MAX_INSTRUCTIONS
+    print_table([
+        (f"parse + compile + check, {n:,} terms", w_chk * 1e3, c_chk * 1e3, "< 1000",
+         "yes" if w_chk < 1.0 else "NO"),
+        (f"10 GOTO 10 to its budget ({DEFAULT_MAX_INSTRUCTIONS:,} instructions)",
+         w_loop * 1e3, c_loop * 1e3, "< 2000", "yes" if w_loop < 2.0 else "NO")],
+        ["case", "wall ms", "cpu ms", "target ms", "met (wall)"],
+        title="VAL: language limits (long expressions, runaway loops)")
 
 
 if __name__ == "__main__":
