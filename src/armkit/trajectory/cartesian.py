@@ -27,8 +27,8 @@ import numpy as np
 
 from armkit import _accel
 from armkit.errors import ParameterError, PlanningError, ShapeError
+from armkit.spatial import real_array
 from armkit.trajectory import _checks
-from armkit.trajectory._branch_ik import branch_of, solve_branch
 from armkit.trajectory._core import Samples, Trajectory, _make
 from armkit.trajectory.collision import first_collision
 from armkit.trajectory.lspb import lspb
@@ -251,24 +251,18 @@ def _joint_checks(q: np.ndarray, qs: np.ndarray, lo_tol: np.ndarray, hi_tol: np.
     return good, jl, ks, js
 
 
-_CONST: dict[int, tuple[Any, tuple[np.ndarray, ...]]] = {}
-
-
 def _constants(robot: Any) -> tuple[np.ndarray, ...]:
-    """Per-robot arrays of the checks (cached): the revolute mask, the limits, the limits
-    widened by 1e-9, qd_max and where it is finite."""
-    hit = _CONST.get(id(robot))
-    if hit is not None and hit[0] is robot:
-        return hit[1]
-    lo = np.ascontiguousarray(robot.qlim[:, 0], dtype=np.float64)
-    hi = np.ascontiguousarray(robot.qlim[:, 1], dtype=np.float64)
-    qd = np.asarray(robot.qd_max, dtype=np.float64)
-    out = (np.array([lk.revolute for lk in robot.links]), lo, hi, lo - 1e-9, hi + 1e-9, qd,
-           np.isfinite(qd))
-    if len(_CONST) > 64:
-        _CONST.clear()
-    _CONST[id(robot)] = (robot, out)
-    return out
+    """Per-robot arrays of the checks (made once, kept in the robot's compiled record,
+    slot ``cartesian``): the revolute mask, the limits, the limits widened by 1e-9, qd_max
+    and where it is finite."""
+    c = robot.compiled
+    out = c.derived.cartesian
+    return out if out is not None else c.slot("cartesian", _make_constants, c)
+
+
+def _make_constants(c: Any) -> tuple[np.ndarray, ...]:
+    lo, hi, qd = c.lo, c.hi, c.qd_max
+    return (c.revolute, lo, hi, lo - 1e-9, hi + 1e-9, qd, np.isfinite(qd))
 
 
 def _unwrap(rev: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -295,6 +289,7 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
           q0: Any, config: Any, profile: str, floor: float | None, self_collision: bool,
           max_step: float, max_deviation: float | None, T_first: np.ndarray,
           start_tol: float = 1e-6) -> CartesianPlan:
+    from armkit.kinematics.ik.branch import branch_of, solve_branch
     from armkit.spatial import angvec2r, r2angvec
 
     T = _checks.duration(duration, "duration")
@@ -327,55 +322,87 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
             raise ParameterError(f"q0 puts the tool {float(dp):.3g} m and {float(dr):.3g} rad "
                                  f"away from T0; give the joints of the start pose (or "
                                  f"q0=None to solve for them)")
+    chosen = config
     if config is None:
         labels = robot.config_of(qs)
         config = labels if labels else None
     rev, lo, hi, lo_tol, hi_tol, qd_max, finite_qd = _constants(robot)
-    one = branch_of(robot, config)      # labels naming one branch: solve only that one
-    fast = solve_branch(one[0], one[1], poses, qs) if one is not None else None
-    failure: tuple[int, PlanStatus, str] | None = None
-    if fast is not None and fast[1].all():
-        first_bad, q_ik = K, fast[0]
-    else:                                # the general path (and every failure's message)
-        sol = robot.ik(poses, q0=qs, config=config)
-        bad = np.flatnonzero(~np.asarray(sol.ok))
-        first_bad = int(bad[0]) if bad.size else K
-        q_ik = np.where(np.asarray(sol.ok)[:, None], sol.q, 0.0) if first_bad < K else \
-            np.asarray(sol.q, dtype=np.float64)
-        if first_bad < K:
-            r = sol[first_bad]
-            failure = (first_bad, _status_of(r), r.message or r.status.name)
-    if _accel.ENABLED:                   # unwrap, limits and steps in one compiled pass
-        from armkit.trajectory._plan_kernels import joint_checks
 
-        q = np.empty_like(q_ik)
-        good, jl, k_step, j_step = joint_checks(np.ascontiguousarray(q_ik), qs, rev, lo_tol,
-                                                hi_tol, t, qd_max, finite_qd,
-                                                float(max_step), first_bad, q)
-    else:
-        q = _unwrap(rev, q_ik)
-        if first_bad > 0:                # whole turns: sample 0 nearest the start joints
-            turns = np.round((qs - q[0]) / (2 * np.pi)) * rev
-            if turns.any():
-                q = q + 2 * np.pi * turns
-        good, jl, k_step, j_step = _joint_checks(q, qs, lo_tol, hi_tol, t, qd_max,
-                                                 finite_qd, max_step, first_bad)
-    if jl >= 0:
-        failure = (good, PlanStatus.JOINT_LIMITS, (f"joint {jl + 1} = {q[good, jl]:.4g} is "
-                   f"outside its limits [{lo[jl]:.4g}, {hi[jl]:.4g}] (continuing the start "
-                   f"branch)"))
-    if k_step >= 0:
-        k, j = k_step, j_step
-        dtk = max(t[0], t[1] - t[0] if K > 1 else 1.0) if k == 0 else t[k] - t[k - 1]
-        stepk = abs(q[k, j] - (qs[j] if k == 0 else q[k - 1, j]))
-        sv = float(np.linalg.svd(robot.jacobian(q[k]), compute_uv=False)[-1])
-        near = sv < 1e-3
-        status = PlanStatus.SINGULARITY if near else PlanStatus.JOINT_STEP
-        failure = (k, status, f"joint {j + 1} would have to move {stepk:.4g} in "
-                   f"{dtk:.4g} s ({stepk / dtk:.4g}/s; limit {qd_max[j]:.4g}/s)"
-                   + (f": near a singularity (smallest singular value of J {sv:.2g})"
-                      if near else f" (smallest singular value of J {sv:.2g})"))
-        good = k
+    def follow(cfg: Any, pin_start: bool) -> tuple[np.ndarray, int,
+                                                   tuple[int, PlanStatus, str] | None]:
+        """IK along the poses in the branch ``cfg``, then the joint checks: (q, samples
+        good, failure). ``pin_start``: sample 0 is the start joints themselves (they solve
+        it: at a singular start the branch's own answer may differ in the free joints)."""
+        one = branch_of(robot, cfg)      # labels naming one branch: solve only that one
+        fast = solve_branch(one[0], one[1], poses, qs) if one is not None else None
+        failure: tuple[int, PlanStatus, str] | None = None
+        if fast is not None and (fast[1][1:].all() if pin_start else fast[1].all()):
+            first_bad, q_ik = K, fast[0]
+        else:                            # the general path (and every failure's message)
+            sol = robot.ik(poses, q0=qs, config=cfg)
+            ok = np.array(sol.ok, dtype=bool)
+            if pin_start:
+                ok[0] = True
+            bad = np.flatnonzero(~ok)
+            first_bad = int(bad[0]) if bad.size else K
+            q_ik = np.where(ok[:, None], sol.q, 0.0) if first_bad < K else \
+                np.array(sol.q, dtype=np.float64)
+            if first_bad < K:
+                r = sol[first_bad]
+                reach = r.status.name in ("OUT_OF_REACH", "NOT_CONVERGED") and first_bad < K - 1
+                failure = (first_bad, _status_of(r),
+                           _reach_reason(robot, r, poses, first_bad, qs, cfg) if reach
+                           else r.message or r.status.name)
+        if pin_start:
+            q_ik = np.array(q_ik, dtype=np.float64)
+            q_ik[0] = qs
+        if _accel.ENABLED:                   # unwrap, limits and steps in one compiled pass
+            from armkit.trajectory._plan_kernels import joint_checks
+
+            q = np.empty_like(q_ik)
+            good, jl, k_step, j_step = joint_checks(np.ascontiguousarray(q_ik), qs, rev, lo_tol,
+                                                    hi_tol, t, qd_max, finite_qd,
+                                                    float(max_step), first_bad, q)
+        else:
+            q = _unwrap(rev, q_ik)
+            if first_bad > 0:                # whole turns: sample 0 nearest the start joints
+                turns = np.round((qs - q[0]) / (2 * np.pi)) * rev
+                if turns.any():
+                    q = q + 2 * np.pi * turns
+            good, jl, k_step, j_step = _joint_checks(q, qs, lo_tol, hi_tol, t, qd_max,
+                                                     finite_qd, max_step, first_bad)
+        if jl >= 0:
+            failure = (good, PlanStatus.JOINT_LIMITS, (f"joint {jl + 1} = {q[good, jl]:.4g} is "
+                       f"outside its limits [{lo[jl]:.4g}, {hi[jl]:.4g}] (continuing the start "
+                       f"branch)"))
+        if k_step >= 0:
+            k, j = k_step, j_step
+            dtk = max(t[0], t[1] - t[0] if K > 1 else 1.0) if k == 0 else t[k] - t[k - 1]
+            stepk = abs(q[k, j] - (qs[j] if k == 0 else q[k - 1, j]))
+            sv = float(np.linalg.svd(robot.jacobian(q[k]), compute_uv=False)[-1])
+            near = sv < 1e-3
+            status = PlanStatus.SINGULARITY if near else PlanStatus.JOINT_STEP
+            failure = (k, status, f"joint {j + 1} would have to move {stepk:.4g} in "
+                       f"{dtk:.4g} s ({stepk / dtk:.4g}/s; limit {qd_max[j]:.4g}/s)"
+                       + (f": near a singularity (smallest singular value of J {sv:.2g})"
+                          if near else f" (smallest singular value of J {sv:.2g})"))
+            good = k
+        return q, good, failure
+
+    q, good, failure = follow(config, False)
+    if failure is not None and failure[0] <= 1 and chosen is None:
+        # a start at a singularity (the PUMA's ready pose has q5 = 0) gives no reason to
+        # prefer its labels: the branch that leaves it continuously may be another one
+        # (the start's own branch leaving its joint limits at once is no real cause: an
+        # alternative that gets as far names the real one, a joint speed say)
+        first = failure
+        for alt in _other_labels(config):
+            qa, ga, fa = follow(alt, True)
+            if fa is None or ga > good or (ga == good and failure is first and
+                                           first[1] is PlanStatus.JOINT_LIMITS):
+                q, good, failure = qa, ga, fa
+            if fa is None:
+                break
     # collisions
     if good > 0 and (floor is not None or self_collision):
         hit = first_collision(robot, q[:good], floor=floor, self_collision=self_collision)
@@ -401,6 +428,28 @@ def _plan(robot: Any, path: Any, R0: np.ndarray, R1: np.ndarray, *, duration: fl
                          dev, mdev)
 
 
+def _other_labels(config: Any) -> list[frozenset[str]]:
+    """The label sets that differ from ``config`` in one or more of its pairs, fewest
+    changes first (the wrist's flip first: the usual singular start).
+
+    >>> [sorted(c) for c in _other_labels(frozenset({"RIGHTY", "ABOVE", "NOFLIP"}))][:2]
+    [['ABOVE', 'FLIP', 'RIGHTY'], ['BELOW', 'NOFLIP', 'RIGHTY']]
+    """
+    import itertools
+
+    from armkit.kinematics.ik.labels import GROUP, OPPOSITE
+
+    if not config:
+        return []
+    own = sorted(config, key=lambda c: -GROUP.get(c, -1))   # wrist, elbow, shoulder
+    own = [c for c in own if c in OPPOSITE]
+    out = []
+    for k in range(1, len(own) + 1):
+        for flip in itertools.combinations(own, k):
+            out.append(frozenset(OPPOSITE[c] if c in flip else c for c in config))
+    return out
+
+
 def _deviation(robot: Any, path: Any, traj: Trajectory, t: np.ndarray) -> np.ndarray:
     """Tool distance from the path in the middle of each sample interval (where the chord
     error of the interpolated joints peaks)."""
@@ -421,6 +470,25 @@ def _near(Ta: np.ndarray, Tb: np.ndarray, tol: float) -> bool:
 
     dp, dr = pose_error(Ta, Tb)
     return not (dp > tol or dr > tol)
+
+
+def _reach_reason(robot: Any, r: Any, poses: np.ndarray, k: int, qs: np.ndarray,
+                  config: Any) -> str:
+    """Why sample k (result r) failed, when it is out of reach: how far the *end* of the
+    path is out (the first sample out of reach is only a hair beyond the boundary, which
+    says nothing about a target metres away), else the sample's own message."""
+    from armkit.kinematics.ik.reach import beyond_reach
+
+    end = robot.ik(poses[-1], q0=qs, config=config)
+    along = float(np.linalg.norm(poses[k, :3, 3] - poses[0, :3, 3]))
+    if end.status.name == "OUT_OF_REACH":
+        return f"{end.message} (the path leaves the reach {along:.3f} m from its start)"
+    far = beyond_reach(robot, poses[-1]) if not end.ok else 0.0
+    if far > 0.0:
+        name = robot.name or "the robot"
+        return (f"target is at least {far:.3f} m beyond the reach of {name} (farther from its "
+                f"shoulder than its links reach; IK fails {along:.3f} m from the start)")
+    return r.message or r.status.name
 
 
 def _status_of(r: Any) -> PlanStatus:
@@ -449,11 +517,11 @@ def _poses(T0: Any, T1: Any) -> tuple[np.ndarray, np.ndarray]:
     """T0 and T1 checked as :func:`~armkit.spatial.check_transform` does (one test of
     both; each on its own to name the one that fails)."""
     try:
-        a, b = np.asarray(T0, dtype=np.float64), np.asarray(T1, dtype=np.float64)
-    except (TypeError, ValueError):
+        a, b = real_array(T0, "T0"), real_array(T1, "T1")
+    except ShapeError:
         a = b = None
     if a is not None and a.shape == (4, 4) and b.shape == (4, 4) and _accel.ENABLED:
-        from armkit.kinematics.ik._verify import first_bad_transform
+        from armkit.kinematics.ik import first_bad_transform
 
         # finite, last row and R^T R within 1e-7, det > 0: then |det - 1| < 1e-6 too, so
         # check_transform (tol 1e-6) accepts both; anything else goes to check_transform

@@ -14,7 +14,6 @@ the numeric solver.
 from __future__ import annotations
 
 import math
-import weakref
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
@@ -66,6 +65,8 @@ class ClosedForm:
     arrays : dict
         Per-robot arrays the solver passes to the compiled kernels (limits, revolute mask,
         fk's packed parameters, base and tool inverses), made once.
+    matches : dict
+        Which branches carry a set of labels (frozenset -> bool array), filled by ``ik``.
     """
 
     family: str
@@ -77,6 +78,7 @@ class ClosedForm:
     const: np.ndarray
     bare: bool = True
     arrays: dict[str, Any] = field(default_factory=dict, repr=False)
+    matches: dict[frozenset[str], np.ndarray] = field(default_factory=dict, repr=False)
 
     @property
     def fid(self) -> int:
@@ -157,14 +159,19 @@ def _wrist(robot: Robot, first: str) -> tuple[float, float]:
     return l6.d, -math.copysign(1.0, math.sin(l4.alpha))
 
 
+def _wrist_limits(robot: Robot) -> np.ndarray:
+    """(lo4, hi4, lo6, hi6) as DH values: where a singular wrist may put theta4 and theta6."""
+    c = _const(robot)
+    return np.array([robot.qlim[3, 0] + c[3], robot.qlim[3, 1] + c[3],
+                     robot.qlim[5, 0] + c[5], robot.qlim[5, 1] + c[5]])
+
+
 def _arm3(robot: Robot) -> np.ndarray:
     """The DH constants of joints 1-3, then those three links packed for the fk chain."""
-    from armkit.kinematics._fk_kernels import pack
-    from armkit.model.params import KinematicParams
     from armkit.model.robot import Robot
 
     sub = Robot(robot.links[:3], name=robot.name + "[1:3]")
-    return np.concatenate([_const(robot)[:3], pack(KinematicParams.of(sub))])
+    return np.concatenate([_const(robot)[:3], sub.compiled.fk_packed])
 
 
 def _puma(robot: Robot) -> ClosedForm:
@@ -173,7 +180,8 @@ def _puma(robot: Robot) -> ClosedForm:
     _need(_close(abs(l3.alpha), math.pi / 2), robot, "alpha3 = +-90 deg")
     d6, sigma = _wrist(robot, "puma")
     # the effective forearm: sqrt(a3^2 + d4^2), at beta = atan2(d4, a3) to x3
-    g = np.concatenate([_elbow_geom(robot, l3.a, l4.d, l3.alpha), [d6, sigma], _arm3(robot)])
+    g = np.concatenate([_elbow_geom(robot, l3.a, l4.d, l3.alpha), [d6, sigma],
+                        _wrist_limits(robot), _arm3(robot)])
     return ClosedForm("puma", K.puma, g, WRIST_LABELS, POSE, 1, _const(robot))
 
 
@@ -189,7 +197,7 @@ def _stanford(robot: Robot) -> ClosedForm:
           "(d3 >= 0)")
     d6, sigma = _wrist(robot, "stanford")
     h = l2.d + l3.a * math.sin(l3.theta)
-    g = np.concatenate([[l1.d, h, d6, sigma], _arm3(robot)])
+    g = np.concatenate([[l1.d, h, d6, sigma], _wrist_limits(robot), _arm3(robot)])
     labels = tuple(_fs(arm, w) for arm in (R, L) for w in (N, F))
     return ClosedForm("stanford", K.stanford, g, labels, POSE, 1, _const(robot))
 
@@ -248,35 +256,48 @@ BUILDERS: dict[str, Callable[[Robot], ClosedForm]] = {
     "spherical3": _spherical3, "cartesian3": _cartesian3,
 }
 
-_CACHE: dict[int, tuple[Any, ClosedForm | NoClosedFormError]] = {}
-
-
 def _arrays(robot: Robot) -> dict[str, Any]:
-    from armkit.kinematics._fk_kernels import pack
     from armkit.spatial import trinv
 
-    p = robot._p
-    return {"lo": np.ascontiguousarray(robot.qlim[:, 0]),
-            "hi": np.ascontiguousarray(robot.qlim[:, 1]),
-            "rev": np.ascontiguousarray(p.prismatic < 0.5), "PF": pack(p),
-            "use_base": not p.base_is_identity, "use_tool": not p.tool_is_identity,
-            "binv": trinv(robot.base), "tinv": trinv(robot.tool)}
+    c = robot.compiled
+    return {"lo": c.lo, "hi": c.hi, "rev": np.ascontiguousarray(c.prismatic < 0.5),
+            "PF": c.fk_packed, "use_base": not c.base_is_identity,
+            "use_tool": not c.tool_is_identity, "binv": trinv(robot.base),
+            "tinv": trinv(robot.tool)}
+
+
+def _build(robot: Robot) -> ClosedForm | NoClosedFormError:
+    """The checked closed-form solver of ``robot``, or the error that says why there is
+    none (kept in the robot's compiled record, slot ``closed_form``)."""
+    fam = robot.family
+    if not fam:
+        return NoClosedFormError(f"{robot.name} has no closed-form IK (no kinematic family)"
+                                 f"; use robot.ik, which solves numerically")
+    if fam not in BUILDERS:
+        return NoClosedFormError(f"{robot.name}: unknown kinematic family {fam!r}; known: "
+                                 f"{', '.join(sorted(BUILDERS))}")
+    try:
+        out = BUILDERS[fam](robot)
+    except NoClosedFormError as e:
+        return e
+    out.arrays.update(_arrays(robot))
+    out.arrays["fid"] = out.fid
+    out.arrays["R4"] = np.ascontiguousarray(np.stack(
+        [out.const, out.arrays["rev"].astype(float), out.arrays["lo"], out.arrays["hi"]]))
+    return out
 
 
 def closed_form_or_none(robot: Robot) -> ClosedForm | None:
-    """The checked closed-form solver of ``robot``, or None (no exception, cached)."""
-    hit = _CACHE.get(id(robot))
-    if hit is not None and hit[0]() is robot:
-        out = hit[1]
-        return None if isinstance(out, NoClosedFormError) else out
-    try:
-        return closed_form(robot)
-    except NoClosedFormError:
-        return None
+    """The checked closed-form solver of ``robot``, or None (no exception, made once)."""
+    out = robot.compiled.derived.closed_form
+    if out is None:
+        out = robot.compiled.slot("closed_form", _build, robot)
+    return None if isinstance(out, NoClosedFormError) else out
 
 
 def closed_form(robot: Robot) -> ClosedForm:
-    """The checked closed-form solver of ``robot`` (cached per robot object).
+    """The checked closed-form solver of ``robot`` (made once per robot, kept in its
+    compiled record).
 
     Raises
     ------
@@ -289,28 +310,9 @@ def closed_form(robot: Robot) -> ClosedForm:
     ...
     armkit.errors.NoClosedFormError: panda has no closed-form IK (no kinematic family); use robot.ik, which solves numerically
     """
-    hit = _CACHE.get(id(robot))
-    if hit is not None and hit[0]() is robot:
-        out = hit[1]
-    else:
-        fam = robot.family
-        if not fam:
-            out = NoClosedFormError(f"{robot.name} has no closed-form IK (no kinematic family)"
-                                    f"; use robot.ik, which solves numerically")
-        elif fam not in BUILDERS:
-            out = NoClosedFormError(f"{robot.name}: unknown kinematic family {fam!r}; known: "
-                                    f"{', '.join(sorted(BUILDERS))}")
-        else:
-            try:
-                out = BUILDERS[fam](robot)
-                out.arrays.update(_arrays(robot))
-                out.arrays["fid"] = out.fid
-                out.arrays["R4"] = np.ascontiguousarray(np.stack(
-                    [out.const, out.arrays["rev"].astype(float), out.arrays["lo"],
-                     out.arrays["hi"]]))
-            except NoClosedFormError as e:
-                out = e
-        _CACHE[id(robot)] = (weakref.ref(robot), out)
+    out = robot.compiled.derived.closed_form
+    if out is None:
+        out = robot.compiled.slot("closed_form", _build, robot)
     if isinstance(out, NoClosedFormError):
         raise NoClosedFormError(str(out))
     return out
