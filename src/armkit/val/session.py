@@ -26,21 +26,8 @@ class Session(_neutral.Session):
     """A controller with VAL's state (:class:`armkit.program.session.Session`, plus the
     VAL source of the loaded programs).
 
-    Parameters
-    ----------
-    robot : Robot, zoo name, robot file or None
-        None: the cell's robot, else the PUMA 560.
-    cell : Cell, cell path, mapping, store or None
-        Any source :func:`armkit.cell.load_cell` takes, or the Cell it loaded (a command
-        opens its cell once and hands the record on). A work-cell store (its file's path,
-        or an open ``armkit.store.CellStore``) gives its locations and paths, and its
-        robot (which may be stored in the cell, not in the zoo) when ``robot`` is None.
-    speed : float
-        Monitor speed, percent.
-    sample_dt, max_time : float
-        The controller's tick and time budget (s).
-    max_instructions : int
-        Instruction budget of each run.
+    Parameters as for :class:`armkit.program.session.Session` (the robot, the cell, the
+    monitor speed, the controller's tick and time budget, the instruction budget).
 
     >>> import numpy as np
     >>> s = Session()
