@@ -99,23 +99,8 @@ def inverse_dynamics(robot: Robot, q: object, qd: object, qdd: object, *,
                      motor_inertia: bool = True) -> np.ndarray:
     """Joint torques/forces by recursive Newton-Euler (standard or modified DH).
 
-    Parameters
-    ----------
-    robot : Robot
-    q, qd, qdd : array_like, shape (n,) or (N, n)
-        Joint positions, velocities, accelerations (rad or m, per second); a single state
-        broadcasts against a batch.
-    gravity : array_like, shape (3,), optional
-        World-frame gravity (m/s^2); default ``robot.gravity``.
-    payload : Payload or float or (mass, com), optional
-        Carried at the tool (com in the tool frame).
-    friction, motor_inertia : bool
-        Include the viscous/Coulomb friction and the G^2 Jm motor inertia of the rows.
-
-    Returns
-    -------
-    ndarray, shape (n,) or (N, n)
-        N m for revolute joints, N for prismatic ones.
+    Parameters and returns as for :meth:`armkit.model.robot.Robot.inverse_dynamics`, with
+    the robot first.
 
     >>> from armkit.models import get
     >>> r = get("planar2")

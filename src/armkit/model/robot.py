@@ -311,16 +311,8 @@ class Robot:
         return _link_transform(self, i, qi)  # type: ignore[no-any-return]
 
     def fk(self, q: object) -> np.ndarray:
-        """Forward kinematics T = base . A1 ... An . tool.
-
-        Parameters
-        ----------
-        q : array_like, shape (n,) or (N, n)
-
-        Returns
-        -------
-        ndarray, shape (4, 4) or (N, 4, 4)
-        """
+        """Forward kinematics T = base . A1 ... An . tool, shape (4, 4) for q (n,) and
+        (N, 4, 4) for q (N, n) (:func:`armkit.kinematics.fk.fk`)."""
         return _fk(self, q)  # type: ignore[no-any-return]
 
     def link_poses(self, q: object) -> np.ndarray:
@@ -341,18 +333,10 @@ class Robot:
         return _fk_symbolic(self, numeric=numeric)
 
     def jacobian(self, q: object, frame: str = "base") -> np.ndarray:
-        """Geometric Jacobian of the tool point, rows (vx, vy, vz, wx, wy, wz).
-
-        Parameters
-        ----------
-        q : array_like, shape (n,) or (N, n)
-        frame : {"base", "tool"}
-            Express the velocities in the world (base) frame or in the tool frame.
-
-        Returns
-        -------
-        ndarray, shape (6, n) or (N, 6, n)
-        """
+        """Geometric Jacobian of the tool point, rows (vx, vy, vz, wx, wy, wz), shape (6, n)
+        for q (n,) and (N, 6, n) for q (N, n); ``frame`` "base" or "tool" expresses the
+        velocities in the world (base) frame or in the tool frame
+        (:func:`armkit.kinematics.jacobian.jacobian`)."""
         return _jacobian(self, q, frame)  # type: ignore[no-any-return]
 
     def ik(self, T: object, *, q0: object = None, config: object = None, tol: float = 1e-9,
@@ -372,26 +356,30 @@ class Robot:
         config : str or collection of str, optional
             Labels such as ``"LEFTY ABOVE NOFLIP"`` (closed form only).
         tol, rot_tol : float
-            Position (m) and rotation (rad) tolerance for ``ok``.
+            Position (m) and rotation (rad) tolerance for ``ok`` (default 1e-9 each).
         limit_tol : float
             A joint this close outside a limit is put on the limit.
         singular_tol : float
             Below this (sine of a joint angle, or distance in m) a configuration is
             singular.
         method : {None, "closed", "numeric"}
-            Force a solver; None picks the closed form when there is one and neither
-            ``weights`` nor ``position_only`` is given.
+            Force a solver; None picks the closed form when there is one and no numeric-only
+            option (``weights``, ``position_only``) is given.
         weights : array_like, shape (6,), optional
-            Numeric solver: weights of (x, y, z, rx, ry, rz) (default all 1).
+            Numeric solver: weights of (x, y, z, rx, ry, rz), each >= 0 (default all 1).
         position_only : bool
             Numeric solver: solve for the tool position only.
         max_iter, restarts, seed : int
-            Numeric solver: iterations per attempt, further attempts from seeded random
-            starts within the limits, and the seed.
+            Numeric solver: iterations per attempt, further attempts from random starts
+            within the limits, and the seed of those starts (target k of a batch uses
+            seed + k).
         lam, mu : float
-            Numeric solver: damping lam * E + mu (E half the weighted squared error).
+            Numeric solver: the damping lam * E + mu (E half the weighted squared error).
         warm_start : bool
-            Numeric solver, batches: each target starts from the previous solution.
+            Numeric solver, batches: a batch solved as a path, each target starting from
+            the previous solution. See :mod:`armkit.kinematics.ik.numeric`.
+        **unknown
+            Refused with a ParameterError that lists the known options.
 
         Returns
         -------
@@ -454,6 +442,8 @@ class Robot:
         Parameters
         ----------
         q, qd, qdd : array_like, shape (n,) or (N, n)
+            Joint positions, velocities, accelerations (rad or m, per second); a single
+            state broadcasts against a batch.
         gravity : array_like, shape (3,), optional
             World-frame gravity (m/s^2); default ``robot.gravity``.
         payload : Payload or float or (mass, com), optional
@@ -464,6 +454,7 @@ class Robot:
         Returns
         -------
         ndarray, shape (n,) or (N, n)
+            N m for revolute joints, N for prismatic ones.
         """
         return _inverse_dynamics(self, q, qd, qdd,  # type: ignore[no-any-return]
                                  gravity=gravity, payload=payload, friction=friction,

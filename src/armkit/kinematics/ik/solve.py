@@ -315,39 +315,7 @@ def ik(robot: Robot, T: object, *, q0: object = None, config: object = None,
        warm_start: bool = False, **unknown: Any) -> Any:
     """Inverse kinematics: the closed form where the robot has one, numeric otherwise.
 
-    Parameters
-    ----------
-    T : array_like, shape (4, 4) or (N, 4, 4)
-    q0 : array_like, shape (n,), optional
-        Start / reference joint vector; None means the ``ready`` pose. The closed form
-        returns the branch nearest q0 (among those ``config`` names).
-    config : str or collection of str, optional
-        Labels such as ``"LEFTY ABOVE NOFLIP"`` (closed form only).
-    tol, rot_tol : float
-        Position (m) and rotation (rad) tolerance for ``ok`` (default 1e-9 each).
-    limit_tol, singular_tol : float
-        See :func:`ik_all`.
-    method : {None, "closed", "numeric"}
-        Force a solver; None picks the closed form when there is one and no numeric-only
-        option (``weights``, ``position_only``) is given.
-    weights : array_like, shape (6,), optional
-        Numeric solver: weights of (x, y, z, rx, ry, rz), each >= 0 (default all 1).
-    position_only : bool
-        Numeric solver: solve for the tool position only.
-    max_iter, restarts, seed : int
-        Numeric solver: iterations per attempt, further attempts from random starts within
-        the limits, and the seed of those starts (target k of a batch uses seed + k).
-    lam, mu : float
-        Numeric solver: the damping lam * E + mu (E half the weighted squared error).
-    warm_start : bool
-        Numeric solver, batches: a batch solved as a path, each target starting from the
-        previous solution. See :mod:`armkit.kinematics.ik.numeric`.
-    **unknown
-        Refused with a ParameterError that lists the known options.
-
-    Returns
-    -------
-    IKResult for one pose, IKBatchResult for (N, 4, 4).
+    Parameters and returns as for :meth:`armkit.model.robot.Robot.ik`, with the robot first.
 
     >>> import math
     >>> from armkit.models import get
