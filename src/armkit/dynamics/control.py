@@ -69,16 +69,9 @@ def _desired(ref: Reference, t: float, n: int) -> tuple[np.ndarray, ...]:
 
 
 @dataclass(frozen=True)
-class PDGravity:
-    """PD control with gravity compensation: ``tau = Kp e + Kd e' + g(q)``.
-
-    Parameters
-    ----------
-    robot : Robot
-    reference : callable t -> (q_d, qd_d, qdd_d), or array (n,)
-    kp, kd : float or array (n,)
-        Proportional (N m / rad) and derivative (N m s / rad) gains.
-    """
+class _Tracking:
+    """The fields both controllers share: the robot, the reference and the gains (checked
+    and broadcast to (n,) once)."""
 
     robot: Robot
     reference: Any
@@ -91,13 +84,26 @@ class PDGravity:
         object.__setattr__(self, "kd", _gain(self.kd, n, "kd"))
         object.__setattr__(self, "_ref", _reference(self.reference, n))
 
+
+@dataclass(frozen=True)
+class PDGravity(_Tracking):
+    """PD control with gravity compensation: ``tau = Kp e + Kd e' + g(q)``.
+
+    Parameters
+    ----------
+    robot : Robot
+    reference : callable t -> (q_d, qd_d, qdd_d), or array (n,)
+    kp, kd : float or array (n,)
+        Proportional (N m / rad) and derivative (N m s / rad) gains.
+    """
+
     def __call__(self, t: float, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         qr, vr, _ = _desired(self._ref, t, self.robot.n)  # type: ignore[attr-defined]
         return self.kp * (qr - q) + self.kd * (vr - qd) + gravity_torque(self.robot, q)
 
 
 @dataclass(frozen=True)
-class ComputedTorque:
+class ComputedTorque(_Tracking):
     """Computed-torque (inverse dynamics) control:
     ``tau = M(q) (qdd_d + Kp e + Kd e') + h(q, qd)``.
 
@@ -110,17 +116,6 @@ class ComputedTorque:
     kp, kd : float or array (n,)
         Gains of the error dynamics e'' + Kd e' + Kp e = 0 (1/s^2 and 1/s).
     """
-
-    robot: Robot
-    reference: Any
-    kp: Any = 100.0
-    kd: Any = 20.0
-
-    def __post_init__(self) -> None:
-        n = self.robot.n
-        object.__setattr__(self, "kp", _gain(self.kp, n, "kp"))
-        object.__setattr__(self, "kd", _gain(self.kd, n, "kd"))
-        object.__setattr__(self, "_ref", _reference(self.reference, n))
 
     def __call__(self, t: float, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         qr, vr, ar = _desired(self._ref, t, self.robot.n)  # type: ignore[attr-defined]
