@@ -76,6 +76,17 @@ def _link(P, i, qi):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
+def _base(P):  # type: ignore[no-untyped-def]
+    """Rows 0..2 of the base transform from the packed vector as a 12-tuple, row-major
+    (x0, y0, z0, p0, x1, ...): where every chain walk starts."""
+    if P[_BASE_ID] > 0.5:
+        return 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0
+    b = _BASE
+    return (P[b], P[b + 1], P[b + 2], P[b + 3], P[b + 4], P[b + 5], P[b + 6], P[b + 7],
+            P[b + 8], P[b + 9], P[b + 10], P[b + 11])
+
+
+@njit(inline="always")
 def _chain(q, s, P):  # type: ignore[no-untyped-def]
     """T for the joint values q[s:s+n] (q flat); returns (finite, rows 0..2 of T as a
     12-tuple, row-major). armkit's one compiled fk chain (the IK kernels use it too).
@@ -87,16 +98,7 @@ def _chain(q, s, P):  # type: ignore[no-untyped-def]
     """
     n = int(P[_N])
     modified = P[_MOD] > 0.5
-    if P[_BASE_ID] > 0.5:
-        x0, x1, x2 = 1.0, 0.0, 0.0
-        y0, y1, y2 = 0.0, 1.0, 0.0
-        z0, z1, z2 = 0.0, 0.0, 1.0
-        p0, p1, p2 = 0.0, 0.0, 0.0
-    else:
-        b = _BASE
-        x0, y0, z0, p0 = P[b], P[b + 1], P[b + 2], P[b + 3]
-        x1, y1, z1, p1 = P[b + 4], P[b + 5], P[b + 6], P[b + 7]
-        x2, y2, z2, p2 = P[b + 8], P[b + 9], P[b + 10], P[b + 11]
+    x0, y0, z0, p0, x1, y1, z1, p1, x2, y2, z2, p2 = _base(P)
     finite = True
     for i in range(n):
         qi = q[s + i]
