@@ -100,18 +100,11 @@ def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.
     ----------
     source : str or path
         Program text, or a ``.aml`` file.
-    robot : Robot, zoo name or robot file, optional
-        Default: the cell's robot, else the PUMA 560.
-    cell : path, YAML text, mapping, Cell or work-cell store, optional
-        Locations (usable as frames), gripper, parts, and the ``force:`` contact model.
-    speed : float
-        Monitor speed, percent.
     cycles : int
         How many times to run the program (negative: until the budget), as VAL's.
-    sample_dt, max_time : float
-        Controller tick and simulated-time budget (s).
-    max_instructions : int
-        Instruction budget (a runaway loop becomes a fault).
+    robot, cell, speed, sample_dt, max_time, max_instructions
+        As for :class:`armkit.program.session.Session`; the cell holds the locations
+        (usable as frames), gripper, parts, and the ``force:`` contact model.
 
     Returns
     -------

@@ -145,9 +145,9 @@ class Session:
     speed : float
         Monitor speed, percent.
     sample_dt, max_time : float
-        The controller's tick and time budget (s).
+        The controller's tick and simulated-time budget (s).
     max_instructions : int
-        Instruction budget of each run.
+        Instruction budget of each run (a runaway loop becomes a fault).
     """
 
     def __init__(self, robot: Any = None, cell: Any = None, *, speed: float = 100.0,

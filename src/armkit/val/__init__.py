@@ -43,20 +43,13 @@ def run(source: Any, *, robot: Any = None, cell: Any = None, speed: float = 100.
     ----------
     source : str or path
         Program text, or a ``.val`` file.
-    robot : Robot, zoo name or robot file, optional
-        Default: the cell's robot, else the PUMA 560.
-    cell : path, YAML text, mapping, Cell or work-cell store, optional
-        Predefined locations, scripted inputs, gripper wiring and parts.
-    speed : float
-        Monitor speed, percent.
     program : str, optional
         Which program of the file to run (default: the first).
     cycles : int
         How many times to run it (VAL's ``EXECUTE prog, cycles``; negative: until HALT).
-    sample_dt, max_time : float
-        Controller tick and simulated-time budget (s).
-    max_instructions : int
-        Instruction budget (a runaway loop becomes a fault).
+    robot, cell, speed, sample_dt, max_time, max_instructions
+        As for :class:`armkit.program.session.Session`; the cell holds the predefined
+        locations, scripted inputs, gripper wiring and parts.
 
     Returns
     -------
