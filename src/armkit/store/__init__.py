@@ -33,6 +33,7 @@ from armkit.store._db import identify as _identify
 from armkit.store.cell import CellStore
 from armkit.store.export import export_cell
 from armkit.store.files import cell_robot, load_any, read_description
+from armkit.store import records
 from armkit.store.importer import import_cell as _import_into
 from armkit.store.records import (
     Frame,
@@ -141,15 +142,7 @@ __all__ = [
     "SCHEMA_VERSION",
     "CellStore",
     "check_name",
-    "Frame",
-    "Location",
-    "Path",
-    "PathPoint",
-    "Program",
-    "Recording",
-    "RecordingInfo",
-    "Run",
-    "RunInfo",
+    *records.__all__,  # the record types: Frame, Location, Path, ..., Run, RunInfo
     "cell_robot",
     "export_cell",
     "identify",
