@@ -114,13 +114,18 @@ def _here(p: Pendant, a: list[str]) -> str:
     return f"{loc.name} taught ({'precision point' if loc.kind == 'precision' else 'transformation'})"
 
 
-def _timing(p: Pendant, a: list[str]) -> str:
-    _need(a, 3, "timing POINT [speed P] [dwell S]")
-    kw: dict[str, float] = {}
+def _pairs(a: list[str], k: int, usage: str) -> list[tuple[str, str]]:
+    """The ``KEY VALUE`` pairs after a command's first word (at least ``k`` words)."""
+    _need(a, k, usage)
     rest = a[1:]
     if len(rest) % 2:
-        raise ParameterError("usage: timing POINT [speed P] [dwell S]")
-    for k, v in zip(rest[::2], rest[1::2]):
+        raise ParameterError(f"usage: {usage}")
+    return list(zip(rest[::2], rest[1::2]))
+
+
+def _timing(p: Pendant, a: list[str]) -> str:
+    kw: dict[str, float] = {}
+    for k, v in _pairs(a, 3, "timing POINT [speed P] [dwell S]"):
         if k.lower() not in ("speed", "dwell"):
             raise ParameterError(f"timing: expected 'speed P' or 'dwell S', got {k!r}")
         kw[k.lower()] = _num(v, k)
@@ -159,12 +164,8 @@ def _playrec(p: Pendant, a: list[str]) -> str:
 
 
 def _program(p: Pendant, a: list[str]) -> str:
-    _need(a, 1, "program NAME [path P | recording R] [tol DEG]")
     kw: dict[str, Any] = {}
-    rest = a[1:]
-    if len(rest) % 2:
-        raise ParameterError("usage: program NAME [path P | recording R] [tol DEG]")
-    for k, v in zip(rest[::2], rest[1::2]):
+    for k, v in _pairs(a, 1, "program NAME [path P | recording R] [tol DEG]"):
         key = k.lower()
         if key == "path":
             kw["path"] = v
