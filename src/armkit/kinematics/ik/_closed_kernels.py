@@ -89,6 +89,35 @@ def hold_tol(tol, sing):  # type: ignore
     return min(sing, 0.25 * tol)
 
 
+@njit(inline="always")
+def _planar_reach(Tb, k, a1, a2, tol, why, amount):  # type: ignore
+    """The position (x, y, z) of target k, its distance rho from the z axis and its
+    two-link reach (w, D, S, E) as :func:`reach_check` gives them; why[k] and amount[k]
+    written."""
+    x, y, z = Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3]
+    rho = math.hypot(x, y)
+    w, am, D, S, E = reach_check(rho, a1, a2, tol)
+    why[k] = w
+    amount[k] = am
+    return x, y, z, rho, w, D, S, E
+
+
+@njit(inline="always")
+def _planar_branch(x, y, rho, a2, D, S, E, sign, sing, heps, hold1):  # type: ignore
+    """(theta1, theta2, code) of one two-link branch (elbow ``sign`` as for
+    :func:`two_link`): code 1 where the branch is singular, theta1 held at ``hold1``
+    where it is free."""
+    t1, t2, s2 = two_link(x, y, a2, D, S, E, sign)
+    c = 0
+    if rho < sing:  # folded onto the base (a1 = a2): theta1 is free there
+        c = 1
+        if rho <= heps:
+            t1 = hold1
+    if abs(s2) < sing:  # fully stretched or fully folded: one solution
+        c = 1
+    return t1, t2, c
+
+
 @njit
 def planar2(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
     """Two-link planar arm: branch 0 elbow up (ABOVE, theta2 < 0), 1 elbow down (BELOW).
@@ -96,11 +125,7 @@ def planar2(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
     a1, a2, zp = g[0], g[1], g[2]
     heps = hold_tol(tol, sing)
     for k in range(Tb.shape[0]):
-        x, y, z = Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3]
-        rho = math.hypot(x, y)
-        w, am, D, S, E = reach_check(rho, a1, a2, tol)
-        why[k] = w
-        amount[k] = am
+        x, y, z, rho, w, D, S, E = _planar_reach(Tb, k, a1, a2, tol, why, amount)
         if w == 0 and abs(z - zp) > tol:
             why[k] = 3
             amount[k] = abs(z - zp)
@@ -108,14 +133,8 @@ def planar2(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
             if w != 0:
                 code[k, b] = 2
                 continue
-            t1, t2, s2 = two_link(x, y, a2, D, S, E, -1.0 if b == 0 else 1.0)
-            c = 0
-            if rho < sing:  # folded onto the base (a1 = a2): theta1 is free there
-                c = 1
-                if rho <= heps:
-                    t1 = hold[0]
-            if abs(s2) < sing:  # fully stretched or fully folded: one solution
-                c = 1
+            t1, t2, c = _planar_branch(x, y, rho, a2, D, S, E, -1.0 if b == 0 else 1.0,
+                                       sing, heps, hold[0])
             cand[k, b, 0] = t1
             cand[k, b, 1] = t2
             code[k, b] = c
@@ -390,11 +409,7 @@ def scara(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
     a1, a2, z0 = g[0], g[1], g[2]
     heps = hold_tol(tol, sing)
     for k in range(Tb.shape[0]):
-        x, y, z = Tb[k, 0, 3], Tb[k, 1, 3], Tb[k, 2, 3]
-        rho = math.hypot(x, y)
-        w, am, D, S, E = reach_check(rho, a1, a2, tol)
-        why[k] = w
-        amount[k] = am
+        x, y, z, rho, w, D, S, E = _planar_reach(Tb, k, a1, a2, tol, why, amount)
         tilt = math.acos(min(1.0, max(-1.0, -Tb[k, 2, 2])))  # tool z must point down
         if w == 0 and tilt > tol:
             why[k] = 4
@@ -404,14 +419,8 @@ def scara(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
             if w != 0:
                 code[k, b] = 2
                 continue
-            t1, t2, s2 = two_link(x, y, a2, D, S, E, 1.0 if b == 0 else -1.0)
-            c = 0
-            if rho < sing:
-                c = 1
-                if rho <= heps:
-                    t1 = hold[0]
-            if abs(s2) < sing:
-                c = 1
+            t1, t2, c = _planar_branch(x, y, rho, a2, D, S, E, 1.0 if b == 0 else -1.0,
+                                       sing, heps, hold[0])
             cand[k, b, 0] = t1
             cand[k, b, 1] = t2
             cand[k, b, 2] = z0 - z
