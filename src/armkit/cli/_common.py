@@ -19,6 +19,15 @@ def add_unit_flags(p: argparse.ArgumentParser, *, json_flag: bool = True) -> Non
         p.add_argument("--json", action="store_true", help="print JSON on standard output")
 
 
+def robot_command(sub: Any, name: str, *, robot_help: str = "zoo name or robot file",
+                  **kw: Any) -> argparse.ArgumentParser:
+    """The parser of sub-command ``name`` (``kw`` as for ``add_parser``: help,
+    description, ...) with the robot as its first argument."""
+    p: argparse.ArgumentParser = sub.add_parser(name, **kw)
+    p.add_argument("robot", help=robot_help)
+    return p
+
+
 def numbers(values: Sequence[str], what: str) -> np.ndarray:
     """Parse command-line numbers; a clear error names the bad one."""
     out = []

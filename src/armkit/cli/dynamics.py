@@ -33,6 +33,7 @@ from armkit.cli._common import (
     numbers,
     output_file,
     print_json,
+    robot_command,
     shown,
 )
 
@@ -194,11 +195,10 @@ def _simulate(args: argparse.Namespace) -> int:
 
 def register(sub: Any) -> None:
     """Add the ``jacobian``, ``dynamics`` and ``simulate`` sub-commands."""
-    p = sub.add_parser("jacobian", help="geometric Jacobian and singularity report",
-                       description="The geometric Jacobian of ROBOT at joint values q, its "
-                       "singular values, manipulability, condition number and the directions "
-                       "lost at a singularity.")
-    p.add_argument("robot", help="zoo name or robot file")
+    p = robot_command(sub, "jacobian", help="geometric Jacobian and singularity report",
+                      description="The geometric Jacobian of ROBOT at joint values q, its "
+                      "singular values, manipulability, condition number and the directions "
+                      "lost at a singularity.")
     p.add_argument("q", nargs="+", help="joint values")
     p.add_argument("--frame", choices=("base", "tool"), default="base",
                    help="express J in the base frame (default) or the tool frame")
@@ -208,10 +208,9 @@ def register(sub: Any) -> None:
     add_unit_flags(p)
     p.set_defaults(func=_jacobian)
 
-    p = sub.add_parser("dynamics", help="inverse dynamics, mass matrix, gravity torque",
-                       description="Joint torques by Newton-Euler at (q, qd, qdd), with the "
-                       "mass matrix, gravity torque and Coriolis matrix.")
-    p.add_argument("robot", help="zoo name or robot file")
+    p = robot_command(sub, "dynamics", help="inverse dynamics, mass matrix, gravity torque",
+                      description="Joint torques by Newton-Euler at (q, qd, qdd), with the "
+                      "mass matrix, gravity torque and Coriolis matrix.")
     p.add_argument("q", nargs="+", help="joint values")
     p.add_argument("--qd", nargs="+", default=None, help="joint velocities (default 0)")
     p.add_argument("--qdd", nargs="+", default=None, help="joint accelerations (default 0)")
@@ -219,11 +218,10 @@ def register(sub: Any) -> None:
     add_unit_flags(p)
     p.set_defaults(func=_dynamics)
 
-    p = sub.add_parser("simulate", help="simulate the arm's motion under torques",
-                       description="Integrate the dynamics from (q0, qd0): free motion, "
-                       "holding still with gravity compensation (--hold), or a PD + gravity "
-                       "move to --target. Exit 1 if the run diverges.")
-    p.add_argument("robot", help="zoo name or robot file")
+    p = robot_command(sub, "simulate", help="simulate the arm's motion under torques",
+                      description="Integrate the dynamics from (q0, qd0): free motion, "
+                      "holding still with gravity compensation (--hold), or a PD + gravity "
+                      "move to --target. Exit 1 if the run diverges.")
     p.add_argument("--q0", nargs="+", default=None, help="initial joints (default ready)")
     p.add_argument("--qd0", nargs="+", default=None, help="initial joint rates (default 0)")
     p.add_argument("--t-end", type=float, default=1.0, help="duration, s (default 1)")

@@ -14,7 +14,15 @@ import argparse
 import math
 from typing import Any
 
-from armkit.cli._common import add_unit_flags, get_robot, joints_in, joints_out, numbers, print_json
+from armkit.cli._common import (
+    add_unit_flags,
+    get_robot,
+    joints_in,
+    joints_out,
+    numbers,
+    print_json,
+    robot_command,
+)
 
 
 def _target(args: argparse.Namespace, task: tuple[str, ...]) -> tuple[Any, bool]:
@@ -110,11 +118,10 @@ def _ik(args: argparse.Namespace) -> int:
 
 def register(sub: Any) -> None:
     """Add the ``ik`` sub-command."""
-    p = sub.add_parser("ik", help="inverse kinematics",
-                       description="Inverse kinematics of ROBOT for the tool at x y z (and "
-                       "roll pitch yaw). Closed form where the robot has one, numeric "
-                       "otherwise. Exit 0 when solved, 1 when there is no solution.")
-    p.add_argument("robot", help="zoo name or robot file")
+    p = robot_command(sub, "ik", help="inverse kinematics",
+                      description="Inverse kinematics of ROBOT for the tool at x y z (and "
+                      "roll pitch yaw). Closed form where the robot has one, numeric "
+                      "otherwise. Exit 0 when solved, 1 when there is no solution.")
     p.add_argument("pose", nargs="+", metavar="X",
                    help="the tool pose: x y z, or x y z roll pitch yaw (R = Rz(yaw) "
                    "Ry(pitch) Rx(roll)); x y for a planar arm")

@@ -15,7 +15,7 @@ from typing import Any, Callable
 import numpy as np
 
 from armkit.cli._common import (add_unit_flags, get_robot, joints_in, joints_out, numbers,
-                                output_file, print_json)
+                                output_file, print_json, robot_command)
 from armkit.errors import NoSolutionError, ParameterError
 
 
@@ -278,12 +278,11 @@ def _encoder_flags(p: argparse.ArgumentParser) -> None:
 
 def register(sub: Any) -> None:
     """Add the ``workspace``, ``resolution`` and ``repeatability`` sub-commands."""
-    p = sub.add_parser("workspace", help="sample the work envelope: reach, stroke, volume",
-                       description="Sample the joint space uniformly within the limits and "
-                       "report horizontal reach (largest distance from the base z axis), "
-                       "vertical reach (highest point), horizontal and vertical stroke "
-                       "(largest minus smallest) and the envelope volume from occupied voxels.")
-    p.add_argument("robot", help="zoo name or robot file")
+    p = robot_command(sub, "workspace", help="sample the work envelope: reach, stroke, volume",
+                      description="Sample the joint space uniformly within the limits and "
+                      "report horizontal reach (largest distance from the base z axis), "
+                      "vertical reach (highest point), horizontal and vertical stroke "
+                      "(largest minus smallest) and the envelope volume from occupied voxels.")
     p.add_argument("--samples", type=int, default=1_000_000, help="joint samples (1000000)")
     p.add_argument("--seed", type=int, default=0, help="random seed (0)")
     p.add_argument("--voxel", type=float, help="voxel edge (m, or mm with --mm); default from "
@@ -297,11 +296,10 @@ def register(sub: Any) -> None:
     add_unit_flags(p)
     p.set_defaults(func=_workspace)
 
-    p = sub.add_parser("resolution", help="control resolution per joint and at the tool",
-                       description="Per-joint control resolution from the encoders (2^K "
-                       "counts over each joint's range, or a slotted disc through a gear) and "
-                       "the resulting tool-point resolution across the envelope.")
-    p.add_argument("robot", help="zoo name or robot file")
+    p = robot_command(sub, "resolution", help="control resolution per joint and at the tool",
+                      description="Per-joint control resolution from the encoders (2^K "
+                      "counts over each joint's range, or a slotted disc through a gear) and "
+                      "the resulting tool-point resolution across the envelope.")
     _encoder_flags(p)
     p.add_argument("--samples", type=int, default=20_000,
                    help="configurations sampled for the tool-point resolution (20000)")
@@ -309,12 +307,11 @@ def register(sub: Any) -> None:
     add_unit_flags(p)
     p.set_defaults(func=_resolution)
 
-    p = sub.add_parser("repeatability", help="Monte Carlo of repeated visits to a target",
-                       description="Command the target through K-bit joint encoders with a "
-                       "Gaussian joint error and report accuracy, repeatability +-r_p and the "
-                       "ISO 9283 AP and RP. The target is a pose (solved by IK) or joint "
-                       "values.")
-    p.add_argument("robot", help="zoo name or robot file")
+    p = robot_command(sub, "repeatability", help="Monte Carlo of repeated visits to a target",
+                      description="Command the target through K-bit joint encoders with a "
+                      "Gaussian joint error and report accuracy, repeatability +-r_p and the "
+                      "ISO 9283 AP and RP. The target is a pose (solved by IK) or joint "
+                      "values.")
     p.add_argument("--pose", nargs="+", metavar="V",
                    help="target X Y Z [ROLL PITCH YAW] (m or mm; rad or deg)")
     p.add_argument("--q", nargs="+", metavar="Q", help="target joint values q1 ... qn")

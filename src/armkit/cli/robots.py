@@ -5,7 +5,7 @@ import argparse
 from typing import Any
 
 from armkit.cli._common import (add_unit_flags, get_robot, joints_in, pose_out, print_json,
-                                shown)
+                                robot_command, shown)
 
 
 def _robots(args: argparse.Namespace) -> int:
@@ -94,19 +94,17 @@ def register(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print JSON on standard output")
     p.set_defaults(func=_robots)
 
-    p = sub.add_parser("show", help="show a robot's DH table and limits",
-                       description="Show a robot's DH table, limits and ready pose. The "
-                       "table gives angles in degrees and lengths in metres; --mm gives the "
-                       "ready pose's prismatic joints in mm, and --deg / --mm set the units "
-                       "of --json.")
-    p.add_argument("robot", help="zoo name or robot file (.yaml/.toml)")
+    p = robot_command(sub, "show", help="show a robot's DH table and limits",
+                      description="Show a robot's DH table, limits and ready pose. The "
+                      "table gives angles in degrees and lengths in metres; --mm gives the "
+                      "ready pose's prismatic joints in mm, and --deg / --mm set the units "
+                      "of --json.", robot_help="zoo name or robot file (.yaml/.toml)")
     add_unit_flags(p)
     p.set_defaults(func=_show)
 
-    p = sub.add_parser("fk", help="forward kinematics",
-                       description="Forward kinematics T = base A1 ... An tool. Joint values "
-                       "in radians (revolute) and metres (prismatic) unless --deg / --mm.")
-    p.add_argument("robot", help="zoo name or robot file")
+    p = robot_command(sub, "fk", help="forward kinematics",
+                      description="Forward kinematics T = base A1 ... An tool. Joint values "
+                      "in radians (revolute) and metres (prismatic) unless --deg / --mm.")
     p.add_argument("q", nargs="*", help="joint values q1 ... qn")
     p.add_argument("--symbolic", action="store_true",
                    help="print the symbolic A matrices and T in the notes' shorthand")

@@ -219,12 +219,12 @@ def cmd_teach(args: argparse.Namespace) -> int:
 
 def register(subparsers: Any) -> None:
     """Add the ``teach`` sub-command."""
-    from armkit.cli._common import help_text
+    from armkit.cli._common import help_text, robot_command
 
-    p = subparsers.add_parser("teach", help="teach pendant: jog, HERE, record, edit, play back",
-                              description=help_text(__doc__),
-                              formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("robot", help="zoo name or robot file")
+    p = robot_command(subparsers, "teach",
+                      help="teach pendant: jog, HERE, record, edit, play back",
+                      description=help_text(__doc__),
+                      formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--cell", default="armkit.db", help="the cell file (default ./armkit.db; "
                    "created if missing)")
     p.add_argument("--path", default="TAUGHT", help="the path HERE appends to (default TAUGHT)")
