@@ -62,5 +62,24 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_OK
 
 
-if __name__ == "__main__":  # pragma: no cover
+#: sub-commands that make a handful of calls: numba's import and kernel loading (about
+#: 1 s warm, tens of seconds with a cold cache) cost more than they save, so the console
+#: script runs them on the numpy path, which gives the same results
+SINGLE_CALL = frozenset({"fk", "ik", "show", "robots", "jacobian"})
+
+
+def console_main() -> None:  # pragma: no cover - the installed ``armkit`` script
+    """The ``armkit`` console script: :func:`main`, with the compiled kernels left out for
+    the :data:`SINGLE_CALL` commands (unless ``ARMKIT_NO_NUMBA`` is already set, either way,
+    or ``ARMKIT_NUMBA=1`` asks for them)."""
+    import os
+
+    words = [a for a in sys.argv[1:] if not a.startswith("-")]
+    if (words and words[0] in SINGLE_CALL and "ARMKIT_NO_NUMBA" not in os.environ
+            and os.environ.get("ARMKIT_NUMBA") != "1" and "armkit._accel" not in sys.modules):
+        os.environ["ARMKIT_NO_NUMBA"] = "1"
     sys.exit(main())
+
+
+if __name__ == "__main__":  # pragma: no cover
+    console_main()
