@@ -49,13 +49,33 @@ def joints_in(robot: Any, values: Sequence[str], args: argparse.Namespace) -> np
 
 def joints_out(robot: Any, q: np.ndarray, args: argparse.Namespace) -> list[float]:
     """Joint values for display, in the units the flags ask for."""
-    out = []
-    for x, lk in zip(np.asarray(q, dtype=float), robot.links):
-        if lk.revolute:
-            out.append(math.degrees(x) if args.deg else float(x))
-        else:
-            out.append(x * 1e3 if args.mm else float(x))
-    return out
+    from armkit.units import joints_to_display
+
+    return [float(x) for x in joints_to_display(q, robot.joint_types, **display_units(args))]
+
+
+def display_units(args: argparse.Namespace) -> dict[str, str]:
+    """The unit names the --deg / --mm flags ask for: ``{"angle": ..., "length": ...}``."""
+    return {"angle": "deg" if getattr(args, "deg", False) else "rad",
+            "length": "mm" if getattr(args, "mm", False) else "m"}
+
+
+def limits_message(robot: Any, q: Any, args: argparse.Namespace) -> str | None:
+    """Which joints of q leave the robot's limits, in the units the flags ask for (one
+    unit system per output), or None when all are inside."""
+    from armkit.units import joints_to_display
+
+    u = display_units(args)
+    qa = np.asarray(q, dtype=float)
+    shown_q = joints_to_display(qa, robot.joint_types, **u)
+    lim = joints_to_display(robot.qlim.T, robot.joint_types, **u)
+    parts = []
+    for j, lk in enumerate(robot.links):
+        if not robot.qlim[j, 0] - 1e-9 <= qa[j] <= robot.qlim[j, 1] + 1e-9:
+            unit = u["angle"] if lk.revolute else u["length"]
+            parts.append(f"joint {j + 1} = {shown_q[j]:.4g} {unit} is outside its limits "
+                         f"[{lim[0, j]:.4g}, {lim[1, j]:.4g}] {unit}")
+    return "; ".join(parts) or None
 
 
 def pose_out(T: np.ndarray, args: argparse.Namespace) -> dict[str, Any]:

@@ -14,7 +14,16 @@ import argparse
 import math
 from typing import Any
 
-from armkit.cli._common import add_unit_flags, get_robot, joints_in, joints_out, numbers, print_json
+from armkit.cli._common import (
+    add_unit_flags,
+    get_robot,
+    joints_in,
+    joints_out,
+    limits_message,
+    numbers,
+    print_json,
+    shown,
+)
 
 
 def _target(args: argparse.Namespace, task: tuple[str, ...]) -> tuple[Any, bool]:
@@ -43,13 +52,20 @@ def _labels(config: Any) -> list[str]:
     return ordered(config)
 
 
+def _message(robot: Any, r: Any, args: argparse.Namespace) -> str | None:
+    """The result's message, with joint limits in the output's own units."""
+    if r.status.name == "JOINT_LIMITS" and r.q is not None:
+        return limits_message(robot, r.q, args) or r.message
+    return r.message
+
+
 def _row(robot: Any, r: Any, args: argparse.Namespace) -> dict[str, Any]:
     return {"ok": r.ok, "status": r.status.name,
             "q": None if r.q is None else joints_out(robot, r.q, args),
             "config": sorted(r.config), "residual": {"position_m": r.residual[0],
                                                      "rotation_rad": r.residual[1]},
             "task": list(r.task), "iterations": r.iterations, "solver": r.solver,
-            "message": r.message}
+            "message": _message(robot, r, args)}
 
 
 def _ik(args: argparse.Namespace) -> int:
@@ -98,13 +114,15 @@ def _ik(args: argparse.Namespace) -> int:
         cfg = " ".join(_labels(r.config)) or "-"
         print(f"{r.status.name:<13} ok={r.ok!s:<5} config={cfg}")
         if r.q is not None:
-            vals = joints_out(robot, r.q, args)
+            vals = shown(joints_out(robot, r.q, args))
             print("  q = [" + ", ".join(f"{x:.6f}" for x in vals)
                   + f"]  ({unit_a} for revolute, {unit_l} for prismatic joints)")
-            print(f"  residual: {r.residual[0]:.3g} m, {r.residual[1]:.3g} rad "
-                  f"(task {' '.join(r.task)})")
-        if r.message:
-            print(f"  {r.message}")
+            rp = r.residual[0] * (1e3 if args.mm else 1.0)
+            rr = math.degrees(r.residual[1]) if args.deg else r.residual[1]
+            print(f"  residual: {rp:.3g} {unit_l}, {rr:.3g} {unit_a} (task {' '.join(r.task)})")
+        msg = _message(robot, r, args)
+        if msg:
+            print(f"  {msg}")
     return 0 if ok else 1
 
 

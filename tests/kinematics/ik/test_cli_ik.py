@@ -77,3 +77,13 @@ def test_planar_arm_takes_x_y(capsys):
 def test_spatial_arm_still_needs_z(capsys):
     assert main(["ik", "puma560", "1", "1"]) == 2
     assert "x y z" in capsys.readouterr().err
+
+
+def test_deg_output_is_all_degrees(capsys):
+    assert main(["ik", "puma560", "0.4", "-0.15", "0.8", "0", "180", "0", "--deg", "--all"]) == 0
+    out = capsys.readouterr().out
+    assert "is outside its limits" in out and " rad" not in out and "-0.000000" not in out
+    rc, js = _json(capsys, ["ik", "puma560", "0.4", "-0.15", "0.8", "0", "180", "0", "--deg",
+                            "--all", "--json"])
+    msgs = [r["message"] for r in js["results"] if r["status"] == "JOINT_LIMITS"]
+    assert msgs and all(m.endswith("deg") for m in msgs)
