@@ -9,6 +9,7 @@ neither matplotlib nor sympy is imported until a plotting or symbolic function r
 2
 """
 import importlib as _importlib
+from typing import Any as _Any
 
 __version__ = "0.1.0"
 
@@ -25,7 +26,7 @@ _LAZY = {
 __all__ = ["__version__", "Robot", "load_robot", "simulate", *sorted(_SUBMODULES)]
 
 
-def __getattr__(name: str) -> object:
+def __getattr__(name: str) -> _Any:
     if name in _LAZY:
         mod, attr = _LAZY[name]
         value = getattr(_importlib.import_module(mod), attr)

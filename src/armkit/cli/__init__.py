@@ -11,7 +11,7 @@ import argparse
 import importlib
 import pkgutil
 import sys
-from typing import Sequence
+from typing import NoReturn, Sequence
 
 from armkit.errors import ArmkitInputError, NoSolutionError
 
@@ -19,7 +19,7 @@ EXIT_OK, EXIT_NO_SOLUTION, EXIT_BAD_INPUT = 0, 1, 2
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse exits 2 on bad input, as we want
+    def error(self, message: str) -> NoReturn:  # argparse exits 2 on bad input, as we want
         self.print_usage(sys.stderr)
         self.exit(EXIT_BAD_INPUT, f"armkit: error: {message}\n")
 

@@ -516,11 +516,14 @@ def _pose(T: Any, name: str) -> np.ndarray:
 def _poses(T0: Any, T1: Any) -> tuple[np.ndarray, np.ndarray]:
     """T0 and T1 checked as :func:`~armkit.spatial.check_transform` does (one test of
     both; each on its own to name the one that fails)."""
+    a: np.ndarray | None
+    b: np.ndarray | None
     try:
         a, b = real_array(T0, "T0"), real_array(T1, "T1")
     except ShapeError:
         a = b = None
-    if a is not None and a.shape == (4, 4) and b.shape == (4, 4) and _accel.ENABLED:
+    if a is not None and b is not None and a.shape == (4, 4) and b.shape == (4, 4) \
+            and _accel.ENABLED:
         from armkit.kinematics.ik import first_bad_transform
 
         # finite, last row and R^T R within 1e-7, det > 0: then |det - 1| < 1e-6 too, so

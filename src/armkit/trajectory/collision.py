@@ -123,7 +123,7 @@ def first_collision(robot: Any, q: np.ndarray, *, floor: float | None = 0.0,
         I, J, reach = _NONE, _NONE, _NO_REACH
     use_floor = floor is not None
     kind, k, i, v = first_contact(frames, tp, radii, use_floor,
-                                  float(floor) if use_floor else 0.0, I, J, reach)
+                                  0.0 if floor is None else float(floor), I, J, reach)
     if kind == 1:
         what = "the tool" if i == radii.size - 1 else f"link {i + 1}"
         return Contact(k, "floor", f"{what} goes {floor - v:.3g} m below the floor "
