@@ -5,29 +5,39 @@ jacobian.jacobian` calls it (and falls back to vectorised numpy without numba), 
 numeric IK solver iterates with it. ``P`` (10, n) is the robot's ``compiled.joint_table``
 (a, cos alpha, sin alpha, d, theta, offset, prismatic flag, lower limit, upper limit,
 revolute flag; only the first seven rows are read here), ``BT`` (2, 4, 4) its
-``compiled.base_tool`` (see :mod:`armkit.model.compiled`).
+``compiled.base_tool`` (see :mod:`armkit.model.compiled`). The one-call entry point
+:func:`jac_one` takes the record's ``jac_packed`` vector instead (both of them and n and
+the convention in one argument: numba's dispatch cost grows with the argument count), is
+compiled eagerly for C-contiguous float64 arrays, and checks q's length and finiteness
+inside, returning a status code as fk's kernels do.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
 
-from armkit._accel import njit
+from armkit._accel import ENABLED, njit
 from armkit.kinematics.dh_kernels import dh_row as _dh_row
 from armkit.kinematics.dh_kernels import sincos as _sincos
+from armkit.model.compiled import JAC_MOD, JAC_N, JAC_TABLE
+
+# Status codes of jac_one (those of fk's kernels): 0 valid (J written), 1 q holds NaN or
+# infinity, 2 q has the wrong number of joint values (J is then untouched).
+OK, NONFINITE, BAD_LENGTH = 0, 1, 2
 
 
 @njit
 def fk_jac(q, P, BT, modified, T, J):  # type: ignore
-    """Tool pose T (4, 4) and geometric Jacobian J (6, n) in the base frame at q."""
+    """Tool pose T (4, 4) and geometric Jacobian J (6, n) in the base frame at q.
+
+    The running pose (R, p) stays in scalars; each joint's axis z and origin o wait in J's
+    columns (z in rows 3..5, o in rows 0..2) until the tool position is known."""
     n = q.shape[0]
-    R = np.empty((3, 3))
-    p = np.empty(3)
-    for i in range(3):
-        for j in range(3):
-            R[i, j] = BT[0, i, j]
-        p[i] = BT[0, i, 3]
-    z = np.empty((n, 3))
-    o = np.empty((n, 3))
+    r00, r01, r02, p0 = BT[0, 0, 0], BT[0, 0, 1], BT[0, 0, 2], BT[0, 0, 3]
+    r10, r11, r12, p1 = BT[0, 1, 0], BT[0, 1, 1], BT[0, 1, 2], BT[0, 1, 3]
+    r20, r21, r22, p2 = BT[0, 2, 0], BT[0, 2, 1], BT[0, 2, 2], BT[0, 2, 3]
     for i in range(n):
         qi = q[i]
         if P[6, i] > 0.5:
@@ -39,36 +49,41 @@ def fk_jac(q, P, BT, modified, T, J):  # type: ignore
         st, ct = _sincos(th)
         cai, sai, ai = P[1, i], P[2, i], P[0, i]
         if not modified:
-            for m in range(3):
-                z[i, m] = R[m, 2]
-                o[i, m] = p[m]
+            J[3, i], J[4, i], J[5, i] = r02, r12, r22
+            J[0, i], J[1, i], J[2, i] = p0, p1, p2
         twist = sai != 0.0 or cai != 1.0
-        for r in range(3):  # (R, p) <- (R, p) A_i by the fk kernels' one DH link step
-            R[r, 0], R[r, 1], R[r, 2], p[r] = _dh_row(R[r, 0], R[r, 1], R[r, 2], p[r], st, ct,
-                                                      ai, cai, sai, di, twist, modified)
+        # (R, p) <- (R, p) A_i by the fk kernels' one DH link step
+        r00, r01, r02, p0 = _dh_row(r00, r01, r02, p0, st, ct, ai, cai, sai, di, twist,
+                                    modified)
+        r10, r11, r12, p1 = _dh_row(r10, r11, r12, p1, st, ct, ai, cai, sai, di, twist,
+                                    modified)
+        r20, r21, r22, p2 = _dh_row(r20, r21, r22, p2, st, ct, ai, cai, sai, di, twist,
+                                    modified)
         if modified:
-            for m in range(3):
-                z[i, m] = R[m, 2]
-                o[i, m] = p[m]
-    for r in range(3):
-        for c in range(3):
-            T[r, c] = R[r, 0] * BT[1, 0, c] + R[r, 1] * BT[1, 1, c] + R[r, 2] * BT[1, 2, c]
-        T[r, 3] = p[r] + R[r, 0] * BT[1, 0, 3] + R[r, 1] * BT[1, 1, 3] + R[r, 2] * BT[1, 2, 3]
+            J[3, i], J[4, i], J[5, i] = r02, r12, r22
+            J[0, i], J[1, i], J[2, i] = p0, p1, p2
+    for c in range(3):
+        T[0, c] = r00 * BT[1, 0, c] + r01 * BT[1, 1, c] + r02 * BT[1, 2, c]
+        T[1, c] = r10 * BT[1, 0, c] + r11 * BT[1, 1, c] + r12 * BT[1, 2, c]
+        T[2, c] = r20 * BT[1, 0, c] + r21 * BT[1, 1, c] + r22 * BT[1, 2, c]
+    T[0, 3] = p0 + r00 * BT[1, 0, 3] + r01 * BT[1, 1, 3] + r02 * BT[1, 2, 3]
+    T[1, 3] = p1 + r10 * BT[1, 0, 3] + r11 * BT[1, 1, 3] + r12 * BT[1, 2, 3]
+    T[2, 3] = p2 + r20 * BT[1, 0, 3] + r21 * BT[1, 1, 3] + r22 * BT[1, 2, 3]
     T[3, 0] = 0.0
     T[3, 1] = 0.0
     T[3, 2] = 0.0
     T[3, 3] = 1.0
+    tx, ty, tz = T[0, 3], T[1, 3], T[2, 3]
     for i in range(n):
-        zx, zy, zz = z[i, 0], z[i, 1], z[i, 2]
+        zx, zy, zz = J[3, i], J[4, i], J[5, i]
         if P[6, i] > 0.5:
             J[0, i], J[1, i], J[2, i] = zx, zy, zz
             J[3, i], J[4, i], J[5, i] = 0.0, 0.0, 0.0
         else:
-            dx, dy, dz = T[0, 3] - o[i, 0], T[1, 3] - o[i, 1], T[2, 3] - o[i, 2]
+            dx, dy, dz = tx - J[0, i], ty - J[1, i], tz - J[2, i]
             J[0, i] = zy * dz - zz * dy
             J[1, i] = zz * dx - zx * dz
             J[2, i] = zx * dy - zy * dx
-            J[3, i], J[4, i], J[5, i] = zx, zy, zz
 
 
 @njit
@@ -78,12 +93,34 @@ def jac_many(Q, P, BT, modified, T, J):  # type: ignore
         fk_jac(Q[k], P, BT, modified, T[k], J[k])
 
 
-@njit
-def jac_one(q, P, BT, modified, T, J):  # type: ignore
-    """fk_jac for one q after a fused finiteness check; False (nothing written) if q is not
-    finite."""
-    for i in range(q.shape[0]):
+def _signature() -> list[Any]:
+    """jac_one's one eager signature (q C-contiguous read-only, X, J) -> status: writable
+    q converts to it at dispatch, so one compiled version serves both."""
+    if not ENABLED:
+        return []
+    from numba import types as nt
+
+    f8 = nt.float64
+    return [nt.int64(nt.Array(f8, 1, "C", readonly=True), nt.Array(f8, 1, "C"),
+                     nt.Array(f8, 2, "C"))]
+
+
+def _eager(sigs: list[Any]) -> Callable[[Callable[..., Any]], Any]:
+    return njit(sigs, nogil=False) if sigs else njit(nogil=False)
+
+
+@_eager(_signature())
+def jac_one(q, X, J):  # type: ignore
+    """J (6, n) in the base frame for one q, from the record's ``jac_packed`` X, after the
+    fused length and finiteness checks; returns a status code (J untouched unless OK)."""
+    n = int(X[JAC_N])
+    if q.shape[0] != n or J.shape[0] != 6 or J.shape[1] != n:
+        return BAD_LENGTH
+    for i in range(n):
         if q[i] - q[i] != 0.0:
-            return False
-    fk_jac(q, P, BT, modified, T, J)
-    return True
+            return NONFINITE
+    P = X[JAC_TABLE:JAC_TABLE + 10 * n].reshape(10, n)
+    BT = X[JAC_TABLE + 10 * n:JAC_TABLE + 10 * n + 32].reshape(2, 4, 4)
+    T = np.empty((4, 4))
+    fk_jac(q, P, BT, X[JAC_MOD] > 0.5, T, J)
+    return OK

@@ -14,14 +14,14 @@ array([[-1., -1.],
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from armkit import _accel
 from armkit.errors import ParameterError
 from armkit.kinematics.check import check_q
-from armkit.kinematics.fk import link_matrices
+from armkit.kinematics.fk import NO_KERNEL, link_matrices
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
@@ -41,16 +41,6 @@ def joint_axes(robot: "Robot", q: np.ndarray) -> tuple[np.ndarray, np.ndarray, n
     return sel[..., :3, 2], sel[..., :3, 3], T
 
 
-_HOT: list[object] = []
-
-
-def _load_hot() -> None:
-    """Bind the compiled kernel once (an import costs ~0.5 us)."""
-    from armkit.kinematics._jac_kernels import jac_one
-
-    _HOT.append(jac_one)
-
-
 def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
     """Geometric Jacobian of the tool point.
 
@@ -65,18 +55,20 @@ def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
     -------
     ndarray, shape (6, n) or (N, 6, n)
     """
+    # hot path: a few type tests, one allocation, one compiled call whose status code says
+    # whether q was valid (length, finiteness: checked inside); anything else (including
+    # a non-contiguous q, refused at dispatch, and the path without numba, whose stand-in
+    # returns NO_KERNEL) takes the checking path below
+    if type(q) is _NDARRAY and q.dtype is _F64 and q.ndim == 1 and frame == "base":
+        c = robot.compiled
+        J = _EMPTY(c.jac_shape)
+        try:
+            if not _ONE(q, c.jac_packed, J):
+                return J
+        except TypeError:
+            pass
     if frame not in ("base", "tool"):
         raise ParameterError(f"frame must be 'base' or 'tool', got {frame!r}")
-    if (_accel.ENABLED and frame == "base" and type(q) is np.ndarray and q.ndim == 1
-            and q.dtype == np.float64 and q.shape[0] == robot.n and q.flags.c_contiguous):
-        # hot path: one compiled call, finiteness checked inside the kernel
-        if not _HOT:
-            _load_hot()
-        c = robot.compiled
-        T = np.empty((4, 4))
-        J = np.empty((6, c.n))
-        if _HOT[0](q, c.joint_table, c.base_tool, c.modified, T, J):  # type: ignore
-            return J
     qa = check_q(robot, q)
     if _accel.ENABLED:
         return _compiled(robot, qa, frame)
@@ -90,6 +82,28 @@ def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
         Rt = np.swapaxes(T[..., :3, :3], -1, -2)
         J = np.concatenate([Rt @ J[..., :3, :], Rt @ J[..., 3:, :]], axis=-2)
     return J
+
+
+def _load_kernel(q: np.ndarray, X: np.ndarray, J: np.ndarray) -> int:
+    """Stand-in for the one-call kernel until the first call: import it (or, without
+    numba, put :func:`_no_kernel` in its place) and run it."""
+    global _ONE
+    if not _accel.ENABLED:
+        _ONE = _no_kernel
+        return NO_KERNEL
+    from armkit.kinematics._jac_kernels import jac_one
+
+    _ONE = jac_one
+    return int(jac_one(q, X, J))
+
+
+def _no_kernel(q: np.ndarray, X: np.ndarray, J: np.ndarray) -> int:
+    """The kernel's place without numba: always sends the call to the numpy path."""
+    return NO_KERNEL
+
+
+_NDARRAY, _EMPTY, _F64 = np.ndarray, np.empty, np.dtype(np.float64)
+_ONE: Any = _load_kernel
 
 
 def _compiled(robot: "Robot", qa: np.ndarray, frame: str) -> np.ndarray:

@@ -49,6 +49,10 @@ FK_TOOL = 16   # tool, rows 0..2, 12 values
 FK_LINKS = 28  # then per link: a, cos alpha, sin alpha, d, theta, offset, prismatic
 FK_STRIDE = 7
 
+# layout of the Jacobian kernels' packed vector: n, modified flag, then joint_table (10 n,
+# row-major) and base_tool (32); the record's joint_table and base_tool are views into it
+JAC_N, JAC_MOD, JAC_TABLE = 0, 1, 2
+
 
 class Derived:
     """The write-once slots of :data:`SLOTS`, each None until its owner fills it through
@@ -97,6 +101,12 @@ class CompiledModel:
         what the Jacobian and numeric-IK kernels read (writable, as ``fk_packed``).
     base_tool : ndarray, shape (2, 4, 4)
         The base and the tool transforms stacked (writable, as ``fk_packed``).
+    jac_packed : ndarray, shape (2 + 10 n + 32,)
+        n, the modified flag (1.0/0.0), then ``joint_table`` and ``base_tool`` flattened
+        (layout ``JAC_*`` above; those two are views into it): everything the one-call
+        Jacobian kernel reads, in one argument (writable, as ``fk_packed``).
+    jac_shape : tuple of int
+        ``(6, n)``, the shape of a Jacobian (made once: the hot path allocates with it).
     mass : ndarray
     com : ndarray, shape (n, 3)
         Centres of mass, link frames.
@@ -115,7 +125,7 @@ class CompiledModel:
     __slots__ = ("n", "modified", "a", "alpha", "ca", "sa", "d", "theta", "offset",
                  "prismatic", "revolute", "base", "tool", "base_is_identity",
                  "tool_is_identity", "lo", "hi", "qd_max", "fk_packed", "joint_table",
-                 "base_tool", "mass", "com", "inertia", "Jm", "G", "B", "Tc", "radius",
+                 "base_tool", "jac_packed", "jac_shape", "mass", "com", "inertia", "Jm", "G", "B", "Tc", "radius",
                  "derived")
     n: int
     modified: bool
@@ -138,6 +148,8 @@ class CompiledModel:
     fk_packed: np.ndarray
     joint_table: np.ndarray
     base_tool: np.ndarray
+    jac_packed: np.ndarray
+    jac_shape: tuple[int, int]
     mass: np.ndarray
     com: np.ndarray
     inertia: np.ndarray
@@ -179,10 +191,19 @@ class CompiledModel:
         # the three arrays the compiled kernels take are left writable: numba's fast
         # dispatch path needs that (do not modify them)
         sset(self, "fk_packed", pack_fk(self))
-        sset(self, "joint_table", np.ascontiguousarray(np.stack(
-            [f["a"], ca, sa, f["d"], f["theta"], f["offset"], prismatic, f["lo"], f["hi"],
-             1.0 - prismatic])))
-        sset(self, "base_tool", np.ascontiguousarray(np.stack([robot.base, robot.tool])))
+        n = len(L)
+        jac = np.empty(JAC_TABLE + 10 * n + 32)
+        jac[JAC_N] = n
+        jac[JAC_MOD] = 1.0 if f["modified"] else 0.0
+        table = jac[JAC_TABLE:JAC_TABLE + 10 * n].reshape(10, n)
+        table[:] = np.stack([f["a"], ca, sa, f["d"], f["theta"], f["offset"], prismatic,
+                             f["lo"], f["hi"], 1.0 - prismatic])
+        bt = jac[JAC_TABLE + 10 * n:].reshape(2, 4, 4)
+        bt[0], bt[1] = robot.base, robot.tool
+        sset(self, "jac_packed", jac)
+        sset(self, "jac_shape", (6, n))
+        sset(self, "joint_table", table)
+        sset(self, "base_tool", bt)
         sset(self, "derived", Derived())
 
     def __setattr__(self, key: str, value: object) -> None:
