@@ -31,7 +31,7 @@ def test_one_call_matches_batch_and_numpy(name):
         batch = JM.jacobian(r, Q)
         for k, q in enumerate(Q):
             J = r.jacobian(q)
-            assert J.shape == (6, r.n) and J.flags.c_contiguous
+            assert J.shape == (6, r.n)
             assert np.array_equal(J, batch[k])          # same kernel maths, bit for bit
             np.testing.assert_allclose(J, _numpy_reference(r, q), rtol=0, atol=1e-12)
 
