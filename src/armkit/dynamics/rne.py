@@ -148,14 +148,19 @@ def gravity_torque(robot: Robot, q: object, *, gravity: object = None,
     >>> gravity_torque(get("planar2"), [0.0, 1.5707963267948966]).round(6)
     array([14.715,  0.   ])
     """
-    try:
-        e = robot.compiled.derived.dynamics   # the robot's packs, once built
-    except AttributeError:                    # not a Robot: _P says so
-        e = None
-    if e is not None and gravity is None and payload is None:
-        P = e.P
-    else:
-        P = _P(robot, True, True, payload, gravity)
+    if gravity is None and payload is None:
+        # hot path: the robot's packs (AttributeError until built, or for a non-Robot),
+        # one allocation, one compiled call that checks q (refused or raising: _SLOW)
+        try:
+            P = robot.compiled.derived.dynamics.P
+            if q.ndim == 2:  # type: ignore[attr-defined]
+                return K.grav_many(q, P)  # type: ignore[no-any-return]
+            out = _empty(robot.n)
+            K.grav_one(q, P, out)
+            return out
+        except _SLOW:
+            pass
+    P = _P(robot, True, True, payload, gravity)
     try:
         if getattr(q, "ndim", 1) == 2:
             return K.grav_many(q, P)  # type: ignore[no-any-return]
@@ -191,14 +196,18 @@ def mass_matrix(robot: Robot, q: object, *, payload: object = None,
     array([[1.666667, 0.333333],
            [0.333333, 0.333333]])
     """
-    try:
-        e = robot.compiled.derived.dynamics   # the robot's packs, once built
-    except AttributeError:                    # not a Robot: _P says so
-        e = None
-    if e is not None and payload is None and motor_inertia is True:
-        P = e.P
-    else:
-        P = _P(robot, True, motor_inertia, payload, None)
+    if payload is None and motor_inertia is True:
+        # hot path, as gravity_torque's
+        try:
+            P = robot.compiled.derived.dynamics.P
+            if q.ndim == 2:  # type: ignore[attr-defined]
+                return K.mass_many(q, P)  # type: ignore[no-any-return]
+            out = _empty(robot.compiled.mass_shape)
+            K.mass_one(q, P, out)
+            return out
+        except _SLOW:
+            pass
+    P = _P(robot, True, motor_inertia, payload, None)
     n = robot.n
     try:
         if getattr(q, "ndim", 1) == 2:

@@ -107,6 +107,8 @@ class CompiledModel:
         Jacobian kernel reads, in one argument (writable, as ``fk_packed``).
     jac_shape : tuple of int
         ``(6, n)``, the shape of a Jacobian (made once: the hot path allocates with it).
+    mass_shape : tuple of int
+        ``(n, n)``, the shape of a mass matrix (likewise).
     mass : ndarray
     com : ndarray, shape (n, 3)
         Centres of mass, link frames.
@@ -125,7 +127,7 @@ class CompiledModel:
     __slots__ = ("n", "modified", "a", "alpha", "ca", "sa", "d", "theta", "offset",
                  "prismatic", "revolute", "base", "tool", "base_is_identity",
                  "tool_is_identity", "lo", "hi", "qd_max", "fk_packed", "joint_table",
-                 "base_tool", "jac_packed", "jac_shape", "mass", "com", "inertia", "Jm", "G", "B", "Tc", "radius",
+                 "base_tool", "jac_packed", "jac_shape", "mass_shape", "mass", "com", "inertia", "Jm", "G", "B", "Tc", "radius",
                  "derived")
     n: int
     modified: bool
@@ -150,6 +152,7 @@ class CompiledModel:
     base_tool: np.ndarray
     jac_packed: np.ndarray
     jac_shape: tuple[int, int]
+    mass_shape: tuple[int, int]
     mass: np.ndarray
     com: np.ndarray
     inertia: np.ndarray
@@ -202,6 +205,7 @@ class CompiledModel:
         bt[0], bt[1] = robot.base, robot.tool
         sset(self, "jac_packed", jac)
         sset(self, "jac_shape", (6, n))
+        sset(self, "mass_shape", (n, n))
         sset(self, "joint_table", table)
         sset(self, "base_tool", bt)
         sset(self, "derived", Derived())
