@@ -14,8 +14,11 @@ from typing import Any
 
 import numpy as np
 
+from armkit import _accel
 from armkit.errors import ParameterError
+from armkit.spatial import real_array
 from armkit.trajectory import _checks
+from armkit.trajectory import _scurve_kernels as _k
 from armkit.trajectory._core import Trajectory, _from_joint_pieces, _scaled
 from armkit.trajectory.lspb import SYNC_MODES
 
@@ -168,6 +171,57 @@ def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
     >>> [round(float(x), 6) for x in traj(4.0)]     # mid-cruise: 5 units, 2 units/s
     [5.0, 2.0, 0.0]
     """
+    if _accel.ENABLED:
+        traj = _compiled(q0, qf, vmax, amax, jmax, sync)
+        if traj is not None:
+            return traj
+    return _reference(q0, qf, vmax=vmax, amax=amax, jmax=jmax, sync=sync)
+
+
+_MODES = {"normalized": _k.NORMALIZED, "time": _k.TIME, "none": _k.NONE}
+_NONE = np.empty(0)
+_F64 = np.dtype(np.float64)
+
+
+def _limit_pair(x: Any, shape: tuple[int, ...]) -> tuple[float, np.ndarray] | None:
+    """A limit as the compiled planner takes it, or None (then the reference path checks
+    and builds it: lists, broadcasting, other dtypes)."""
+    t = type(x)
+    if t is float or t is int:
+        return float(x), _NONE
+    if t is np.ndarray and x.dtype == _F64 and x.shape == shape:
+        return 0.0, (x if x.ndim == 1 else x.reshape(-1))
+    return None
+
+
+def _compiled(q0: Any, qf: Any, vmax: Any, amax: Any, jmax: Any, sync: Any
+              ) -> Trajectory | None:
+    """The S-curve from the compiled planner, or None where the reference path must answer
+    (bad input, which it reports; no motion; unusual argument types)."""
+    a = real_array(q0, "q0")
+    b = real_array(qf, "qf")
+    shape = a.shape
+    if b.shape != shape or a.size == 0 or type(sync) is not str:
+        return None
+    mode = _MODES.get(sync)
+    v = _limit_pair(vmax, shape)
+    ac = _limit_pair(amax, shape)
+    j = _limit_pair(jmax, shape)
+    if mode is None or v is None or ac is None or j is None:
+        return None
+    if a.ndim != 1:
+        a = a.reshape(-1)
+        b = b.reshape(-1)
+    status, breaks, coef = _k.plan(a, b, v[0], v[1], ac[0], ac[1], j[0], j[1], mode)
+    if status:
+        return None
+    return Trajectory(breaks, coef, shape, "scurve")
+
+
+def _reference(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
+               sync: str = "normalized") -> Trajectory:
+    """:func:`scurve` in plain Python and numpy: the path without numba, and the reference
+    the compiled planner is tested against."""
     a, _b, h = _checks.joints(q0, qf)
     V, A, J = _limits(a, vmax, amax, jmax)
     if sync not in SYNC_MODES:

@@ -1,0 +1,296 @@
+"""Compiled S-curve planner (private; see :mod:`.scurve`).
+
+One call plans the whole rest-to-rest move: the closed-form phase times of every joint, the
+time synchronisation (a bracketed Newton root find per joint), the cubic pieces and their
+union on one set of knots, in the same arithmetic order as the plain-Python reference path
+in :mod:`.scurve` (which numba-less installs run, and the tests compare against).
+
+A limit comes as a pair (scalar, array): an empty array means "the scalar for every joint",
+so one compiled signature serves scalar and per-joint limits without building arrays.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from armkit._accel import njit
+
+OK = 0
+NOT_FINITE = 1        # q0 or qf not finite
+BAD_LIMIT = 2         # a limit not finite and > 0
+NO_MOTION = 3         # normalised sync and no joint moves (the reference builds that case)
+
+NORMALIZED, TIME, NONE = 0, 1, 2
+
+
+@njit
+def phase_times(D, V, A, J):  # type: ignore[no-untyped-def]
+    """(t_j, t_a, t_v) of the minimum-time profile covering D >= 0 (= scurve._phase_times)."""
+    if D <= 0.0:
+        return 0.0, 0.0, 0.0
+    if V * J >= A * A:
+        tj = A / J
+        ta = V / A - tj
+    else:
+        tj = math.sqrt(V / J)
+        ta = 0.0
+    reach = V * (2.0 * tj + ta)
+    if reach <= D:
+        return tj, ta, (D - reach) / V
+    tj = (D / (2.0 * J)) ** (1.0 / 3.0)
+    if J * tj <= A:
+        return tj, 0.0, 0.0
+    tj = A / J
+    v = 0.5 * A * (-tj + math.sqrt(tj * tj + 4.0 * D / A))
+    return tj, max(v / A - tj, 0.0), 0.0
+
+
+@njit
+def stretched_times(D, A, J, T):  # type: ignore[no-untyped-def]
+    """(t_j, t_a, t_v) of the profile covering D > 0 in exactly T (= scurve._stretched_times)."""
+    x = A / J
+    disc = (T - x) ** 2.0 - 4.0 * D / A
+    if disc >= 0.0:
+        v = 0.5 * A * ((T - x) - math.sqrt(disc))
+        if v >= A * x * (1 - 1e-12):
+            tv = max(D / v - (v / A + x), 0.0)
+            return x, max(v / A - x, 0.0), tv
+    sj = math.sqrt(J)
+    lo = 0.0
+    hi = (D * sj / 2.0) ** (1.0 / 3.0)
+    u = hi
+    for _ in range(200):
+        f = 2.0 * u ** 3.0 / sj - T * u * u + D
+        if abs(f) <= 1e-14 * D or hi - lo <= 1e-15 * hi:
+            break
+        if f > 0.0:
+            lo = u
+        else:
+            hi = u
+        df = 6.0 * u * u / sj - 2.0 * T * u
+        step = u - f / df if df < 0.0 else -1.0
+        u = step if lo < step < hi else 0.5 * (lo + hi)
+    v = u * u
+    tj = math.sqrt(v / J)
+    return tj, 0.0, max(D / v - 2.0 * tj, 0.0)
+
+
+@njit
+def _pieces(D, V, A, J, T, knots, coef):  # type: ignore[no-untyped-def]
+    """Fill knots (8,) and coef (7, 4) like scurve._pieces (T < 0: minimum time); return the
+    number of pieces."""
+    tj, ta, tv = phase_times(D, V, A, J)
+    if T >= 0.0 and D > 0.0 and T > 4.0 * tj + 2.0 * ta + tv:
+        tj, ta, tv = stretched_times(D, A, J, T)
+    p = 0.0
+    v = 0.0
+    a = 0.0
+    t = 0.0
+    knots[0] = 0.0
+    n = 0
+    tiny = 1e-12 * (4.0 * tj + 2.0 * ta + tv)
+    for i in range(7):
+        h = tj if i % 2 == 0 else (tv if i == 3 else ta)
+        j = J if (i == 0 or i == 6) else (-J if (i == 2 or i == 4) else 0.0)
+        if h <= tiny and n > 0:
+            continue
+        coef[n, 0] = p
+        coef[n, 1] = v
+        coef[n, 2] = 0.5 * a
+        coef[n, 3] = j / 6.0
+        p += h * (v + h * (0.5 * a + h * j / 6.0))
+        v += h * (a + 0.5 * h * j)
+        a += h * j
+        t += h
+        n += 1
+        knots[n] = t
+    return n
+
+
+@njit
+def _limit(s, arr, i):  # type: ignore[no-untyped-def]
+    return arr[i] if arr.size else s
+
+
+@njit
+def _drop_empty(breaks, c):  # type: ignore[no-untyped-def]
+    """_core._make without ``clean``: leave out pieces no longer than 1e-12 max(1, end)."""
+    S = c.shape[0]
+    if S <= 1:
+        return breaks, c
+    tol = 1e-12 * max(1.0, breaks[S])
+    keep = np.empty(S, dtype=np.bool_)
+    m = 0
+    for s in range(S):
+        keep[s] = breaks[s + 1] - breaks[s] > tol
+        if keep[s]:
+            m += 1
+    if m == S:
+        return breaks, c
+    if m == 0:
+        keep[0] = True
+        m = 1
+    b2 = np.empty(m + 1)
+    c2 = np.empty((m, c.shape[1], c.shape[2]))
+    k = 0
+    for s in range(S):
+        if keep[s]:
+            b2[k] = breaks[s]
+            c2[k] = c[s]
+            k += 1
+    b2[m] = breaks[S]
+    b2[0] = 0.0
+    return b2, c2
+
+
+@njit
+def plan(q0, qf, vs, va, as_, aa, js, ja, mode):  # type: ignore[no-untyped-def]
+    """Plan the S-curve of flat joints q0 -> qf (float64, same size n).
+
+    Limits are (scalar, array) pairs (``va`` empty: ``vs`` for every joint). ``mode`` is
+    NORMALIZED, TIME or NONE. Returns (status, breaks (S + 1,), coefficients (S, 4, n)),
+    status OK or one of the codes above (then the arrays are empty).
+    """
+    n = q0.size
+    empty_b = np.empty(0)
+    empty_c = np.empty((0, 4, n))
+    h = np.empty(n)
+    D = np.empty(n)
+    tot = 0.0
+    for i in range(n):
+        h[i] = qf[i] - q0[i]
+        tot += h[i]
+        D[i] = abs(h[i])
+    if not math.isfinite(tot):
+        return NOT_FINITE, empty_b, empty_c
+    V = np.empty(n)
+    A = np.empty(n)
+    J = np.empty(n)
+    for i in range(n):
+        V[i] = _limit(vs, va, i)
+        A[i] = _limit(as_, aa, i)
+        J[i] = _limit(js, ja, i)
+        if not (0.0 < V[i] < math.inf and 0.0 < A[i] < math.inf and 0.0 < J[i] < math.inf):
+            return BAD_LIMIT, empty_b, empty_c
+    knots = np.empty(8)
+    pc = np.empty((7, 4))
+    if mode == NORMALIZED or n == 1:
+        vn = math.inf
+        an = math.inf
+        jn = math.inf
+        for i in range(n):
+            if D[i] > 0.0:
+                vn = min(vn, V[i] / D[i])
+                an = min(an, A[i] / D[i])
+                jn = min(jn, J[i] / D[i])
+        if vn == math.inf:
+            return NO_MOTION, empty_b, empty_c
+        S = _pieces(1.0, vn, an, jn, -1.0, knots, pc)
+        c = np.empty((S, 4, n))
+        for s in range(S):
+            for p in range(4):
+                for i in range(n):
+                    c[s, p, i] = pc[s, p] * h[i]
+            for i in range(n):
+                c[s, 0, i] += q0[i]
+        return OK, knots[:S + 1].copy(), c
+    # every joint its own profile: per-joint knots (n, S + 1) and pieces (n, S, 4), padded at
+    # the start with copies of the first piece and closed by a hold piece to the common end
+    T = -1.0
+    if mode == TIME:
+        for i in range(n):
+            tj, ta, tv = phase_times(D[i], V[i], A[i], J[i])
+            T = max(T, 4.0 * tj + 2.0 * ta + tv)
+    kk = np.empty((n, 8))
+    cc = np.empty((n, 7, 4))
+    cnt = np.empty(n, dtype=np.intp)
+    S = 0
+    total = 0.0
+    for i in range(n):
+        cnt[i] = _pieces(D[i], V[i], A[i], J[i], T, kk[i], cc[i])
+        S = max(S, cnt[i])
+        total = max(total, kk[i, cnt[i]])
+    if mode == TIME:
+        total = T
+    S += 1
+    bk = np.empty((n, S + 1))
+    bc = np.empty((n, S, 4))
+    for i in range(n):
+        sg = 1.0 if h[i] >= 0.0 else -1.0
+        m = cnt[i]
+        pad = S - 1 - m
+        for s in range(S):
+            if s < pad:
+                bk[i, s] = 0.0
+                r = 0
+            elif s < pad + m:
+                r = s - pad
+                bk[i, s] = kk[i, r]
+            else:
+                r = -1
+                bk[i, s] = kk[i, m]
+            if r >= 0:
+                bc[i, s, 0] = q0[i] + sg * cc[i, r, 0]
+                for p in range(1, 4):
+                    bc[i, s, p] = sg * cc[i, r, p]
+            else:
+                bc[i, s, 0] = q0[i] + h[i]
+                for p in range(1, 4):
+                    bc[i, s, p] = 0.0
+        bk[i, S] = total
+    same = True
+    for i in range(1, n):
+        for s in range(S + 1):
+            if bk[i, s] != bk[0, s]:
+                same = False
+    if same:                                   # _core._from_joint_pieces, shared knots
+        c = np.empty((S, 4, n))
+        for s in range(S):
+            for p in range(4):
+                for i in range(n):
+                    c[s, p, i] = bc[i, s, p]
+        b, c = _drop_empty(bk[0].copy(), c)
+        return OK, b, c
+    # _core._from_joint_pieces: the union of the knots (near-equal ones merged), each
+    # joint's piece re-expanded about the union's knots (_core._shift)
+    dur = bk[0, S]
+    allk = np.sort(bk.reshape(-1))
+    tol = 1e-12 * max(1.0, dur)
+    u = np.empty(allk.size)
+    U1 = 0
+    prev = 0.0
+    for k in range(allk.size):            # np.unique, then keep gaps > tol
+        x = allk[k]
+        if k > 0 and x == prev:
+            continue
+        if U1 == 0 or x - prev > tol:
+            u[U1] = x
+            U1 += 1
+        prev = x
+    if U1 < 2:
+        u[0] = 0.0
+        U1 = 2
+    u[U1 - 1] = dur
+    U = U1 - 1
+    c = np.empty((U, 4, n))
+    for s in range(U):
+        mid = 0.5 * (u[s] + u[s + 1])
+        for i in range(n):
+            r = 0                              # searchsorted(bk[i, 1:-1], mid, "right")
+            while r < S - 1 and bk[i, r + 1] <= mid:
+                r += 1
+            d = u[s] - bk[i, r]
+            c0 = bc[i, r, 0]
+            c1 = bc[i, r, 1]
+            c2 = bc[i, r, 2]
+            c3 = bc[i, r, 3]
+            d2 = d * d
+            d3 = d2 * d
+            # out[:, :P-k] += c[:, k:] * binom * d^k, for k = 1, 2, 3 in turn
+            c[s, 0, i] = ((c0 + c1 * 1.0 * d) + c2 * 1.0 * d2) + c3 * 1.0 * d3
+            c[s, 1, i] = (c1 + c2 * 2.0 * d) + c3 * 3.0 * d2
+            c[s, 2, i] = c2 + c3 * 3.0 * d
+            c[s, 3, i] = c3
+    b, c = _drop_empty(u[:U1].copy(), c)
+    return OK, b, c
