@@ -111,15 +111,15 @@ class Trajectory:
 
     def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, shape: tuple[int, ...],
                  kind: str, extra: dict[str, Any] | None = None) -> None:
-        breaks.flags.writeable = False         # a Trajectory never changes once built
-        coefficients.flags.writeable = False
+        breaks.setflags(write=False)           # a Trajectory never changes once built
+        coefficients.setflags(write=False)
         self._breaks = breaks
         self._c = coefficients
         self._shape = shape
         self._kind = kind
         self._extra = extra or {}
         self._d: dict[tuple[int, ...], np.ndarray] = {}
-        self._duration = float(breaks[-1])
+        self._duration = float(breaks.item(-1))
 
     @property
     def duration(self) -> float:

@@ -5,8 +5,8 @@ time synchronisation (a bracketed Newton root find per joint), the cubic pieces 
 union on one set of knots, in the same arithmetic order as the plain-Python reference path
 in :mod:`.scurve` (which numba-less installs run, and the tests compare against).
 
-A limit comes as a pair (scalar, array): an empty array means "the scalar for every joint",
-so one compiled signature serves scalar and per-joint limits without building arrays.
+Two entries: :func:`plan` (per-joint limit arrays) and :func:`plan_scalar` (one limit for
+all joints); every array argument costs its unboxing, so the scalar case passes none.
 """
 from __future__ import annotations
 
@@ -109,11 +109,6 @@ def _pieces(D, V, A, J, T, knots, coef):  # type: ignore[no-untyped-def]
 
 
 @njit
-def _limit(s, arr, i):  # type: ignore[no-untyped-def]
-    return arr[i] if arr.size else s
-
-
-@njit
 def _drop_empty(breaks, c):  # type: ignore[no-untyped-def]
     """_core._make without ``clean``: leave out pieces no longer than 1e-12 max(1, end)."""
     S = c.shape[0]
@@ -145,16 +140,21 @@ def _drop_empty(breaks, c):  # type: ignore[no-untyped-def]
 
 
 @njit
-def plan(q0, qf, vs, va, as_, aa, js, ja, mode):  # type: ignore[no-untyped-def]
+def plan_scalar(q0, qf, vmax, amax, jmax, mode):  # type: ignore[no-untyped-def]
+    """:func:`plan` with the same three limits for every joint (floats)."""
+    n = q0.size
+    return plan(q0, qf, np.full(n, vmax), np.full(n, amax), np.full(n, jmax), mode)
+
+
+@njit
+def plan(q0, qf, V, A, J, mode):  # type: ignore[no-untyped-def]
     """Plan the S-curve of flat joints q0 -> qf (float64, same size n).
 
-    Limits are (scalar, array) pairs (``va`` empty: ``vs`` for every joint). ``mode`` is
-    NORMALIZED, TIME or NONE. Returns (status, breaks (S + 1,), coefficients (S, 4, n)),
-    status OK or one of the codes above (then the arrays are empty).
+    V, A, J are the limits per joint (n,). ``mode`` is NORMALIZED, TIME or NONE. Returns
+    (status, breaks (S + 1,), coefficients (S, 4, n)), status OK or one of the codes above
+    (then the arrays are empty).
     """
     n = q0.size
-    empty_b = np.empty(0)
-    empty_c = np.empty((0, 4, n))
     h = np.empty(n)
     D = np.empty(n)
     tot = 0.0
@@ -163,16 +163,10 @@ def plan(q0, qf, vs, va, as_, aa, js, ja, mode):  # type: ignore[no-untyped-def]
         tot += h[i]
         D[i] = abs(h[i])
     if not math.isfinite(tot):
-        return NOT_FINITE, empty_b, empty_c
-    V = np.empty(n)
-    A = np.empty(n)
-    J = np.empty(n)
+        return NOT_FINITE, np.empty(0), np.empty((0, 4, n))
     for i in range(n):
-        V[i] = _limit(vs, va, i)
-        A[i] = _limit(as_, aa, i)
-        J[i] = _limit(js, ja, i)
         if not (0.0 < V[i] < math.inf and 0.0 < A[i] < math.inf and 0.0 < J[i] < math.inf):
-            return BAD_LIMIT, empty_b, empty_c
+            return BAD_LIMIT, np.empty(0), np.empty((0, 4, n))
     knots = np.empty(8)
     pc = np.empty((7, 4))
     if mode == NORMALIZED or n == 1:
@@ -185,7 +179,7 @@ def plan(q0, qf, vs, va, as_, aa, js, ja, mode):  # type: ignore[no-untyped-def]
                 an = min(an, A[i] / D[i])
                 jn = min(jn, J[i] / D[i])
         if vn == math.inf:
-            return NO_MOTION, empty_b, empty_c
+            return NO_MOTION, np.empty(0), np.empty((0, 4, n))
         S = _pieces(1.0, vn, an, jn, -1.0, knots, pc)
         c = np.empty((S, 4, n))
         for s in range(S):

@@ -179,40 +179,36 @@ def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
 
 
 _MODES = {"normalized": _k.NORMALIZED, "time": _k.TIME, "none": _k.NONE}
-_NONE = np.empty(0)
 _F64 = np.dtype(np.float64)
-
-
-def _limit_pair(x: Any, shape: tuple[int, ...]) -> tuple[float, np.ndarray] | None:
-    """A limit as the compiled planner takes it, or None (then the reference path checks
-    and builds it: lists, broadcasting, other dtypes)."""
-    t = type(x)
-    if t is float or t is int:
-        return float(x), _NONE
-    if t is np.ndarray and x.dtype == _F64 and x.shape == shape:
-        return 0.0, (x if x.ndim == 1 else x.reshape(-1))
-    return None
 
 
 def _compiled(q0: Any, qf: Any, vmax: Any, amax: Any, jmax: Any, sync: Any
               ) -> Trajectory | None:
     """The S-curve from the compiled planner, or None where the reference path must answer
-    (bad input, which it reports; no motion; unusual argument types)."""
+    (bad input, which it reports; no motion; limits as lists or to broadcast)."""
     a = real_array(q0, "q0")
     b = real_array(qf, "qf")
     shape = a.shape
     if b.shape != shape or a.size == 0 or type(sync) is not str:
         return None
     mode = _MODES.get(sync)
-    v = _limit_pair(vmax, shape)
-    ac = _limit_pair(amax, shape)
-    j = _limit_pair(jmax, shape)
-    if mode is None or v is None or ac is None or j is None:
+    if mode is None:
         return None
     if a.ndim != 1:
         a = a.reshape(-1)
         b = b.reshape(-1)
-    status, breaks, coef = _k.plan(a, b, v[0], v[1], ac[0], ac[1], j[0], j[1], mode)
+    tv, ta, tj = type(vmax), type(amax), type(jmax)
+    if (tv is float or tv is int) and (ta is float or ta is int) and (tj is float or tj is int):
+        status, breaks, coef = _k.plan_scalar(a, b, float(vmax), float(amax), float(jmax), mode)
+    else:
+        lim = []
+        for x in (vmax, amax, jmax):
+            if type(x) is float or type(x) is int:
+                x = np.full(a.size, float(x))
+            elif not (type(x) is np.ndarray and x.dtype == _F64 and x.shape == shape):
+                return None
+            lim.append(x if x.ndim == 1 else x.reshape(-1))
+        status, breaks, coef = _k.plan(a, b, lim[0], lim[1], lim[2], mode)
     if status:
         return None
     return Trajectory(breaks, coef, shape, "scurve")
