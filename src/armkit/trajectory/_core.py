@@ -354,6 +354,52 @@ class Trajectory:
         return concatenate([self, other], atol=atol)
 
 
+
+_BREAKS = Trajectory.__dict__["_breaks"]     # the slots, for _Deferred to fill
+_COEF = Trajectory.__dict__["_c"]
+
+
+class _Deferred(Trajectory):
+    """A :class:`Trajectory` whose knots and coefficients are built on first use.
+
+    A planner that knows the duration at once but needs more work to put its pieces on one
+    set of knots (the S-curve's per-joint profiles) returns one of these:
+    ``build(*args)`` returns (breaks, coefficients) when something first reads them.
+    """
+
+    __slots__ = ("_build",)
+
+    def __init__(self, duration: float, shape: tuple[int, ...], kind: str,
+                 build: Any, *args: Any) -> None:
+        self._build = (build, args)
+        self._shape = shape
+        self._kind = kind
+        self._extra = {}
+        self._d = {}
+        self._duration = duration
+
+    def _materialise(self) -> None:
+        build, args = self._build
+        breaks, coefficients = build(*args)
+        breaks.setflags(write=False)
+        coefficients.setflags(write=False)
+        _BREAKS.__set__(self, breaks)
+        _COEF.__set__(self, coefficients)
+        self._build = None
+
+    @property  # type: ignore[override]
+    def _breaks(self) -> np.ndarray:
+        if self._build is not None:
+            self._materialise()
+        return _BREAKS.__get__(self)  # type: ignore[no-any-return]
+
+    @property  # type: ignore[override]
+    def _c(self) -> np.ndarray:
+        if self._build is not None:
+            self._materialise()
+        return _COEF.__get__(self)  # type: ignore[no-any-return]
+
+
 def _make(breaks: np.ndarray, coefficients: np.ndarray, shape: tuple[int, ...], kind: str,
           extra: dict[str, Any] | None = None, *, clean: bool = False) -> Trajectory:
     """Build from shared knots (S + 1,) and coefficients (S, P, J), dropping empty pieces

@@ -5,8 +5,11 @@ time synchronisation (a bracketed Newton root find per joint), the cubic pieces 
 union on one set of knots, in the same arithmetic order as the plain-Python reference path
 in :mod:`.scurve` (which numba-less installs run, and the tests compare against).
 
-Two entries: :func:`plan` (per-joint limit arrays) and :func:`plan_scalar` (one limit for
-all joints); every array argument costs its unboxing, so the scalar case passes none.
+Entries: :func:`normalized` (one profile, scaled per joint) and :func:`joints` (a profile
+per joint, padded to one number of pieces) take per-joint limit arrays; the ``*_scalar``
+twins take one limit for all joints (every array argument costs its unboxing). :func:`union`
+puts per-joint pieces on one set of knots (what :func:`armkit.trajectory._core.
+_from_joint_pieces` does), called when the trajectory is first evaluated.
 """
 from __future__ import annotations
 
@@ -140,57 +143,86 @@ def _drop_empty(breaks, c):  # type: ignore[no-untyped-def]
 
 
 @njit
-def plan_scalar(q0, qf, vmax, amax, jmax, mode):  # type: ignore[no-untyped-def]
-    """:func:`plan` with the same three limits for every joint (floats)."""
-    n = q0.size
-    return plan(q0, qf, np.full(n, vmax), np.full(n, amax), np.full(n, jmax), mode)
+def _check(q0, qf, V, A, J, h, D):  # type: ignore[no-untyped-def]
+    """h = qf - q0, D = |h|; the status (OK, NOT_FINITE or BAD_LIMIT)."""
+    tot = 0.0
+    for i in range(q0.size):
+        h[i] = qf[i] - q0[i]
+        tot += h[i]
+        D[i] = abs(h[i])
+    if not math.isfinite(tot):
+        return NOT_FINITE
+    for i in range(q0.size):
+        if not (0.0 < V[i] < math.inf and 0.0 < A[i] < math.inf and 0.0 < J[i] < math.inf):
+            return BAD_LIMIT
+    return OK
 
 
 @njit
-def plan(q0, qf, V, A, J, mode):  # type: ignore[no-untyped-def]
-    """Plan the S-curve of flat joints q0 -> qf (float64, same size n).
+def normalized_scalar(q0, qf, vmax, amax, jmax):  # type: ignore[no-untyped-def]
+    """:func:`normalized` with the same three limits for every joint (floats)."""
+    n = q0.size
+    return normalized(q0, qf, np.full(n, vmax), np.full(n, amax), np.full(n, jmax))
 
-    V, A, J are the limits per joint (n,). ``mode`` is NORMALIZED, TIME or NONE. Returns
-    (status, breaks (S + 1,), coefficients (S, 4, n)), status OK or one of the codes above
+
+@njit
+def normalized(q0, qf, V, A, J):  # type: ignore[no-untyped-def]
+    """Normalised sync of flat joints q0 -> qf (float64, size n), limits V, A, J (n,).
+
+    Returns (status, breaks (S + 1,), coefficients (S, 4, n)); status OK or a code above
     (then the arrays are empty).
     """
     n = q0.size
     h = np.empty(n)
     D = np.empty(n)
-    tot = 0.0
+    status = _check(q0, qf, V, A, J, h, D)
+    if status != OK:
+        return status, np.empty(0), np.empty((0, 4, n))
+    vn = math.inf
+    an = math.inf
+    jn = math.inf
     for i in range(n):
-        h[i] = qf[i] - q0[i]
-        tot += h[i]
-        D[i] = abs(h[i])
-    if not math.isfinite(tot):
-        return NOT_FINITE, np.empty(0), np.empty((0, 4, n))
-    for i in range(n):
-        if not (0.0 < V[i] < math.inf and 0.0 < A[i] < math.inf and 0.0 < J[i] < math.inf):
-            return BAD_LIMIT, np.empty(0), np.empty((0, 4, n))
+        if D[i] > 0.0:
+            vn = min(vn, V[i] / D[i])
+            an = min(an, A[i] / D[i])
+            jn = min(jn, J[i] / D[i])
+    if vn == math.inf:
+        return NO_MOTION, np.empty(0), np.empty((0, 4, n))
     knots = np.empty(8)
     pc = np.empty((7, 4))
-    if mode == NORMALIZED or n == 1:
-        vn = math.inf
-        an = math.inf
-        jn = math.inf
-        for i in range(n):
-            if D[i] > 0.0:
-                vn = min(vn, V[i] / D[i])
-                an = min(an, A[i] / D[i])
-                jn = min(jn, J[i] / D[i])
-        if vn == math.inf:
-            return NO_MOTION, np.empty(0), np.empty((0, 4, n))
-        S = _pieces(1.0, vn, an, jn, -1.0, knots, pc)
-        c = np.empty((S, 4, n))
-        for s in range(S):
-            for p in range(4):
-                for i in range(n):
-                    c[s, p, i] = pc[s, p] * h[i]
+    S = _pieces(1.0, vn, an, jn, -1.0, knots, pc)
+    c = np.empty((S, 4, n))
+    for s in range(S):
+        for p in range(4):
             for i in range(n):
-                c[s, 0, i] += q0[i]
-        return OK, knots[:S + 1].copy(), c
-    # every joint its own profile: per-joint knots (n, S + 1) and pieces (n, S, 4), padded at
-    # the start with copies of the first piece and closed by a hold piece to the common end
+                c[s, p, i] = pc[s, p] * h[i]
+        for i in range(n):
+            c[s, 0, i] += q0[i]
+    return OK, knots[:S + 1].copy(), c
+
+
+@njit
+def joints_scalar(q0, qf, vmax, amax, jmax, mode):  # type: ignore[no-untyped-def]
+    """:func:`joints` with the same three limits for every joint (floats)."""
+    n = q0.size
+    return joints(q0, qf, np.full(n, vmax), np.full(n, amax), np.full(n, jmax), mode)
+
+
+@njit
+def joints(q0, qf, V, A, J, mode):  # type: ignore[no-untyped-def]
+    """Every joint its own profile (``mode`` TIME: all lasting the longest minimum time;
+    NONE: each its own minimum time, then a hold). n >= 2 joints.
+
+    Returns (status, knots (n, S + 1), pieces (n, S, 4)): each joint's knots from 0 to the
+    common end and its cubic pieces, padded at the start with copies of the first piece
+    and closed by a hold piece (as scurve._reference builds them).
+    """
+    n = q0.size
+    h = np.empty(n)
+    D = np.empty(n)
+    status = _check(q0, qf, V, A, J, h, D)
+    if status != OK:
+        return status, np.empty((0, 0)), np.empty((0, 0, 4))
     T = -1.0
     if mode == TIME:
         for i in range(n):
@@ -233,21 +265,29 @@ def plan(q0, qf, V, A, J, mode):  # type: ignore[no-untyped-def]
                 for p in range(1, 4):
                     bc[i, s, p] = 0.0
         bk[i, S] = total
+    return OK, bk, bc
+
+
+@njit
+def union(bk, bc):  # type: ignore[no-untyped-def]
+    """Per-joint knots (n, S + 1) and cubic pieces (n, S, 4) -> shared breaks (U + 1,) and
+    coefficients (U, 4, n), as _core._from_joint_pieces (then _core._make) computes them."""
+    n = bk.shape[0]
+    S = bk.shape[1] - 1
     same = True
     for i in range(1, n):
         for s in range(S + 1):
             if bk[i, s] != bk[0, s]:
                 same = False
-    if same:                                   # _core._from_joint_pieces, shared knots
+    if same:                                   # the joints share their knots
         c = np.empty((S, 4, n))
         for s in range(S):
             for p in range(4):
                 for i in range(n):
                     c[s, p, i] = bc[i, s, p]
-        b, c = _drop_empty(bk[0].copy(), c)
-        return OK, b, c
-    # _core._from_joint_pieces: the union of the knots (near-equal ones merged), each
-    # joint's piece re-expanded about the union's knots (_core._shift)
+        return _drop_empty(bk[0].copy(), c)
+    # the union of the knots (near-equal ones merged), each joint's piece re-expanded
+    # about the union's knots (_core._shift)
     dur = bk[0, S]
     allk = np.sort(bk.reshape(-1))
     tol = 1e-12 * max(1.0, dur)
@@ -286,5 +326,4 @@ def plan(q0, qf, V, A, J, mode):  # type: ignore[no-untyped-def]
             c[s, 1, i] = (c1 + c2 * 2.0 * d) + c3 * 3.0 * d2
             c[s, 2, i] = c2 + c3 * 3.0 * d
             c[s, 3, i] = c3
-    b, c = _drop_empty(u[:U1].copy(), c)
-    return OK, b, c
+    return _drop_empty(u[:U1].copy(), c)

@@ -19,7 +19,7 @@ from armkit.errors import ParameterError
 from armkit.spatial import real_array
 from armkit.trajectory import _checks
 from armkit.trajectory import _scurve_kernels as _k
-from armkit.trajectory._core import Trajectory, _from_joint_pieces, _scaled
+from armkit.trajectory._core import Trajectory, _Deferred, _from_joint_pieces, _scaled
 from armkit.trajectory.lspb import SYNC_MODES
 
 
@@ -199,19 +199,27 @@ def _compiled(q0: Any, qf: Any, vmax: Any, amax: Any, jmax: Any, sync: Any
         b = b.reshape(-1)
     tv, ta, tj = type(vmax), type(amax), type(jmax)
     if (tv is float or tv is int) and (ta is float or ta is int) and (tj is float or tj is int):
-        status, breaks, coef = _k.plan_scalar(a, b, float(vmax), float(amax), float(jmax), mode)
+        lim: tuple[Any, ...] = (float(vmax), float(amax), float(jmax))
+        scalar = True
     else:
-        lim = []
+        lim = ()
         for x in (vmax, amax, jmax):
             if type(x) is float or type(x) is int:
                 x = np.full(a.size, float(x))
             elif not (type(x) is np.ndarray and x.dtype == _F64 and x.shape == shape):
                 return None
-            lim.append(x if x.ndim == 1 else x.reshape(-1))
-        status, breaks, coef = _k.plan(a, b, lim[0], lim[1], lim[2], mode)
+            lim += (x if x.ndim == 1 else x.reshape(-1),)
+        scalar = False
+    if mode == _k.NORMALIZED or a.size == 1:
+        status, breaks, coef = (_k.normalized_scalar if scalar else _k.normalized)(a, b, *lim)
+        if status:
+            return None
+        return Trajectory(breaks, coef, shape, "scurve")
+    status, knots, pieces = (_k.joints_scalar if scalar else _k.joints)(a, b, *lim, mode)
     if status:
         return None
-    return Trajectory(breaks, coef, shape, "scurve")
+    # the pieces go on one set of knots when the trajectory is first evaluated
+    return _Deferred(knots.item(0, -1), shape, "scurve", _k.union, knots, pieces)
 
 
 def _reference(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
