@@ -182,6 +182,10 @@ _MODES = {"normalized": _k.NORMALIZED, "time": _k.TIME, "none": _k.NONE}
 _F64 = np.dtype(np.float64)
 
 
+def _built(breaks: np.ndarray, coef: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    return breaks, coef
+
+
 def _compiled(q0: Any, qf: Any, vmax: Any, amax: Any, jmax: Any, sync: Any
               ) -> Trajectory | None:
     """The S-curve from the compiled planner, or None where the reference path must answer
@@ -201,6 +205,11 @@ def _compiled(q0: Any, qf: Any, vmax: Any, amax: Any, jmax: Any, sync: Any
     if (tv is float or tv is int) and (ta is float or ta is int) and (tj is float or tj is int):
         lim: tuple[Any, ...] = (float(vmax), float(amax), float(jmax))
         scalar = True
+    elif (tv is np.ndarray and ta is np.ndarray and tj is np.ndarray and a.ndim == 1
+          and vmax.shape == shape and amax.shape == shape and jmax.shape == shape
+          and vmax.dtype == _F64 and amax.dtype == _F64 and jmax.dtype == _F64):
+        lim = (vmax, amax, jmax)
+        scalar = False
     else:
         lim = ()
         for x in (vmax, amax, jmax):
@@ -214,7 +223,8 @@ def _compiled(q0: Any, qf: Any, vmax: Any, amax: Any, jmax: Any, sync: Any
         status, breaks, coef = (_k.normalized_scalar if scalar else _k.normalized)(a, b, *lim)
         if status:
             return None
-        return Trajectory(breaks, coef, shape, "scurve")
+        # built: _Deferred only saves making the arrays read-only until they are first read
+        return _Deferred(breaks.item(-1), shape, "scurve", _built, breaks, coef)
     status, knots, pieces = (_k.joints_scalar if scalar else _k.joints)(a, b, *lim, mode)
     if status:
         return None
