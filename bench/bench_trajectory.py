@@ -146,11 +146,11 @@ def _scurve_rows(ruckig, repeat: int) -> tuple[list[tuple], list[tuple]]:
         assert abs(free - d_r) < 1e-6
     rows = [
         ("scurve 6 DOF, equal limits", t_s, "ruckig.calculate", t_rs, ratio(t_rs, t_s),
-         ">= 0.1"),
+         ">= 0.5"),
         ("scurve 6 DOF, per-joint limits", t_a, "ruckig.calculate", t_r, ratio(t_r, t_a),
-         ">= 0.1"),
+         ">= 0.5"),
         ("scurve 6 DOF, per-joint, sync=time", t_time, "ruckig.calculate", t_r2,
-         ratio(t_r2, t_time), ">= 0.1"),
+         ratio(t_r2, t_time), ">= 0.5"),
     ]
     return rows, durations
 

@@ -371,7 +371,7 @@ class _Deferred(Trajectory):
 
     def __init__(self, duration: float, shape: tuple[int, ...], kind: str,
                  build: Any, *args: Any) -> None:
-        self._build = (build, args)
+        self._build: tuple[Any, tuple[Any, ...]] | None = (build, args)
         self._shape = shape
         self._kind = kind
         self._extra = {}
@@ -379,6 +379,7 @@ class _Deferred(Trajectory):
         self._duration = duration
 
     def _materialise(self) -> None:
+        assert self._build is not None
         build, args = self._build
         breaks, coefficients = build(*args)
         breaks.setflags(write=False)
@@ -387,14 +388,14 @@ class _Deferred(Trajectory):
         _COEF.__set__(self, coefficients)
         self._build = None
 
-    @property  # type: ignore[override]
-    def _breaks(self) -> np.ndarray:
+    @property
+    def _breaks(self) -> np.ndarray:  # type: ignore[override]
         if self._build is not None:
             self._materialise()
         return _BREAKS.__get__(self)  # type: ignore[no-any-return]
 
-    @property  # type: ignore[override]
-    def _c(self) -> np.ndarray:
+    @property
+    def _c(self) -> np.ndarray:  # type: ignore[override]
         if self._build is not None:
             self._materialise()
         return _COEF.__get__(self)  # type: ignore[no-any-return]

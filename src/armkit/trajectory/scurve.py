@@ -190,8 +190,8 @@ def _compiled(q0: Any, qf: Any, vmax: Any, amax: Any, jmax: Any, sync: Any
               ) -> Trajectory | None:
     """The S-curve from the compiled planner, or None where the reference path must answer
     (bad input, which it reports; no motion; limits as lists or to broadcast)."""
-    a = real_array(q0, "q0")
-    b = real_array(qf, "qf")
+    a = q0 if type(q0) is np.ndarray and q0.dtype == _F64 else real_array(q0, "q0")
+    b = qf if type(qf) is np.ndarray and qf.dtype == _F64 else real_array(qf, "qf")
     shape = a.shape
     if b.shape != shape or a.size == 0 or type(sync) is not str:
         return None
