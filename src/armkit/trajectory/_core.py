@@ -111,15 +111,15 @@ class Trajectory:
 
     def __init__(self, breaks: np.ndarray, coefficients: np.ndarray, shape: tuple[int, ...],
                  kind: str, extra: dict[str, Any] | None = None) -> None:
-        breaks.flags.writeable = False         # a Trajectory never changes once built
-        coefficients.flags.writeable = False
+        breaks.setflags(write=False)           # a Trajectory never changes once built
+        coefficients.setflags(write=False)
         self._breaks = breaks
         self._c = coefficients
         self._shape = shape
         self._kind = kind
         self._extra = extra or {}
         self._d: dict[tuple[int, ...], np.ndarray] = {}
-        self._duration = float(breaks[-1])
+        self._duration = float(breaks.item(-1))
 
     @property
     def duration(self) -> float:
@@ -352,6 +352,53 @@ class Trajectory:
     def then(self, other: Trajectory, *, atol: float = 1e-9) -> Trajectory:
         """This trajectory followed by ``other`` (same as ``concatenate([self, other])``)."""
         return concatenate([self, other], atol=atol)
+
+
+
+_BREAKS = Trajectory.__dict__["_breaks"]     # the slots, for _Deferred to fill
+_COEF = Trajectory.__dict__["_c"]
+
+
+class _Deferred(Trajectory):
+    """A :class:`Trajectory` whose knots and coefficients are built on first use.
+
+    A planner that knows the duration at once but needs more work to put its pieces on one
+    set of knots (the S-curve's per-joint profiles) returns one of these:
+    ``build(*args)`` returns (breaks, coefficients) when something first reads them.
+    """
+
+    __slots__ = ("_build",)
+
+    def __init__(self, duration: float, shape: tuple[int, ...], kind: str,
+                 build: Any, *args: Any) -> None:
+        self._build: tuple[Any, tuple[Any, ...]] | None = (build, args)
+        self._shape = shape
+        self._kind = kind
+        self._extra = {}
+        self._d = {}
+        self._duration = duration
+
+    def _materialise(self) -> None:
+        assert self._build is not None
+        build, args = self._build
+        breaks, coefficients = build(*args)
+        breaks.setflags(write=False)
+        coefficients.setflags(write=False)
+        _BREAKS.__set__(self, breaks)
+        _COEF.__set__(self, coefficients)
+        self._build = None
+
+    @property
+    def _breaks(self) -> np.ndarray:  # type: ignore[override]
+        if self._build is not None:
+            self._materialise()
+        return _BREAKS.__get__(self)  # type: ignore[no-any-return]
+
+    @property
+    def _c(self) -> np.ndarray:  # type: ignore[override]
+        if self._build is not None:
+            self._materialise()
+        return _COEF.__get__(self)  # type: ignore[no-any-return]
 
 
 def _make(breaks: np.ndarray, coefficients: np.ndarray, shape: tuple[int, ...], kind: str,

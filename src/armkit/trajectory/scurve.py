@@ -14,9 +14,12 @@ from typing import Any
 
 import numpy as np
 
+from armkit import _accel
 from armkit.errors import ParameterError
+from armkit.spatial import real_array
 from armkit.trajectory import _checks
-from armkit.trajectory._core import Trajectory, _from_joint_pieces, _scaled
+from armkit.trajectory import _scurve_kernels as _k
+from armkit.trajectory._core import Trajectory, _Deferred, _from_joint_pieces, _scaled
 from armkit.trajectory.lspb import SYNC_MODES
 
 
@@ -168,6 +171,71 @@ def scurve(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
     >>> [round(float(x), 6) for x in traj(4.0)]     # mid-cruise: 5 units, 2 units/s
     [5.0, 2.0, 0.0]
     """
+    if _accel.ENABLED:
+        traj = _compiled(q0, qf, vmax, amax, jmax, sync)
+        if traj is not None:
+            return traj
+    return _reference(q0, qf, vmax=vmax, amax=amax, jmax=jmax, sync=sync)
+
+
+_MODES = {"normalized": _k.NORMALIZED, "time": _k.TIME, "none": _k.NONE}
+_F64 = np.dtype(np.float64)
+
+
+def _built(breaks: np.ndarray, coef: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    return breaks, coef
+
+
+def _compiled(q0: Any, qf: Any, vmax: Any, amax: Any, jmax: Any, sync: Any
+              ) -> Trajectory | None:
+    """The S-curve from the compiled planner, or None where the reference path must answer
+    (bad input, which it reports; no motion; limits as lists or to broadcast)."""
+    a = q0 if type(q0) is np.ndarray and q0.dtype == _F64 else real_array(q0, "q0")
+    b = qf if type(qf) is np.ndarray and qf.dtype == _F64 else real_array(qf, "qf")
+    shape = a.shape
+    if b.shape != shape or a.size == 0 or type(sync) is not str:
+        return None
+    mode = _MODES.get(sync)
+    if mode is None:
+        return None
+    if a.ndim != 1:
+        a = a.reshape(-1)
+        b = b.reshape(-1)
+    tv, ta, tj = type(vmax), type(amax), type(jmax)
+    if (tv is float or tv is int) and (ta is float or ta is int) and (tj is float or tj is int):
+        lim: tuple[Any, ...] = (float(vmax), float(amax), float(jmax))
+        scalar = True
+    elif (tv is np.ndarray and ta is np.ndarray and tj is np.ndarray and a.ndim == 1
+          and vmax.shape == shape and amax.shape == shape and jmax.shape == shape
+          and vmax.dtype == _F64 and amax.dtype == _F64 and jmax.dtype == _F64):
+        lim = (vmax, amax, jmax)
+        scalar = False
+    else:
+        lim = ()
+        for x in (vmax, amax, jmax):
+            if type(x) is float or type(x) is int:
+                x = np.full(a.size, float(x))
+            elif not (type(x) is np.ndarray and x.dtype == _F64 and x.shape == shape):
+                return None
+            lim += (x if x.ndim == 1 else x.reshape(-1),)
+        scalar = False
+    if mode == _k.NORMALIZED or a.size == 1:
+        status, breaks, coef = (_k.normalized_scalar if scalar else _k.normalized)(a, b, *lim)
+        if status:
+            return None
+        # built: _Deferred only saves making the arrays read-only until they are first read
+        return _Deferred(breaks.item(-1), shape, "scurve", _built, breaks, coef)
+    status, knots, pieces = (_k.joints_scalar if scalar else _k.joints)(a, b, *lim, mode)
+    if status:
+        return None
+    # the pieces go on one set of knots when the trajectory is first evaluated
+    return _Deferred(knots.item(0, -1), shape, "scurve", _k.union, knots, pieces)
+
+
+def _reference(q0: Any, qf: Any, *, vmax: Any, amax: Any, jmax: Any,
+               sync: str = "normalized") -> Trajectory:
+    """:func:`scurve` in plain Python and numpy: the path without numba, and the reference
+    the compiled planner is tested against."""
     a, _b, h = _checks.joints(q0, qf)
     V, A, J = _limits(a, vmax, amax, jmax)
     if sync not in SYNC_MODES:
