@@ -75,22 +75,23 @@ def solve(fid, Tb, g, qref, tol, sing, B, R4, limit_tol, PF, T, rotmode, tol_r, 
 @njit
 def solve_one(fid, Tb, g, qref, tol, sing, B, R4, limit_tol, PF, T, rotmode, tol_r,  # type: ignore
               dup_tol):
-    """solve() for one target, packed for a cheap return: F (B, n + 2) holds q, rp, rr;
-    I (B, 3) holds status, the limit mask and keep; then why, amount and bad_T."""
-    q, rp, rr, st, why, amount, bad, keep, badT = solve(fid, Tb, g, qref, tol, sing, B, R4,
-                                                        limit_tol, PF, T, rotmode, tol_r,
-                                                        dup_tol)
+    """solve() for one target, Tb and T (4, 4), packed for a cheap return (one array):
+    F (B, n + 5) holds q, rp, rr, then the status, the limit mask and keep (exact small
+    integers as floats); then why, amount and bad_T."""
+    q, rp, rr, st, why, amount, bad, keep, badT = solve(fid, Tb.reshape((1, 4, 4)), g, qref,
+                                                        tol, sing, B, R4, limit_tol, PF,
+                                                        T.reshape((1, 4, 4)), rotmode,
+                                                        tol_r, dup_tol)
     n = R4.shape[1]
     if badT >= 0:
-        return np.empty((0, n + 2)), np.empty((0, 3), dtype=np.int64), 0, 0.0, badT
-    F = np.empty((B, n + 2))
-    I = np.empty((B, 3), dtype=np.int64)
+        return np.empty((0, n + 5)), 0, 0.0, badT
+    F = np.empty((B, n + 5))
     for b in range(B):
         for j in range(n):
             F[b, j] = q[0, b, j]
         F[b, n] = rp[0, b]
         F[b, n + 1] = rr[0, b]
-        I[b, 0] = st[0, b]
-        I[b, 1] = bad[0, b]
-        I[b, 2] = 1 if keep[0, b] else 0
-    return F, I, why[0], amount[0], badT
+        F[b, n + 2] = st[0, b]
+        F[b, n + 3] = bad[0, b]
+        F[b, n + 4] = 1.0 if keep[0, b] else 0.0
+    return F, why[0], amount[0], badT

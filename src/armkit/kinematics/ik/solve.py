@@ -48,6 +48,9 @@ def targets(T: object, check: bool = True) -> tuple[np.ndarray, bool]:
     raises ShapeError / NonFiniteError / ParameterError for anything else (with
     ``check=False`` only for a wrong shape: the caller checks the values, see
     :func:`bad_transform`)."""
+    if (not check and type(T) is np.ndarray and T.shape == (4, 4) and T.dtype == _F64
+            and T.flags.c_contiguous):
+        return T.reshape(1, 4, 4), True     # the common case, as below
     if type(T) is not np.ndarray or T.dtype != _F64:
         try:
             T = real_array(T, "T")
@@ -221,13 +224,17 @@ def ik_all(robot: Robot, T: object, *, q0: object = None, tol: float = DEFAULT_T
         When the robot has no closed form.
     """
     cf = closed_form(robot)
-    A, single = targets(T, check=False)    # values checked in the compiled solve
+    if type(T) is np.ndarray and T.shape == (4, 4) and T.dtype == _F64 and \
+            T.flags.c_contiguous:
+        A, single = T, True                # one pose as it is (the common call)
+    else:
+        A, single = targets(T, check=False)    # values checked in the compiled solve
     tol, rot_tol, limit_tol, singular_tol = _tols(tol, rot_tol, limit_tol, singular_tol)
-    qref = _q0(robot, q0)
+    qref = _one(robot, cf)[-1] if q0 is None else _q0(robot, q0)
     B = len(cf.labels)
     if single:
-        return _all_one(robot, cf, A, qref, tol, rot_tol, limit_tol, singular_tol,
-                        1e-9 if unique else -1.0)
+        return _all_one(robot, cf, A.reshape(4, 4) if A.ndim == 3 else A, qref, tol, rot_tol,
+                        limit_tol, singular_tol, 1e-9 if unique else -1.0)
     q, rp, rr, st, why, amount, bad, _keep = _run_closed(robot, cf, A, qref, tol, rot_tol,
                                                         limit_tol, singular_tol)
     return [_batch(robot, cf.task, cf.solver, q[:, b], rp[:, b], rr[:, b],
@@ -236,36 +243,74 @@ def ik_all(robot: Robot, T: object, *, q0: object = None, tol: float = DEFAULT_T
             for b in range(B)]
 
 
-def _all_one(robot: Robot, cf: ClosedForm, A: np.ndarray, qref: np.ndarray, tol: float,
+_NEW = object.__new__
+_PUT = object.__setattr__
+#: status code as the float solve_one packs it -> IKStatus
+_FSTATUS = {float(s): s for s in IKStatus}
+
+
+def _one(robot: Robot, cf: ClosedForm) -> tuple[Any, ...]:
+    """The per-robot constants of the single-pose ``ik_all`` path, made once and kept in
+    the closed form's ``arrays`` (the robot's compiled record, slot ``closed_form``): the
+    compiled solve's arguments, each branch's record (as the dict of a SOLVED branch),
+    the joint-limit messages (slot ``ik_messages``) and the ``ready`` pose."""
+    ar = cf.arrays
+    one = ar.get("one")
+    if one is None:
+        texts = robot.compiled.derived.ik_messages
+        if texts is None:
+            texts = robot.compiled.slot("ik_messages", dict)
+        need_bare = bool(cf.bare and (ar["use_base"] or ar["use_tool"]))
+        # each branch's record as IKResult._make fills it, for a SOLVED branch (same order)
+        records = tuple({"ok": True, "q": None, "status": IKStatus.SOLVED, "residual": None,
+                         "task": cf.task, "config": lab, "iterations": 0, "message": "",
+                         "solver": cf.solver} for lab in cf.labels)
+        one = ar["one"] = (ar["fid"], cf.geom, len(cf.labels), ar["R4"], ar["PF"],
+                           cf.rotmode, need_bare, ar["binv"], ar["tinv"], ar["use_base"],
+                           ar["use_tool"], robot.n, records, texts,
+                           np.asarray(robot.poses["ready"], dtype=np.float64))
+    return one  # type: ignore[no-any-return]
+
+
+def _all_one(robot: Robot, cf: ClosedForm, T: np.ndarray, qref: np.ndarray, tol: float,
              rot_tol: float, limit_tol: float, singular_tol: float,
              dup_tol: float) -> list[IKResult]:
-    """ik_all for one pose: the compiled solve, then one record per kept branch."""
-    ar = cf.arrays
-    if cf.bare and (ar["use_base"] or ar["use_tool"]):
-        Tb = V.bare(A, ar["binv"], ar["tinv"], ar["use_base"], ar["use_tool"])
-    else:
-        Tb = A
-    F, I, w0, a0, badT = D.solve_one(ar["fid"], Tb, cf.geom, qref, tol, singular_tol,
-                                     len(cf.labels), ar["R4"], limit_tol, ar["PF"], A,
-                                     cf.rotmode, rot_tol, dup_tol)
+    """ik_all for one pose T (4, 4), C-contiguous float64: the compiled solve, then one
+    record per kept branch (built directly: the same records as ``IKResult(...)``, see
+    :meth:`IKResult._make`)."""
+    (fid, geom, B, R4, PF, rotmode, need_bare, binv, tinv, use_base, use_tool, n, labels,
+     texts, _ready) = _one(robot, cf)
+    Tb = V.bare(T.reshape(1, 4, 4), binv, tinv, use_base, use_tool)[0] if need_bare else T
+    F, w0, a0, badT = D.solve_one(fid, Tb, geom, qref, tol, singular_tol, B, R4, limit_tol,
+                                  PF, T, rotmode, rot_tol, dup_tol)
     if badT >= 0:
-        bad_transform(A, badT, True)
-    n = robot.n
-    make, task, labels, solver, stat = IKResult._make, cf.task, cf.labels, cf.solver, _STATUS
-    res = F[:, n:].tolist()
+        bad_transform(T.reshape(1, 4, 4), badT, True)
+    new, put, stat, cls = _NEW, _PUT, _FSTATUS, IKResult
+    ip, ir, ist, imask, ikeep = 0, 1, 2, 3, 4    # columns of F[:, n:]
     out = []
-    for b, (qb, (s, bits, keep), r) in enumerate(zip(F[:, :n], I.tolist(), res)):
-        if not keep:
+    for qb, r, rec in zip(F[:, :n], F[:, n:].tolist(), labels):
+        if not r[ikeep]:
             continue
-        if s == 0:
-            msg = ""
-        elif s == V.JOINT_LIMITS:
-            msg = _limits_text(robot, bits)
-        else:
-            msg = _message(robot, s, w0, a0, qb, r[0], r[1], tol, rot_tol)
-        if s == V.OUT_OF_REACH and qb[0] != qb[0]:
-            qb = None
-        out.append(make(s <= 1, qb, stat[s], (r[0], r[1]), task, labels[b], 0, msg, solver))
+        d = rec.copy()      # the branch's SOLVED record; q, residual (and the rest) set here
+        d["q"] = qb
+        d["residual"] = (r[ip], r[ir])
+        s = r[ist]
+        if s != 0.0:
+            if s == 3.0:    # JOINT_LIMITS: the message kept by joint bit mask
+                msg = texts.get(r[imask])
+                if msg is None:
+                    msg = _limits_text(robot, int(r[imask]))
+            else:
+                si = int(s)
+                msg = _message(robot, si, w0, a0, qb, r[ip], r[ir], tol, rot_tol)
+                if si == V.OUT_OF_REACH and qb[0] != qb[0]:
+                    d["q"] = None
+            d["ok"] = s <= 1.0
+            d["status"] = stat[s]
+            d["message"] = msg
+        o = new(cls)
+        put(o, "__dict__", d)
+        out.append(o)
     return out
 
 
