@@ -115,6 +115,11 @@ def main(argv: list[str] | None = None) -> None:
         assert np.allclose(pin.rnea(m, d, q, qd, qdd), tau, atol=1e-10)
         assert np.allclose(np.triu(pin.crba(m, d, q)), np.triu(r.mass_matrix(q)), atol=1e-10)
         assert np.allclose(pin.aba(m, d, q, qd, tau), qdd, atol=1e-8)
+        # the tool point's Jacobian in world-aligned axes: armkit's base-frame Jacobian
+        tool = m.getFrameId("tool")
+        world = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        assert np.allclose(pin.computeFrameJacobian(m, d, q, tool, world), r.jacobian(q),
+                           atol=1e-10)
     if rtbm is not None:
         rr = rtb_model()
         assert np.allclose(rr.rne(q, qd, qdd), tau, atol=1e-10)
@@ -136,7 +141,7 @@ def main(argv: list[str] | None = None) -> None:
          (lambda: pin.computeGeneralizedGravity(m, d, q)) if pin else None,
          (lambda: rr.gravload(q)) if rtbm else None),
         ("Jacobian (base frame)", lambda: jacobian(r, q), lambda: r.jacobian(q),
-         (lambda: pin.computeJointJacobians(m, d, q)) if pin else None,
+         (lambda: pin.computeFrameJacobian(m, d, q, tool, world)) if pin else None,
          (lambda: rr.jacob0(q)) if rtbm else None),
     ]
     for name, fa, fm, fp, fr in calls:
