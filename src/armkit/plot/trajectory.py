@@ -52,6 +52,7 @@ def joint_profiles(traj: Any, *, samples: int = 400, joints: Sequence[int] | Non
     >>> fig = joint_profiles(cubic(30.0, 75.0, 5.0), unit="deg", jerk=True)
     >>> [ax.get_ylabel() for ax in fig.axes]
     ['position (deg)', 'velocity (deg/s)', 'acceleration (deg/s²)', 'jerk (deg/s³)']
+    >>> import matplotlib.pyplot as plt; plt.close("all")
     """
     from armkit.plot import figure
 
