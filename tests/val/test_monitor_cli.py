@@ -175,11 +175,16 @@ def test_history_goes_where_the_environment_says(tmp_path, monkeypatch):
     assert not hist.exists()
 
 
-def test_the_suite_keeps_history_out_of_home():
+def test_the_suite_keeps_history_out_of_home(tmp_path, monkeypatch):
     import os
 
-    assert os.environ["ARMKIT_VAL_HISTORY"] != ""
-    assert not os.environ["ARMKIT_VAL_HISTORY"].startswith(os.path.expanduser("~") + "/.")
+    pytest.importorskip("readline")
+    monkeypatch.setenv("HOME", str(tmp_path))         # as if tmp_path were the real home
+    hist = os.environ["ARMKIT_VAL_HISTORY"]           # set by tests/conftest.py
+    lines = iter(["SPEED 40", "QUIT"])
+    Monitor().loop(lambda prompt: next(lines), lambda s: None)
+    assert not (tmp_path / ".armkit_val_history").exists()
+    assert os.path.isfile(hist) and not hist.startswith(str(tmp_path))
 
 
 def test_val_refuses_a_missing_or_broken_program_file(tmp_path, capsys):

@@ -18,7 +18,8 @@ import os
 import sys
 from typing import Any
 
-from armkit.cli._common import add_unit_flags, help_text, print_json
+from armkit.cli._common import add_unit_flags, display_units, help_text, print_json
+from armkit.units import joints_to_display
 from armkit.errors import CellError, UnknownNameError
 
 EXIT_OK, EXIT_BAD = 0, 2
@@ -115,8 +116,9 @@ def cmd_points(args: argparse.Namespace) -> int:
                     rev = [lk.revolute for lk in cell.robot(loc.robot).links]
                 except UnknownNameError:
                     rev = [True] * loc.joints.size
-            js = None if loc.joints is None or rev is None else _fmt(
-                loc.joints, [A if r else L for r in rev])
+            js = None if loc.joints is None or rev is None else [
+                round(float(x), 9) + 0.0
+                for x in joints_to_display(loc.joints, rev, **display_units(args))]
             rows.append({"name": loc.name, "kind": loc.kind,
                          "trans": None if loc.trans is None else _fmt(loc.trans,
                                                                        [L] * 3 + [A] * 3),
