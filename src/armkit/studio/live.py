@@ -21,9 +21,9 @@ import bisect
 import enum
 import threading
 import time as _time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -39,6 +39,8 @@ FRAME_RATE = 36.0
 RATES = (0.25, 0.5, 1.0, 2.0, 4.0)
 #: simulated seconds the unpaced mode runs per iteration when the program does not wait
 UNPACED_CHUNK = 0.5
+
+T = TypeVar("T")
 
 
 class RunState(enum.Enum):
@@ -92,11 +94,7 @@ class Timeline:
 
     def key_at(self, t: float) -> Keyframe | None:
         """The cell's state that holds at time ``t``: the first keyframe at or after it."""
-        if not self.keys:
-            return None
-        times = [k.time for k in self.keys]
-        i = bisect.bisect_left(times, t - 1e-9)
-        return self.keys[min(i, len(self.keys) - 1)]
+        return first_ending(self.keys, [k.time for k in self.keys], t)
 
     def line_at(self, t: float) -> int:
         """The program line running at time ``t``: that of the first piece of the run
@@ -116,11 +114,21 @@ def line_at(lines: list[tuple[float, int]], t: float) -> int:
     >>> line_at([(1.0, 3), (2.5, 4)], 0.5), line_at([(1.0, 3), (2.5, 4)], 9)
     (3, 4)
     """
-    if not lines:
-        return 0
-    times = [x[0] for x in lines]
+    entry = first_ending(lines, [x[0] for x in lines], t)
+    return 0 if entry is None else entry[1]
+
+
+def first_ending(items: Sequence[T], times: Sequence[float], t: float) -> T | None:
+    """The first of ``items`` (ending at ``times``, ascending) that ends at or after
+    ``t``: the last one after the end; None for no items.
+
+    >>> first_ending("abc", [1.0, 2.0, 3.0], 1.5), first_ending("abc", [1.0, 2.0, 3.0], 9)
+    ('b', 'c')
+    """
+    if not items:
+        return None
     i = bisect.bisect_left(times, t - 1e-9)
-    return lines[min(i, len(lines) - 1)][1]
+    return items[min(i, len(items) - 1)]
 
 
 def interp_q(t: np.ndarray, q: np.ndarray, when: float) -> np.ndarray:
@@ -226,12 +234,7 @@ class LiveRun:
             self._anchor = (self.display_time, self.clock())
             self._next_frame = self.clock()
             self.state = RunState.RUNNING
-            if self._thread is None:
-                self.wall_start = self.clock()
-                self._thread = threading.Thread(target=self._loop, name="armkit-studio-run",
-                                                daemon=True)
-                self._thread.start()
-            self._wake.notify_all()
+            self._go()
 
     def pause(self) -> None:
         """Stop at the display time (the machine stops at its next boundary)."""
@@ -250,12 +253,16 @@ class LiveRun:
             self._pause = True
             self._steps += 1
             self.state = RunState.PAUSED
-            if self._thread is None:
-                self.wall_start = self.clock()
-                self._thread = threading.Thread(target=self._loop, name="armkit-studio-run",
-                                                daemon=True)
-                self._thread.start()
-            self._wake.notify_all()
+            self._go()
+
+    def _go(self) -> None:
+        """Start the run's thread (the first time) and wake it (with the lock held)."""
+        if self._thread is None:
+            self.wall_start = self.clock()
+            self._thread = threading.Thread(target=self._loop, name="armkit-studio-run",
+                                            daemon=True)
+            self._thread.start()
+        self._wake.notify_all()
 
     def stop(self) -> None:
         """End the run where the display is (the arm stays where the controller is)."""
@@ -397,17 +404,12 @@ class LiveRun:
 
     def current_line(self) -> int:
         """The program line running at the display time."""
-        if not self.lines:
-            return 0
-        i = bisect.bisect_left(self._line_times, self.display_time - 1e-9)
-        return self.lines[min(i, len(self.lines) - 1)][1]
+        entry = first_ending(self.lines, self._line_times, self.display_time)
+        return 0 if entry is None else entry[1]
 
     def current_key(self) -> Keyframe | None:
         """The cell's state at the display time (parts, gripper)."""
-        if not self.keys:
-            return None
-        i = bisect.bisect_left(self._key_times, self.display_time - 1e-9)
-        return self.keys[min(i, len(self.keys) - 1)]
+        return first_ending(self.keys, self._key_times, self.display_time)
 
     def _finish(self, state: RunState) -> None:
         self.state = state
