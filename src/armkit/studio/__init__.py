@@ -3,9 +3,15 @@
 The studio's logic is plain Python and lives here, apart from the web page:
 
 * :mod:`~armkit.studio.session`: :class:`StudioSession`, one session that several browser
-  tabs watch (one holds control): the arm, its cell store, the pendant (sliders, jogs,
-  the tool handle's IK, the closed-form branches, HERE / touch-up / record / play back),
-  the program editor (check, run live, pause, step, stop, inputs) and the run's timeline;
+  tabs watch (one holds control), made of parts, each in the module that owns it:
+  :mod:`~armkit.studio.state` (the shared state, the listeners, the control holder),
+  :mod:`~armkit.studio.reply` (the answer to a request), :mod:`~armkit.studio.view` (tool
+  pose, readout, scene state), :mod:`~armkit.studio.jogging` (sliders, jogs, the tool
+  handle's IK, the closed-form branches), :mod:`~armkit.studio.teaching` (HERE /
+  touch-up / record / play back on the SQLite cell), :mod:`~armkit.studio.editor` (the
+  program's text, load, save, check), :mod:`~armkit.studio.runs` (run live, pause, step,
+  stop, inputs, the run's view) and :mod:`~armkit.studio.replay` (the last run's
+  timeline and plot series);
 * :mod:`~armkit.studio.live`: the live run, paced to the wall clock on the resumable
   machine (:mod:`armkit.program.machine`), and its timeline;
 * :mod:`~armkit.studio.readout`: the pose readout (mm, VAL's O, A, T, RPY, configuration);
