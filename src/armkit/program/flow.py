@@ -47,6 +47,7 @@ class FlowInstructions(ProgramState):
         self.pc = target
 
     def _end_of_routine(self) -> None:
+        """Return to the caller, or (in the routine the cycle runs) end the cycle."""
         if self.stack:
             self._return()
         else:
@@ -68,10 +69,7 @@ class FlowInstructions(ProgramState):
         self.pc = i.target
 
     def x_Return(self, i: isa.Return) -> None:
-        if self.stack:
-            self._return()
-        else:
-            raise CycleEnd
+        self._end_of_routine()
 
     def x_EndBlock(self, i: isa.EndBlock) -> None:
         if self.stack:

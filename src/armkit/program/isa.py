@@ -12,7 +12,9 @@ with its labels and named blocks; a :class:`Unit` is a set of routines.
 For a new language: compile its syntax to a :class:`Unit` of these instructions, check it
 with :func:`armkit.program.checker.check_unit`, run it with
 :class:`armkit.program.machine.Machine`. A new kind of instruction is a frozen dataclass
-here plus an ``x_<ClassName>`` method on ``Machine`` (the dispatch finds it by name).
+here plus an ``x_<ClassName>`` method on ``Machine`` (the dispatch finds it by name), in
+the module that owns its kind (:mod:`~armkit.program.motion`,
+:mod:`~armkit.program.signals`, :mod:`~armkit.program.flow`).
 
 >>> r = Routine("MAIN", (Delay(1, 1, "DELAY 2", Const(1, 7, 2.0)),), {}, {})
 >>> Unit({"MAIN": r}, "MAIN").main.code[0].seconds.value
