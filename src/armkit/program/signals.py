@@ -26,6 +26,8 @@ class SignalInstructions(ProgramState):
     """The I/O instructions (a part of :class:`armkit.program.machine.Machine`)."""
 
     def signal_state(self, n: float, e: isa.Expr) -> bool:
+        """True when input ``n`` (of expression ``e``) is on (off for a negative
+        number): the function ``SIG``."""
         ch = self._channel(n, e)
         return bool(self.ctl.input(abs(ch))) == (ch > 0)
 

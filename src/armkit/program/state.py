@@ -66,9 +66,11 @@ class ProgramState:
 
     # ------------------------------------------------------------- services for Evaluator
     def here(self) -> np.ndarray:
+        """World pose (4, 4) of the tool now (the location function ``HERE``)."""
         return np.asarray(self.ctl.pose)
 
     def time(self) -> float:
+        """Simulated time now (s; the function ``TIMER``)."""
         return float(self.ctl.time)
 
     def pose_of(self, q: np.ndarray) -> np.ndarray:
