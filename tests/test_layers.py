@@ -32,7 +32,7 @@ RANK = {
     "controller": 7,
     "program": 8, "pendant": 8,
     "val": 9, "aml": 9, "studies": 9, "export": 9,
-    "cli": 10, "plot": 10, "studio": 10,
+    "cli": 10, "plot": 10, "studio": 10, "__main__": 10,
 }
 #: layers of the same rank that still may not import each other (STYLE.md: the front ends
 #: "never import each other")

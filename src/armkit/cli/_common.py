@@ -113,12 +113,61 @@ def shown(values: Any, rel: float = 1e-12) -> np.ndarray:
 
 
 def help_text(doc: str | None) -> str:
-    """A module docstring as ``--help`` text: reST inline-literal marks dropped.
+    """A module docstring as ``--help`` text: reST inline-literal marks and roles dropped.
 
     >>> help_text("``armkit cell``: the store")
     'armkit cell: the store'
+    >>> help_text("see :func:`armkit.model.urdf.robot_from_urdf`")
+    'see armkit.model.urdf.robot_from_urdf'
     """
-    return (doc or "").replace("``", "")
+    import re
+
+    text = re.sub(r":[a-z]+:`~?([^`]+)`", r"\1", doc or "")
+    return text.replace("``", "")
+
+
+def mm_text(metres: float) -> str:
+    """A length in metres as millimetres with one decimal, never ``-0.0``.
+
+    >>> mm_text(-1e-8), mm_text(0.01234), mm_text(-0.0021)
+    ('0.0 mm', '12.3 mm', '-2.1 mm')
+    """
+    return f"{round(metres * 1e3, 1) + 0.0:.1f} mm"
+
+
+def cell_hint(cell: Any, message: str) -> str:
+    """A hint to add to an error about an undefined location when no ``--cell`` was given
+    (a newcomer's most common cause), else ``""``.
+
+    >>> cell_hint(None, "line 8, col 10: undefined location INTER")
+    ' (no --cell given: the locations come from a work cell, e.g. --cell examples/cells/pick_and_place.yaml)'
+    >>> cell_hint("cell.yaml", "line 8, col 10: undefined location INTER")
+    ''
+    """
+    if cell is not None or "undefined location" not in message:
+        return ""
+    return (" (no --cell given: the locations come from a work cell, e.g. --cell "
+            "examples/cells/pick_and_place.yaml)")
+
+
+def units_hint(robot: Any, q: Any, args: argparse.Namespace) -> str:
+    """A hint for joint values outside the limits that look like degrees or millimetres
+    given without ``--deg`` / ``--mm``, else ``""``.
+
+    >>> from armkit.models import get
+    >>> ns = argparse.Namespace(deg=False, mm=False)
+    >>> units_hint(get("puma560"), [0, 90, -90, 0, 0, 0], ns)
+    ' (the values are read as radians: did you mean --deg?)'
+    """
+    qa = np.asarray(q, dtype=float)
+    types = robot.joint_types
+    deg = not args.deg and any(t == "R" and abs(x) > 2 * math.pi for t, x in zip(types, qa))
+    mm = not args.mm and any(t == "P" and abs(x) > 10.0 for t, x in zip(types, qa))
+    if not (deg or mm):
+        return ""
+    units = " and ".join(u for u, on in (("radians", deg), ("metres", mm)) if on)
+    flags = " and ".join(f for f, on in (("--deg", deg), ("--mm", mm)) if on)
+    return f" (the values are read as {units}: did you mean {flags}?)"
 
 
 def _plain(o: Any) -> Any:

@@ -15,7 +15,7 @@ import math
 import sys
 from typing import Any
 
-from armkit.cli._common import print_json
+from armkit.cli._common import cell_hint, help_text, mm_text, print_json
 from armkit.errors import ValError
 
 EXIT_OK, EXIT_FAULT, EXIT_BAD = 0, 1, 2
@@ -31,7 +31,7 @@ def clearance_table(clearances: Any) -> str:
     """
     lines = [f"{'line':>4}  {'time (s)':>8}  {'motion':<10}  {'clearance':>9}  nearest"]
     for c in clearances:
-        clear = "-" if not math.isfinite(c.clearance) else f"{c.clearance * 1e3 + 0.0:.1f} mm"
+        clear = "-" if not math.isfinite(c.clearance) else mm_text(c.clearance)
         row = (f"{c.line:>4}  {c.start:>8.2f}  {c.what:<10}  {clear:>9}  {c.nearest}")
         if c.hit is not None:
             h = c.hit
@@ -62,7 +62,8 @@ def cmd_check(args: argparse.Namespace) -> int:
             s.load(read_source(args.program))
             result = s.execute()
     except ValError as e:
-        print(f"armkit: error: {args.program}: {e}", file=sys.stderr)
+        print(f"armkit: error: {args.program}: {e}{cell_hint(args.cell, str(e))}",
+              file=sys.stderr)
         return EXIT_BAD
     hits = [c for c in result.clearances if c.hit is not None]
     finite = [c.clearance for c in result.clearances if math.isfinite(c.clearance)]
@@ -73,7 +74,7 @@ def cmd_check(args: argparse.Namespace) -> int:
                     "error": None if result.error is None else str(result.error)})
     else:
         print(clearance_table(result.clearances))
-        least = f"{min(finite) * 1e3:.1f} mm" if finite else "-"
+        least = mm_text(min(finite)) if finite else "-"
         print(f"{len(result.clearances)} motions, {len(hits)} colliding; smallest clearance "
               f"{least}")
         if result.error is not None:
@@ -90,7 +91,7 @@ def register(subparsers: Any) -> None:
     """Add the ``check`` sub-command."""
     p = subparsers.add_parser("check", help="clearance of every motion of a program "
                               "(collisions with obstacles, parts, the arm itself)",
-                              description=__doc__,
+                              description=help_text(__doc__),
                               formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("program", help="VAL program file (.val) or AML program file (.aml)")
     p.add_argument("--robot", default=None, help="zoo name or robot file (default: the "

@@ -27,7 +27,7 @@ def cmd_export(args: argparse.Namespace) -> int:
     >>> main(["export", "DELAY 1", "--to", "cobol"])
     2
     """
-    from armkit.cli._common import print_json
+    from armkit.cli._common import cell_hint, print_json
     from armkit.errors import ArmkitInputError, ExportError
     from armkit.export import export
 
@@ -37,7 +37,8 @@ def cmd_export(args: argparse.Namespace) -> int:
         if args.json:
             print_json({"ok": False, "error": {"message": str(e), "line": getattr(
                 e, "line", 0), "reason": e.reason if isinstance(e, ExportError) else str(e)}})
-        print(f"armkit: error: {args.program}: {e}", file=sys.stderr)
+        print(f"armkit: error: {args.program}: {e}{cell_hint(args.cell, str(e))}",
+              file=sys.stderr)
         return EXIT_BAD
     if args.json:
         print_json({"ok": True, "language": r.language, "robot": r.robot,
@@ -61,8 +62,10 @@ COMMANDS = ("export",)
 
 def register(subparsers: Any) -> None:
     """Add the ``export`` sub-command."""
+    from armkit.cli._common import help_text
+
     p = subparsers.add_parser("export", help="export a checked VAL/AML program to URScript, "
-                              "RAPID or KRL", description=__doc__,
+                              "RAPID or KRL", description=help_text(__doc__),
                               formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("program", help="VAL (.val) or AML (.aml) program file")
     p.add_argument("--to", required=True, help="target language: urscript, rapid or krl")

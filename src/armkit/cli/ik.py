@@ -76,12 +76,18 @@ def _ik(args: argparse.Namespace) -> int:
     robot = get_robot(args.robot)
     try:
         task = closed_form(robot).task
+        has_closed_form = True
     except Exception:  # noqa: BLE001 - no closed form: numeric
         task = ("x", "y", "z", "rx", "ry", "rz")
+        has_closed_form = False
     T, oriented = _target(args, task)
     q0 = joints_in(robot, args.q0, args) if args.q0 else None
     pos_only = not oriented and any(c.startswith("r") for c in task)
     if args.all:
+        if not has_closed_form:
+            raise ParameterError(f"--all lists the closed-form branches, and {robot.name} has "
+                                 "no closed form (it is solved numerically): drop --all, or "
+                                 "give --q0 to choose the solution near it")
         if pos_only:
             raise ParameterError(f"--all needs an orientation (roll pitch yaw): {robot.name} "
                                  f"controls its tool orientation")
@@ -105,9 +111,10 @@ def _ik(args: argparse.Namespace) -> int:
                               "angle": "deg" if args.deg else "rad"},
                     "results": [_row(robot, r, args) for r in results]})
         return 0 if ok else 1
+    hint = _units_hint(args)
     if not results:
         print(f"{robot.name}: no solution: the target is out of reach (try without --all for "
-              f"by how much)")
+              f"by how much)" + (f"; {hint}" if hint.startswith("lengths") else ""))
         return 1
     unit_a = "deg" if args.deg else "rad"
     unit_l = "mm" if args.mm else "m"
@@ -124,7 +131,31 @@ def _ik(args: argparse.Namespace) -> int:
         msg = _message(robot, r, args)
         if msg:
             print(f"  {msg}")
+    if hint and (not ok or hint.startswith("angles")):
+        print(f"note: {hint}")
     return 0 if ok else 1
+
+
+def _units_hint(args: argparse.Namespace) -> str:
+    """A note for a pose typed in millimetres without --mm (a position component beyond
+    10 m) or in degrees without --deg (an angle beyond 2 pi rad), else ``""``.
+
+    >>> ns = argparse.Namespace(pose=["400", "200", "300", "0", "180", "0"], mm=False,
+    ...                         deg=True)
+    >>> _units_hint(ns)
+    'lengths are read as metres: did you mean --mm?'
+    >>> _units_hint(argparse.Namespace(pose=["0.4", "0.2", "0.3", "0", "180", "0"],
+    ...                                mm=False, deg=False))
+    'angles are read as radians (180 rad is 28.6 turns): did you mean --deg?'
+    """
+    v = numbers(args.pose, "pose")
+    if not args.mm and v.size and abs(v[:3]).max() > 10.0:
+        return "lengths are read as metres: did you mean --mm?"
+    if not args.deg and v.size == 6 and abs(v[3:]).max() > 2 * math.pi:
+        big = float(v[3:][abs(v[3:]).argmax()])
+        return (f"angles are read as radians ({big:g} rad is "
+                f"{abs(big) / (2 * math.pi):.1f} turns): did you mean --deg?")
+    return ""
 
 
 #: the sub-commands this module registers (read from the source by armkit.cli, which

@@ -6,8 +6,8 @@ from typing import Any
 
 import numpy as np
 
-from armkit.cli._common import (add_unit_flags, get_robot, joints_in, pose_out, print_json,
-                                robot_command, shown)
+from armkit.cli._common import (add_unit_flags, get_robot, joints_in, limits_message, numbers,
+                                pose_out, print_json, robot_command, shown, units_hint)
 
 
 def _robots(args: argparse.Namespace) -> int:
@@ -83,6 +83,7 @@ def _fk(args: argparse.Namespace) -> int:
 
         raise ParameterError(f"fk needs {robot.n} joint values for {robot.name} (or --symbolic)")
     q = joints_in(robot, args.q, args)
+    args_q = numbers(args.q, "joint values")      # as typed, for the units hint
     T = robot.fk(q)
     out: dict[str, Any] = pose_out(T, args)
     out["robot"] = robot.name
@@ -102,7 +103,8 @@ def _fk(args: argparse.Namespace) -> int:
                        (f"ZYZ o,a,t ({A})", "zyz")):
         print(f"{label + ':':<17}" + ", ".join(f"{v:.6f}" for v in shown(out[key])))
     if not out["within_limits"]:
-        print("note: q is outside the joint limits")
+        which = limits_message(robot, q, args) or "q is outside the joint limits"
+        print(f"note: {which}{units_hint(robot, np.asarray(args_q, dtype=float), args)}")
     return 0
 
 

@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from armkit.cli._common import print_json
+from armkit.cli._common import cell_hint, help_text, print_json
 from armkit.errors import ValError
 
 EXIT_OK, EXIT_FAULT, EXIT_BAD = 0, 1, 2
@@ -216,7 +216,8 @@ def _run(args: argparse.Namespace, st: Any) -> int:
     except ValError as e:
         if args.json:
             print_json({"ok": False, "status": "error", "error": _error_json(e)})
-        print(f"armkit: error: {args.program}: {e}", file=sys.stderr)
+        print(f"armkit: error: {args.program}: {e}{cell_hint(args.cell, str(e))}",
+              file=sys.stderr)
         return EXIT_BAD
     run_id = save_run(st, s, result, name, text) if st is not None else None
     if args.plot:
@@ -253,7 +254,7 @@ COMMANDS = ("run",)
 def register(subparsers: Any) -> None:
     """Add the ``run`` sub-command."""
     p = subparsers.add_parser("run", help="run a VAL program on the simulated controller",
-                              description=__doc__,
+                              description=help_text(__doc__),
                               formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("program", help="VAL program file (.val) or AML program file (.aml), or "
                    "the name of a program stored in the SQLite --cell")

@@ -10,8 +10,9 @@ the cell). ROBOT defaults to the cell's robot, else the PUMA 560.
 (HERE, touch-up, record) writes to the SQLite cell, or to ``--store FILE`` (created with
 the YAML cell imported), or else to a temporary cell that is lost when the studio ends.
 
-Exit status: 0 after Ctrl-C; 2 for a cell, robot or program that cannot be read, a port
-in use, or a missing ``web`` extra (all before any server starts).
+Exit status: 0 after Ctrl-C or a SIGTERM (kill PID; the temporary cell is removed either
+way); 2 for a cell, robot or program that cannot be read, a port in use, or a missing
+``web`` extra (all before any server starts).
 """
 from __future__ import annotations
 
@@ -67,17 +68,24 @@ def cmd_studio(args: argparse.Namespace) -> int:
     except ArmkitError as e:
         session.close()
         return bad(str(e))
+    import signal
+
+    def stop(signum: int, frame: Any) -> None:   # a kill ends it as Ctrl-C does: cleaned up
+        raise KeyboardInterrupt
+
+    before = signal.signal(signal.SIGTERM, stop)
     try:
         print(f"armkit studio: {session.robot.name} at {app.url}  (Ctrl-C ends)")
         if session.temporary_store:
-            print(f"armkit studio: taught points go to a temporary cell "
-                  f"({session.store_path}); give --cell cell.db or --store cell.db to keep "
-                  "them")
+            where = getattr(session.store, "filename", session.store_path)
+            print(f"armkit studio: taught points go to a temporary cell ({where}); give "
+                  "--cell cell.db or --store cell.db to keep them")
         sys.stdout.flush()
         serve(app)
     except KeyboardInterrupt:
         pass
     finally:
+        signal.signal(signal.SIGTERM, before)
         app.close()
         session.close()
     return EXIT_OK

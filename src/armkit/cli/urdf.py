@@ -14,7 +14,7 @@ import argparse
 import os
 from typing import Any
 
-from armkit.cli._common import print_json
+from armkit.cli._common import help_text, print_json
 
 
 def _import(args: argparse.Namespace) -> int:
@@ -57,7 +57,7 @@ COMMANDS = ("import-urdf",)
 def register(sub: Any) -> None:
     """Add the ``import-urdf`` sub-command."""
     p = sub.add_parser("import-urdf", help="convert a URDF to an armkit robot file",
-                       description=__doc__.split("\n\n", 1)[1] if __doc__ else None)
+                       description=help_text(__doc__.split("\n\n", 1)[1] if __doc__ else None))
     p.add_argument("file", help="the URDF file")
     p.add_argument("-o", "--output", required=True, help="robot file to write (.yaml/.toml)")
     p.add_argument("--base", default=None, metavar="LINK", help="first link of the chain "

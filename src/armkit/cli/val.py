@@ -13,6 +13,8 @@ import argparse
 import os
 from typing import Any
 
+from armkit.cli._common import help_text
+
 
 def cmd_val(args: argparse.Namespace) -> int:
     from armkit.errors import ParameterError
@@ -52,7 +54,7 @@ COMMANDS = ("val",)
 def register(subparsers: Any) -> None:
     """Add the ``val`` sub-command."""
     p = subparsers.add_parser("val", help="the VAL monitor (interactive prompt)",
-                              description=__doc__,
+                              description=help_text(__doc__),
                               formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("programs", nargs="*", help="VAL files to LOAD first")
     p.add_argument("--robot", default=None, help="zoo name or robot file")

@@ -47,16 +47,40 @@ class MotionLimits:
     qd_max: np.ndarray
     qdd_max: np.ndarray
     defaulted: tuple[int, ...]
+    #: the 1-based joints that took the default speed / the default acceleration
+    speed_defaulted: tuple[int, ...] | None = None
+    accel_defaulted: tuple[int, ...] | None = None
 
     def note(self) -> str:
-        """One line for a run log or ``armkit show`` ("" when no joint took a default)."""
+        """One line for a run log or ``armkit show`` ("" when no joint took a default). It
+        names what was missing: a robot read from a URDF has speed limits but no
+        acceleration limits.
+
+        >>> import numpy as np
+        >>> print(MotionLimits(np.ones(2), np.ones(2), (1, 2), (), (1, 2)).note())
+        J1, J2 have no acceleration limits: using armkit's defaults (revolute 2 rad/s^2; prismatic 1 m/s^2)
+        """
         if not self.defaulted:
             return ""
         js = ", ".join(f"J{j}" for j in self.defaulted)
         r, p = DEFAULT_QD_MAX, DEFAULT_QDD_MAX
-        return (f"{js} {'has' if len(self.defaulted) == 1 else 'have'} no speed/acceleration "
-                f"limits: using armkit's defaults (revolute {r['R']:g} rad/s, {p['R']:g} "
-                f"rad/s^2; prismatic {r['P']:g} m/s, {p['P']:g} m/s^2)")
+        speed = self.defaulted if self.speed_defaulted is None else self.speed_defaulted
+        accel = self.defaulted if self.accel_defaulted is None else self.accel_defaulted
+        if set(speed) == set(self.defaulted) and set(accel) == set(self.defaulted):
+            return (f"{js} {'has' if len(self.defaulted) == 1 else 'have'} no "
+                    f"speed/acceleration limits: using armkit's defaults (revolute "
+                    f"{r['R']:g} rad/s, {p['R']:g} rad/s^2; prismatic {r['P']:g} m/s, "
+                    f"{p['P']:g} m/s^2)")
+        parts = []
+        for what, joints, unit_r, unit_p, table in (
+                ("speed", speed, "rad/s", "m/s", r), ("acceleration", accel, "rad/s^2",
+                                                       "m/s^2", p)):
+            if joints:
+                names = ", ".join(f"J{j}" for j in joints)
+                parts.append(f"{names} {'has' if len(joints) == 1 else 'have'} no {what} "
+                             f"limits: using armkit's defaults (revolute {table['R']:g} "
+                             f"{unit_r}; prismatic {table['P']:g} {unit_p})")
+        return "; ".join(parts)
 
 
 def motion_limits(robot: Robot) -> MotionLimits:
@@ -73,7 +97,9 @@ def motion_limits(robot: Robot) -> MotionLimits:
             qdd[j] = DEFAULT_QDD_MAX[t]
     qd.setflags(write=False)
     qdd.setflags(write=False)
-    return MotionLimits(qd, qdd, tuple(int(j) + 1 for j in np.flatnonzero(bad_v | bad_a)))
+    return MotionLimits(qd, qdd, tuple(int(j) + 1 for j in np.flatnonzero(bad_v | bad_a)),
+                        tuple(int(j) + 1 for j in np.flatnonzero(bad_v)),
+                        tuple(int(j) + 1 for j in np.flatnonzero(bad_a)))
 
 
 __all__ = ["DEFAULT_QDD_MAX", "DEFAULT_QD_MAX", "MotionLimits", "motion_limits"]

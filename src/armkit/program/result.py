@@ -94,12 +94,12 @@ class RunResult:
 
         >>> import armkit.val
         >>> print(armkit.val.run("DELAY 1.5").summary().splitlines()[0])
-        completed in 1.50 s (simulated), 1 instructions
+        completed in 1.50 s (simulated), 1 instruction
         """
         from armkit.program.locations import describe
 
         head = (f"{self.status.value} in {self.time:.2f} s (simulated), "
-                f"{self.instructions} instructions")
+                f"{self.instructions} instruction{'' if self.instructions == 1 else 's'}")
         lines = [head]
         lines.append("tool at " + describe(self.pose, "R"))
         for name, p in self.parts.items():

@@ -1,0 +1,105 @@
+"""What a newcomer meets on the first day: the README's commands run as written, and the usual
+mistakes (degrees without --deg, millimetres without --mm, no --cell, --all on an arm
+without a closed form) get a message that says what to do."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from armkit.cli import command_modules, main
+
+ROOT = Path(__file__).resolve().parents[2]
+EX = ROOT / "examples"
+
+
+def test_python_dash_m_armkit_runs_the_cli():
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    p = subprocess.run([sys.executable, "-m", "armkit", "robots"], capture_output=True,
+                       text=True, env=env, timeout=300, check=False)
+    assert p.returncode == 0, p.stderr
+    assert "puma560" in p.stdout
+
+
+@pytest.mark.parametrize("command", sorted(command_modules()))
+def test_help_shows_no_rest_markup(command, capsys):
+    words = command.split()
+    with pytest.raises(SystemExit) as e:
+        main([*words, "--help"])
+    assert e.value.code == 0
+    out = capsys.readouterr().out
+    assert "``" not in out and ":func:" not in out, out
+
+
+def test_fk_in_degrees_without_deg_names_the_joints_and_the_flag(capsys):
+    assert main(["fk", "puma560", "0", "90", "-90", "0", "0", "0"]) == 0
+    out = capsys.readouterr().out
+    assert "joint 2 = 90 rad is outside its limits" in out
+    assert "did you mean --deg?" in out
+    assert main(["fk", "puma560", "0", "90", "-90", "0", "0", "0", "--deg"]) == 0
+    assert "note:" not in capsys.readouterr().out
+
+
+def test_fk_in_millimetres_without_mm_names_the_flag(capsys):
+    assert main(["fk", "scara", "0", "0", "100", "0"]) == 0
+    out = capsys.readouterr().out
+    assert "joint 3 = 100 m is outside its limits" in out and "did you mean --mm?" in out
+
+
+def test_ik_in_millimetres_without_mm_names_the_flag(capsys):
+    assert main(["ik", "puma560", "400", "200", "300", "0", "180", "0", "--deg"]) == 1
+    assert "did you mean --mm?" in capsys.readouterr().out
+    assert main(["ik", "puma560", "400", "200", "300", "0", "180", "0", "--deg",
+                 "--all"]) == 1
+    assert "did you mean --mm?" in capsys.readouterr().out
+
+
+def test_ik_in_degrees_without_deg_names_the_flag(capsys):
+    # 180 rad is a valid angle, so this solves: the note says how it was read
+    assert main(["ik", "puma560", "0.4", "0.2", "0.3", "0", "180", "0"]) == 0
+    assert "did you mean --deg?" in capsys.readouterr().out
+    assert main(["ik", "puma560", "0.4", "0.2", "0.3", "0", "3.1416", "0"]) == 0
+    assert "note:" not in capsys.readouterr().out
+
+
+def test_ik_all_on_an_arm_without_closed_form_says_drop_all(capsys):
+    assert main(["ik", "panda", "0.4", "0.2", "0.5", "0", "3.1416", "0", "--all"]) == 2
+    err = capsys.readouterr().err
+    assert "drop --all" in err and "robot.ik" not in err
+
+
+def test_show_of_a_urdf_robot_says_only_acceleration_is_defaulted(capsys):
+    # the URDF gives velocity limits (shown in the table), not accelerations
+    assert main(["show", "kr16"]) == 0
+    out = capsys.readouterr().out
+    assert "no acceleration limits" in out and "speed/acceleration" not in out
+
+
+def test_run_without_cell_says_where_locations_come_from(capsys):
+    prog = str(EX / "val" / "pick_and_place.val")
+    for cmd in (["run", prog], ["check", prog], ["export", prog, "--to", "krl"]):
+        assert main(cmd) == 2
+        err = capsys.readouterr().err
+        assert "undefined location INTER" in err and "no --cell given" in err, cmd
+    cell = str(EX / "cells" / "pick_and_place.yaml")
+    assert main(["run", "nowhere.val", "--cell", cell]) == 2
+    assert "no --cell" not in capsys.readouterr().err
+
+
+def test_run_summary_counts_one_instruction(tmp_path, capsys):
+    prog = tmp_path / "one.val"
+    prog.write_text("DELAY 0.5\n")
+    assert main(["run", str(prog)]) == 0
+    assert "(simulated), 1 instruction\n" in capsys.readouterr().out
+
+
+def test_check_prints_no_negative_zero(capsys):
+    # fixtures.val sets the block down on the table: a clearance of -1e-8 m or so
+    code = main(["check", str(EX / "val" / "fixtures.val"), "--cell",
+                 str(EX / "cells" / "fixtures.yaml")])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "-0.0 mm" not in out and "0.0 mm" in out
