@@ -103,3 +103,18 @@ def test_check_prints_no_negative_zero(capsys):
     out = capsys.readouterr().out
     assert code == 0
     assert "-0.0 mm" not in out and "0.0 mm" in out
+
+
+def test_a_misspelt_robot_gets_a_suggestion(capsys):
+    assert main(["fk", "pumma560", "0", "0", "0", "0", "0", "0"]) == 2
+    err = capsys.readouterr().err
+    assert "did you mean puma560?" in err and len(err.strip().splitlines()) == 1
+
+
+def test_import_urdf_missing_mesh_advice_names_the_flags(tmp_path, capsys):
+    pytest.importorskip("yourdfpy")
+    urdf = ROOT / "src" / "armkit" / "models" / "data" / "urdf" / "ur5" / "ur5_robot.urdf"
+    assert main(["import-urdf", str(urdf), "-o", str(tmp_path / "ur5.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert "--collision-only" in err and "--no-meshes" in err
+    assert "meshes=False" not in err and "package_dirs=" not in err

@@ -18,7 +18,7 @@ from armkit.cli._common import help_text, print_json
 
 
 def _import(args: argparse.Namespace) -> int:
-    from armkit.errors import ParameterError
+    from armkit.errors import MeshNotFoundError, ParameterError
     from armkit.model.files import save_robot
     from armkit.model.urdf import robot_from_urdf
 
@@ -31,9 +31,12 @@ def _import(args: argparse.Namespace) -> int:
         raise ParameterError(f"-o: cannot write {out!r}: folder {folder!r} does not exist")
     meshes: bool | str = False if args.no_meshes else ("collision" if args.collision_only
                                                       else True)
-    robot = robot_from_urdf(args.file, base_link=args.base, tip_link=args.tip,
-                            package_dirs=args.package_dir or (), meshes=meshes,
-                            name=args.name, link_radii=args.link_radii)
+    try:
+        robot = robot_from_urdf(args.file, base_link=args.base, tip_link=args.tip,
+                                package_dirs=args.package_dir or (), meshes=meshes,
+                                name=args.name, link_radii=args.link_radii)
+    except MeshNotFoundError as e:
+        raise MeshNotFoundError(_cli_advice(str(e))) from None
     save_robot(robot, out, length="mm" if args.mm else "m", angle="deg" if args.deg else "rad")
     info = robot.urdf
     assert info is not None
@@ -47,6 +50,21 @@ def _import(args: argparse.Namespace) -> int:
     print(f"wrote {out}: {robot.n} joints ({robot.joint_types}), {len(info.shapes)} shapes, "
           f"{len(info.capsules)} capsules")
     return 0
+
+
+def _cli_advice(message: str) -> str:
+    """A mesh error's advice in the command's own flags (the library's names its
+    parameters).
+
+    >>> _cli_advice("mesh 'b.stl' not found; searched: /x/b.stl (add its folder with "
+    ...             "package_dirs=[...] or ARMKIT_PACKAGE_PATH, or load with meshes=False)")
+    "mesh 'b.stl' not found; searched: /x/b.stl (add its folder with --package-dir DIR or ARMKIT_PACKAGE_PATH; --collision-only leaves out visual meshes that are not found, --no-meshes converts without meshes)"
+    """
+    return message.replace(
+        "(add its folder with package_dirs=[...] or ARMKIT_PACKAGE_PATH, or load with "
+        "meshes=False)", "(add its folder with --package-dir DIR or ARMKIT_PACKAGE_PATH; "
+        "--collision-only leaves out visual meshes that are not found, --no-meshes converts "
+        "without meshes)")
 
 
 #: the sub-commands this module registers (read from the source by armkit.cli, which

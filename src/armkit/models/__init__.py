@@ -63,12 +63,21 @@ def get(name: str) -> "Robot":
     Traceback (most recent call last):
     ...
     armkit.errors.UnknownNameError: unknown robot 'r2d2'; the zoo has: planar2, cartesian3, cylindrical3, spherical3, scara, elbow3, elbow3_offset, puma560, stanford, panda, ur5, ur10, iiwa14, kr16
+    >>> get("pumma560")
+    Traceback (most recent call last):
+    ...
+    armkit.errors.UnknownNameError: unknown robot 'pumma560' (did you mean puma560?); the zoo has: ...
     """
     if not isinstance(name, str):
         raise UnknownNameError(f"robot name must be a string, got {name!r}")
     key = name.strip().lower().replace("-", "_")
     if key not in names():
-        raise UnknownNameError(f"unknown robot {name!r}; the zoo has: {', '.join(names())}")
+        import difflib
+
+        near = difflib.get_close_matches(key, names(), n=1)
+        hint = f" (did you mean {near[0]}?)" if near else ""
+        raise UnknownNameError(f"unknown robot {name!r}{hint}; the zoo has: "
+                               f"{', '.join(names())}")
     return _load(key)
 
 
