@@ -118,3 +118,12 @@ def test_import_urdf_missing_mesh_advice_names_the_flags(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "--collision-only" in err and "--no-meshes" in err
     assert "meshes=False" not in err and "package_dirs=" not in err
+
+
+def test_show_prints_no_round_off_and_names_the_joint_units(capsys):
+    assert main(["show", "ur5"]) == 0
+    out = capsys.readouterr().out
+    assert "e-10" not in out and "e-1" not in out.split("ready pose")[0]
+    assert "qlim (deg)" in out and "qd_max (deg/s)" in out
+    assert main(["show", "scara"]) == 0
+    assert "qd_max (deg/s | m/s)" in capsys.readouterr().out
