@@ -127,3 +127,30 @@ def test_show_prints_no_round_off_and_names_the_joint_units(capsys):
     assert "qlim (deg)" in out and "qd_max (deg/s)" in out
     assert main(["show", "scara"]) == 0
     assert "qd_max (deg/s | m/s)" in capsys.readouterr().out
+
+
+def test_reach_plot_labels_do_not_overlap():
+    # armkit study reach --plot: the first slice's colour-bar label ran into the second
+    # slice's y label (a few pixels apart); a tenth of an inch between them reads well
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from armkit.models import get
+    from armkit.plot.studies import plot_reachability
+    from armkit.studies import reachability
+
+    m = reachability(get("cylindrical3"), voxel=0.2, bounds=((-1, 1), (-1, 1), (0, 2)))
+    fig = plot_reachability(m)
+    try:
+        fig.canvas.draw()
+        r = fig.canvas.get_renderer()
+        plots = [ax for ax in fig.axes if ax.get_title()]
+        bars = [ax for ax in fig.axes if not ax.get_title()]
+        label_of_bar = bars[0].yaxis.label.get_window_extent(r)
+        label_of_next = plots[1].yaxis.label.get_window_extent(r)
+        gap = label_of_next.x0 - label_of_bar.x1
+        assert gap >= 0.1 * fig.dpi, (label_of_bar, label_of_next)
+    finally:
+        plt.close(fig)

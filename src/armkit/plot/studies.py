@@ -39,7 +39,7 @@ def plot_reachability(m: ReachabilityMap, *, slices: Sequence[tuple[str, float]]
     ['cylindrical3: z = 1 m', 'cylindrical3: y = 0 m']
     >>> import matplotlib.pyplot as plt; plt.close(fig)
     """
-    fig: Any = figure(figsize=(5.5 * len(slices), 4.8))
+    fig: Any = figure(figsize=(5.5 * len(slices), 4.8), layout="constrained")  # room for the colour bars
     what = "mean manipulability" if manipulability else "share of orientations reached"
     for k, (axis, value) in enumerate(slices):
         ax = fig.add_subplot(1, len(slices), k + 1)
