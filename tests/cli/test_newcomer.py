@@ -154,3 +154,26 @@ def test_reach_plot_labels_do_not_overlap():
         assert gap >= 0.1 * fig.dpi, (label_of_bar, label_of_next)
     finally:
         plt.close(fig)
+
+
+def test_a_run_of_an_unstored_program_shows_no_python_none(tmp_path, capsys):
+    db = str(tmp_path / "c.db")
+    prog = tmp_path / "one.val"
+    prog.write_text("DELAY 0.1\n")
+    assert main(["cell", "init", "--cell", db]) == 0
+    assert main(["run", str(prog), "--cell", db]) == 0
+    capsys.readouterr()
+    assert main(["cell", "runs", "1", "--cell", db]) == 0
+    out = capsys.readouterr().out
+    assert "None" not in out and out.startswith("run 1: MAIN v- on puma560: ok")
+
+
+def test_teach_joints_beyond_the_limits_is_a_refused_motion(tmp_path):
+    # docs/teach.md: a refused motion prints FAULT, the script goes on, exit status 1
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    code = "import sys; from armkit.cli import main; sys.exit(main(sys.argv[1:]))"
+    p = subprocess.run([sys.executable, "-c", code, "teach", "puma560", "--cell",
+                        str(tmp_path / "c.db")], input="joints 0 300 -90 0 0 0\nhere A\n",
+                       capture_output=True, text=True, env=env, timeout=600, check=False)
+    assert p.returncode == 1, p.stderr
+    assert p.stdout.startswith("FAULT JOINT_LIMIT") and "A taught" in p.stdout

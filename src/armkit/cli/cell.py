@@ -199,7 +199,8 @@ def cmd_runs(args: argparse.Namespace) -> int:
         print_json(data)
         return EXIT_OK
     if isinstance(data, dict):
-        print(f"run {data['id']}: {data['program']} v{data['version']} on {data['robot']}: "
+        version = data["version"] or "-"          # a run of a program the cell does not hold
+        print(f"run {data['id']}: {data['program']} v{version} on {data['robot']}: "
               f"{'ok' if data['ok'] else 'FAULT ' + str(data['error'])} "
               f"({data['samples']} samples, saved {data['saved_at']})")
         for e in data["log"]:

@@ -6,8 +6,18 @@ from typing import Any
 
 import numpy as np
 
-from armkit.cli._common import (add_unit_flags, get_robot, joints_in, limits_message, numbers,
-                                pose_out, print_json, robot_command, shown, units_hint)
+from armkit.cli._common import (
+    add_unit_flags,
+    get_robot,
+    joints_in,
+    limits_message,
+    numbers,
+    pose_out,
+    print_json,
+    robot_command,
+    shown,
+    units_hint,
+)
 
 
 def _robots(args: argparse.Namespace) -> int:
