@@ -177,3 +177,31 @@ def test_teach_joints_beyond_the_limits_is_a_refused_motion(tmp_path):
                        capture_output=True, text=True, env=env, timeout=600, check=False)
     assert p.returncode == 1, p.stderr
     assert p.stdout.startswith("FAULT JOINT_LIMIT") and "A taught" in p.stdout
+
+
+def test_run_animation_tick_labels_do_not_run_together():
+    # armkit run --animate: a 6 x 5.6 inch frame at 80 dpi; the x tick labels of the 3D
+    # view ran into each other ("-0.8-0.6-0.4-0.2") at matplotlib's default density
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from armkit.models import get
+    from armkit.plot.animate import _Scene
+
+    puma = get("puma560")
+    scene = _Scene(puma, puma.pose("ready"), view="3d", title=None, gripper=None,
+                   size=(6.0, 5.6), dpi=80, trace=False, path_xyz=None, elev=25.0,
+                   azim=-60.0)
+    try:
+        scene.fig.canvas.draw()
+        r = scene.fig.canvas.get_renderer()
+        for axis in (scene.ax.xaxis, scene.ax.yaxis, scene.ax.zaxis):
+            lo, hi = sorted(axis.get_view_interval())
+            boxes = [t.label1.get_window_extent(r) for t in axis.get_major_ticks()
+                     if t.label1.get_text() and lo <= t.get_loc() <= hi]
+            clash = [(a, b) for a, b in zip(boxes, boxes[1:]) if a.overlaps(b)]
+            assert len(boxes) >= 3 and not clash, clash
+    finally:
+        plt.close(scene.fig)

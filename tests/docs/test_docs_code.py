@@ -14,9 +14,9 @@ import pytest
 DOCS = Path(__file__).resolve().parents[2] / "docs"
 EXAMPLES = DOCS.parent / "examples"
 #: every page with Python blocks (reference pages too: a newcomer copies from them all)
-PAGES = ["index.md", "conventions.md", "errors.md", "plotting.md", "urdf.md", "aml.md",
-         "cell.md", "collision.md", "dynamics.md", "export.md", "metrics.md", "scaling.md",
-         "store.md", "studio.md", "teach.md", "trajectory.md", "val.md",
+PAGES = ["../README.md", "index.md", "conventions.md", "errors.md", "plotting.md", "urdf.md",
+         "aml.md", "cell.md", "collision.md", "dynamics.md", "export.md", "metrics.md",
+         "scaling.md", "store.md", "studio.md", "teach.md", "trajectory.md", "val.md",
          *sorted(p.relative_to(DOCS).as_posix() for p in (DOCS / "lectures").glob("*.md"))]
 BLOCK = re.compile(r"^```python\n(.*?)^```", re.DOTALL | re.MULTILINE)
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE

@@ -49,6 +49,7 @@ def test_show_states_the_defaults(tmp_path, capsys):
     Robot.from_dh(ROWS, name="mine").save(str(path))
     assert main(["show", str(path)]) == 0
     out = capsys.readouterr().out
-    assert "no speed/acceleration limits" in out and "0.25 m/s" in out
+    assert "J1, J3 have no speed limits" in out and "0.25 m/s" in out
+    assert "J1, J2, J3 have no acceleration limits" in out
     assert main(["show", "puma560"]) == 0
     assert "armkit's defaults" not in capsys.readouterr().out

@@ -168,6 +168,11 @@ class _Scene:
             ax = self.fig.add_subplot(1, 1, 1, projection="3d")
             self.drawing = draw_robot(robot, q0, ax=ax, gripper=gripper)
             ax.view_init(elev=elev, azim=azim)
+            from matplotlib.ticker import MaxNLocator
+
+            # a small frame: at matplotlib's default density the x tick labels run together
+            for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+                axis.set_major_locator(MaxNLocator(5))
         self.ax = ax
         # the title on the first line, right-aligned: the left column holds the clock, the
         # program line and the state, which must never run into it
