@@ -205,3 +205,15 @@ def test_run_animation_tick_labels_do_not_run_together():
             assert len(boxes) >= 3 and not clash, clash
     finally:
         plt.close(scene.fig)
+
+
+@pytest.mark.parametrize("argv,flag", [
+    (["ik", "puma560", "0.4", "0.2", "0.3", "0", "3.1416", "0", "--q0", "0", "0", "0"],
+     "--q0"),
+    (["simulate", "puma560", "--target", "0", "0"], "--target"),
+    (["traj", "line", "puma560", "--q0", "1", "2", "--to", "0.3", "0", "1", "--duration",
+      "1"], "--q0")])
+def test_a_wrong_number_of_joint_values_names_the_option(argv, flag, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert f"{flag}: puma560 has 6 joints; got" in err

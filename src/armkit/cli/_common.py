@@ -42,12 +42,24 @@ def numbers(values: Sequence[str], what: str) -> np.ndarray:
     return np.array(out)
 
 
-def joints_in(robot: Any, values: Sequence[str], args: argparse.Namespace) -> np.ndarray:
+def joints_in(robot: Any, values: Sequence[str], args: argparse.Namespace,
+              flag: str | None = None) -> np.ndarray:
     """Joint values from the command line in SI: --deg converts revolute joints, --mm
-    converts prismatic joints."""
-    q = numbers(values, "joint values")
+    converts prismatic joints. ``flag`` (``"--q0"``) names the option they came from in
+    an error.
+
+    >>> from armkit.models import get
+    >>> joints_in(get("puma560"), ["0", "0"], argparse.Namespace(deg=False, mm=False),
+    ...           "--q0")
+    Traceback (most recent call last):
+    ...
+    armkit.errors.ParameterError: --q0: puma560 has 6 joints; got 2 joint values
+    """
+    where = f"{flag}: " if flag else ""
+    q = numbers(values, f"{where}joint values")
     if q.shape != (robot.n,):
-        raise ParameterError(f"{robot.name} has {robot.n} joints; got {q.size} joint values")
+        raise ParameterError(f"{where}{robot.name} has {robot.n} joints; got {q.size} joint "
+                             "values")
     for i, lk in enumerate(robot.links):
         if lk.revolute and args.deg:
             q[i] = math.radians(q[i])
@@ -140,7 +152,8 @@ def cell_hint(cell: Any, message: str) -> str:
     (a newcomer's most common cause), else ``""``.
 
     >>> cell_hint(None, "line 8, col 10: undefined location INTER")
-    ' (no --cell given: the locations come from a work cell, e.g. --cell examples/cells/pick_and_place.yaml)'
+    ' (no --cell given: the locations come from a work cell, e.g. --cell
+    examples/cells/pick_and_place.yaml)'
     >>> cell_hint("cell.yaml", "line 8, col 10: undefined location INTER")
     ''
     """

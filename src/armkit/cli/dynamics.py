@@ -153,7 +153,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
     robot = get_robot(args.robot)
     output_file(args.plot)
-    q0 = joints_in(robot, args.q0, args) if args.q0 else np.array(robot.poses["ready"])
+    q0 = joints_in(robot, args.q0, args, "--q0") if args.q0 else np.array(robot.poses["ready"])
     qd0 = _rates_in(robot, args.qd0, args, "--qd0")
     torque: Any = None
     if args.hold and args.target:
@@ -161,7 +161,8 @@ def _simulate(args: argparse.Namespace) -> int:
     if args.hold:
         torque = robot.gravity_torque(q0)
     elif args.target:
-        torque = PDGravity(robot, joints_in(robot, args.target, args), kp=args.kp, kd=args.kd)
+        target = joints_in(robot, args.target, args, "--target")
+        torque = PDGravity(robot, target, kp=args.kp, kd=args.kd)
     steps = args.t_end / args.dt if args.dt > 0 else 0.0
     progress = _Progress() if steps >= LONG_RUN_STEPS else None
     run = armkit.simulate(robot, q0, qd0, t_end=args.t_end, dt=args.dt, torque=torque,

@@ -81,7 +81,7 @@ def _ik(args: argparse.Namespace) -> int:
         task = ("x", "y", "z", "rx", "ry", "rz")
         has_closed_form = False
     T, oriented = _target(args, task)
-    q0 = joints_in(robot, args.q0, args) if args.q0 else None
+    q0 = joints_in(robot, args.q0, args, "--q0") if args.q0 else None
     pos_only = not oriented and any(c.startswith("r") for c in task)
     if args.all:
         if not has_closed_form:

@@ -200,7 +200,7 @@ def _target_q(args: argparse.Namespace, robot: Any) -> np.ndarray:
         raise ParameterError("repeatability: give the target as --pose X Y Z [R P Y] or as "
                              "--q q1 ... qn (one of them)")
     if args.q is not None:
-        return joints_in(robot, args.q, args)
+        return joints_in(robot, args.q, args, "--q")
     v = numbers(args.pose, "--pose")
     if v.size not in (3, 6):
         raise ParameterError(f"--pose: expected X Y Z or X Y Z ROLL PITCH YAW, got {v.size} "

@@ -152,7 +152,7 @@ def _line(args: argparse.Namespace) -> int:
 
     robot = get_robot(args.robot)
     output_file(args.plot)
-    q0 = joints_in(robot, args.q0, args) if args.q0 else np.asarray(robot.pose("ready"))
+    q0 = joints_in(robot, args.q0, args, "--q0") if args.q0 else np.asarray(robot.pose("ready"))
     T0 = robot.fk(q0)
     T1 = T0.copy()
     L = 1e-3 if args.mm else 1.0

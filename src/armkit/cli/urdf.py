@@ -58,7 +58,9 @@ def _cli_advice(message: str) -> str:
 
     >>> _cli_advice("mesh 'b.stl' not found; searched: /x/b.stl (add its folder with "
     ...             "package_dirs=[...] or ARMKIT_PACKAGE_PATH, or load with meshes=False)")
-    "mesh 'b.stl' not found; searched: /x/b.stl (add its folder with --package-dir DIR or ARMKIT_PACKAGE_PATH; --collision-only leaves out visual meshes that are not found, --no-meshes converts without meshes)"
+    "mesh 'b.stl' not found; searched: /x/b.stl (add its folder with --package-dir DIR or
+    ARMKIT_PACKAGE_PATH; --collision-only leaves out visual meshes that are not found,
+    --no-meshes converts without meshes)"
     """
     return message.replace(
         "(add its folder with package_dirs=[...] or ARMKIT_PACKAGE_PATH, or load with "
