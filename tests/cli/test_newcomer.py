@@ -217,3 +217,16 @@ def test_a_wrong_number_of_joint_values_names_the_option(argv, flag, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert f"{flag}: puma560 has 6 joints; got" in err
+
+
+def test_a_fault_is_said_once(tmp_path, capsys):
+    cell = tmp_path / "far.yaml"
+    cell.write_text("armkit_cell: 1\nrobot: puma560\nunits: {length: mm, angle: deg}\n"
+                    "locations:\n  FAR: [2500, 0, 500, 0, 180, 0]\n")
+    prog = tmp_path / "far.val"
+    prog.write_text("MOVE FAR\n")
+    assert main(["run", str(prog), "--cell", str(cell)]) == 1
+    cap = capsys.readouterr()
+    both = cap.out + cap.err
+    assert both.count("cannot be reached") == 1, both
+    assert "armkit: fault: line 1" in cap.err and cap.out.startswith("fault in 0.00 s")

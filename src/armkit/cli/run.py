@@ -236,7 +236,9 @@ def _run(args: argparse.Namespace, st: Any) -> int:
     else:
         for t, ln, typed in result.typed:
             print(f"{t:8.2f} s  line {ln}: {typed}")
-        print(result.summary())
+        # a fault is said once, on standard error below, not also in the summary
+        said = f"error: {result.error}" if result.error is not None else None
+        print("\n".join(x for x in result.summary().splitlines() if x != said))
         if run_id is not None:
             print(f"saved as run {run_id} of {name} in {args.cell}")
     if not result.ok:
