@@ -230,3 +230,13 @@ def test_a_fault_is_said_once(tmp_path, capsys):
     both = cap.out + cap.err
     assert both.count("cannot be reached") == 1, both
     assert "armkit: fault: line 1" in cap.err and cap.out.startswith("fault in 0.00 s")
+
+
+def test_repeatability_gives_every_length_its_unit(capsys):
+    assert main(["repeatability", "puma560", "--q", "0", "45", "-180", "0", "45", "0",
+                 "--deg", "--bits", "12", "--sigma", "0.005", "--mm", "--trials", "5"]) == 0
+    out = capsys.readouterr().out
+    import re
+
+    for label in ("|A - D| =", "half-count bound", "(l =", "S_l ="):
+        assert re.search(re.escape(label) + r" [-0-9.e]+ mm", out), (label, out)

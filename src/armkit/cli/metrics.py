@@ -261,13 +261,13 @@ def _repeatability(args: argparse.Namespace) -> int:
     print(f"repeatability of {robot.name}: {res.trials} visits, bits {list(res.bits)}, "
           f"seed {res.seed}")
     print(f"  desired D     [{fmt(out['D'])}] {L}")
-    print(f"  achievable A  [{fmt(out['A'])}] {L}  (|A - D| = {out['control_error']:.6g}, "
-          f"half-count bound {out['bound']:.6g})")
+    print(f"  achievable A  [{fmt(out['A'])}] {L}  (|A - D| = {out['control_error']:.6g} {L}, "
+          f"half-count bound {out['bound']:.6g} {L})")
     print(f"  mean of R     [{fmt(out['mean'])}] {L}")
     print(f"  accuracy (ISO AP)       {out['accuracy']:.6g} {L}")
     print(f"  repeatability +-r_p     {out['repeatability']:.6g} {L}")
-    print(f"  ISO RP = l + 3 S_l      {out['RP']:.6g} {L}  (l = {out['l_mean']:.6g}, "
-          f"S_l = {out['S_l']:.6g})")
+    print(f"  ISO RP = l + 3 S_l      {out['RP']:.6g} {L}  (l = {out['l_mean']:.6g} {L}, "
+          f"S_l = {out['S_l']:.6g} {L})")
     if args.plot:
         print(f"plot written to {args.plot}")
     return 0
