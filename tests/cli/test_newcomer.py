@@ -240,3 +240,9 @@ def test_repeatability_gives_every_length_its_unit(capsys):
 
     for label in ("|A - D| =", "half-count bound", "(l =", "S_l ="):
         assert re.search(re.escape(label) + r" [-0-9.e]+ mm", out), (label, out)
+
+
+def test_study_says_where_its_plot_went(tmp_path, capsys):
+    png = tmp_path / "reach.png"
+    assert main(["study", "reach", "planar2", "--voxel", "0.5", "--plot", str(png)]) == 0
+    assert f"plot written to {png}" in capsys.readouterr().out and png.exists()

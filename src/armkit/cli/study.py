@@ -79,6 +79,8 @@ def _reach(args: argparse.Namespace) -> int:
     s["backend"] = engine_options(args)["backend"]
     if out:
         s["output"] = out
+    if args.plot:
+        s["plot"] = args.plot
     if args.json:
         print_json(s)
         return 0
@@ -91,6 +93,8 @@ def _reach(args: argparse.Namespace) -> int:
     print(f"  mean share reached {s['mean_fraction_reached']:.3f}")
     if out:
         print(f"  written to {out}")
+    if args.plot:
+        print(f"  plot written to {args.plot}")
     return 0
 
 
@@ -141,6 +145,8 @@ def _place(args: argparse.Namespace) -> int:
         s["output"] = out
     if written:
         s["cell_written"] = written
+    if args.plot:
+        s["plot"] = args.plot
     if args.json:
         print_json(s)
     else:
@@ -158,6 +164,8 @@ def _place(args: argparse.Namespace) -> int:
             print(f"  robot_mount written to {written}")
         if out:
             print(f"  written to {out}")
+        if args.plot:
+            print(f"  plot written to {args.plot}")
     p.raise_if_failed()
     return 0
 
