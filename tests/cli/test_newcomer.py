@@ -246,3 +246,17 @@ def test_study_says_where_its_plot_went(tmp_path, capsys):
     png = tmp_path / "reach.png"
     assert main(["study", "reach", "planar2", "--voxel", "0.5", "--plot", str(png)]) == 0
     assert f"plot written to {png}" in capsys.readouterr().out and png.exists()
+
+
+def test_configuration_labels_read_shoulder_elbow_wrist_everywhere(tmp_path, capsys):
+    # as armkit ik and VAL write them (RIGHTY ABOVE NOFLIP), not sorted alphabetically
+    db = str(tmp_path / "c.db")
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    code = "import sys; from armkit.cli import main; sys.exit(main(sys.argv[1:]))"
+    p = subprocess.run([sys.executable, "-c", code, "teach", "puma560", "--cell", db],
+                       input="joints 20 30 -150 10 60 0\nhere PICK\nshow\n",
+                       capture_output=True, text=True, env=env, timeout=600, check=False)
+    assert p.returncode == 0, p.stderr
+    assert "deg  RIGHTY ABOVE FLIP" in p.stdout, p.stdout
+    assert main(["cell", "points", "--cell", db]) == 0
+    assert "RIGHTY ABOVE FLIP" in capsys.readouterr().out

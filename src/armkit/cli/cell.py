@@ -19,8 +19,8 @@ import sys
 from typing import Any
 
 from armkit.cli._common import add_unit_flags, display_units, help_text, print_json
-from armkit.units import joints_to_display
 from armkit.errors import CellError, UnknownNameError
+from armkit.units import joints_to_display
 
 EXIT_OK, EXIT_BAD = 0, 2
 
@@ -106,6 +106,8 @@ def cmd_points(args: argparse.Namespace) -> int:
     L = 1e3 if args.mm else 1.0
     A = 180.0 / math.pi if args.deg else 1.0
     lu, au = ("mm" if args.mm else "m"), ("deg" if args.deg else "rad")
+    from armkit.kinematics.ik.labels import ordered
+
     with _open(args) as cell:
         locs = cell.locations()
         rows = []
@@ -122,7 +124,7 @@ def cmd_points(args: argparse.Namespace) -> int:
             rows.append({"name": loc.name, "kind": loc.kind,
                          "trans": None if loc.trans is None else _fmt(loc.trans,
                                                                        [L] * 3 + [A] * 3),
-                         "joints": js, "config": sorted(loc.config), "robot": loc.robot,
+                         "joints": js, "config": ordered(loc.config), "robot": loc.robot,
                          "taught_by": loc.taught_by, "taught_at": loc.taught_at})
     if args.json:
         print_json({"units": {"length": lu, "angle": au}, "locations": rows})

@@ -32,6 +32,7 @@ import numpy as np
 
 from armkit.controller.targets import JointTarget, PoseTarget
 from armkit.errors import ArmkitError, ControllerFault, ParameterError, UnknownNameError
+from armkit.kinematics.ik.labels import ordered
 from armkit.pendant.result import PendantResult, PendantStatus
 from armkit.store import CellStore, Location, PathPoint, RecordingInfo
 from armkit.units import joints_to_display
@@ -536,7 +537,7 @@ class Pendant:
              f"{self.angular_step * A:g} {au}  speed {self.speed:g}%  t={self.time:.2f} s{rec}"),
             f"joints ({au}/{lu}): {joints}",
             (f"tool: x={pos[0]:.2f} y={pos[1]:.2f} z={pos[2]:.2f} {lu}  o={oat[0]:.2f} "
-             f"a={oat[1]:.2f} t={oat[2]:.2f} {au}  {' '.join(sorted(self.config))}"),
+             f"a={oat[1]:.2f} t={oat[2]:.2f} {au}  {' '.join(ordered(self.config))}"),
         ]
         pts = self._points()
         lines.append(f"path {self.path_name}: " + (", ".join(
