@@ -1,7 +1,8 @@
-"""The Python blocks of the documentation pages run, in order, one namespace per page, in a
-scratch folder that sees the repository's ``examples/`` (the pages use those paths, as a
-reader in a checkout does). A block written as an interactive session (``>>>`` lines) is
-run as a doctest: its printed results must match."""
+"""The Python blocks (python and pycon fences) of README.md and the documentation pages
+run, in order, one namespace per page, in a scratch folder that sees the repository's
+``examples/`` (the pages use those paths, as a reader in a checkout does). A block written
+as an interactive session (``>>>`` lines) is run as a doctest: its printed results must
+match."""
 from __future__ import annotations
 
 import doctest
@@ -15,10 +16,10 @@ DOCS = Path(__file__).resolve().parents[2] / "docs"
 EXAMPLES = DOCS.parent / "examples"
 #: every page with Python blocks (reference pages too: a newcomer copies from them all)
 PAGES = ["../README.md", "index.md", "conventions.md", "errors.md", "plotting.md", "urdf.md",
-         "aml.md", "cell.md", "collision.md", "dynamics.md", "export.md", "metrics.md",
+         "aml.md", "cell.md", "collision.md", "dynamics.md", "export.md", "ik.md", "metrics.md",
          "scaling.md", "store.md", "studio.md", "teach.md", "trajectory.md", "val.md",
          *sorted(p.relative_to(DOCS).as_posix() for p in (DOCS / "lectures").glob("*.md"))]
-BLOCK = re.compile(r"^```python\n(.*?)^```", re.DOTALL | re.MULTILINE)
+BLOCK = re.compile(r"^```(?:python|pycon)\n(.*?)^```", re.DOTALL | re.MULTILINE)
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 
 
