@@ -260,3 +260,12 @@ def test_configuration_labels_read_shoulder_elbow_wrist_everywhere(tmp_path, cap
     assert "deg  RIGHTY ABOVE FLIP" in p.stdout, p.stdout
     assert main(["cell", "points", "--cell", db]) == 0
     assert "RIGHTY ABOVE FLIP" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("argv,near", [(["robot"], "robots"), (["study", "rech"], "reach"),
+                                       (["cell", "point"], "points")])
+def test_a_misspelt_command_gets_a_suggestion(argv, near, capsys):
+    with pytest.raises(SystemExit) as e:
+        main(argv)
+    assert e.value.code == 2
+    assert f"did you mean {near!r}?" in capsys.readouterr().err

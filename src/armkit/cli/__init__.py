@@ -22,7 +22,32 @@ EXIT_OK, EXIT_NO_SOLUTION, EXIT_BAD_INPUT = 0, 1, 2
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:  # argparse exits 2 on bad input, as we want
         self.print_usage(sys.stderr)
-        self.exit(EXIT_BAD_INPUT, f"armkit: error: {message}\n")
+        self.exit(EXIT_BAD_INPUT, f"armkit: error: {_suggest(message)}\n")
+
+
+_CHOICE = re.compile(r"invalid choice: '([^']*)' \(choose from (.*)\)$")
+
+
+def _suggest(message: str) -> str:
+    """argparse's message for an unknown sub-command, with the nearest one suggested
+    (Python 3.11's argparse does not).
+
+    >>> _suggest("argument COMMAND: invalid choice: 'robot' (choose from 'fk', 'robots')")
+    "argument COMMAND: invalid choice: 'robot'; did you mean 'robots'? (choose from 'fk',
+    'robots')"
+    >>> _suggest("argument COMMAND: invalid choice: 'help' (choose from 'fk', 'robots')")
+    "argument COMMAND: invalid choice: 'help'; armkit --help lists the commands (choose from
+    'fk', 'robots')"
+    """
+    import difflib
+
+    m = _CHOICE.search(message)
+    if m is None:
+        return message
+    word, choices = m.group(1), re.findall(r"'([^']*)'", m.group(2))
+    near = difflib.get_close_matches(word, choices, n=1)
+    hint = f"did you mean {near[0]!r}?" if near else "armkit --help lists the commands"
+    return message[:m.start()] + f"invalid choice: {word!r}; {hint} (choose from {m.group(2)})"
 
 
 _COMMANDS = re.compile(r"^COMMANDS = \(([^)]*)\)", re.MULTILINE)
