@@ -269,3 +269,10 @@ def test_a_misspelt_command_gets_a_suggestion(argv, near, capsys):
         main(argv)
     assert e.value.code == 2
     assert f"did you mean {near!r}?" in capsys.readouterr().err
+
+
+def test_plot_to_a_gif_points_to_animate(tmp_path, capsys):
+    prog = str(EX / "val" / "pick_and_place.val")
+    cell = str(EX / "cells" / "pick_and_place.yaml")
+    assert main(["run", prog, "--cell", cell, "--plot", str(tmp_path / "p.gif")]) == 2
+    assert "--animate" in capsys.readouterr().err

@@ -248,7 +248,9 @@ def output_file(path: str | None, flag: str = "--plot") -> str | None:
     if ext not in formats:
         known = ", ".join(formats[:-1]) + " or " + formats[-1]
         got = f"unknown format {ext!r}" if ext else "no file extension"
-        raise ParameterError(f"{flag}: cannot write {path!r}: {got}; use {known}")
+        more = (" (animations: armkit run --animate OUT.gif)"
+                if flag != "--animate" and ext in ANIMATION_FORMATS else "")
+        raise ParameterError(f"{flag}: cannot write {path!r}: {got}; use {known}{more}")
     if ext == ".mp4":
         import shutil
 
