@@ -16,18 +16,9 @@ from typing import Any
 import numpy as np
 
 from armkit.export.vendor import rapid_confdata
-from armkit.export.writer import Job, Writer, absolute_position, cval, deg, fmt
+from armkit.export.writer import Job, Writer, cval, deg, fmt
 from armkit.program import isa
-from armkit.program import locations as L
 from armkit.spatial import r2q
-
-
-class _Q:
-    """The joints of a run (a motion record's one field the writers read)."""
-
-    def __init__(self, q: np.ndarray) -> None:
-        self.q = q
-
 
 __all__ = ["RapidWriter", "write_rapid"]
 
@@ -45,65 +36,38 @@ class RapidWriter(Writer):
     targets_in_world = True
     comment = "!"
     max_name = 32
+    joint_prefix = "j"
+    cmp_ops = _CMP
+    pow_fn = "Pow"
+    here_pose = "CRobT(\\Tool:=tArmkit \\WObj:=wArmkit)"
+    here_joints = "CJointT()"
+    joint_tmp = "jTmp"
+    pose_tmp = "pTmp"
+    while_open = "WHILE {} DO"
+    config_note = "held by the confdata of the next targets"
+    end_line = "EXIT;"
+    return_line = "RETURN;"
 
     def reserved(self) -> set[str]:
         return _RESERVED
 
+    def assign(self, lhs: str, rhs: str) -> str:
+        return f"{lhs} := {rhs};"
+
     # ---------------------------------------------------------------- expressions
-    def num(self, e: isa.Expr) -> str:
-        if isinstance(e, isa.Const):
-            if isinstance(e.value, bool):
-                return "1" if e.value else "0"
-            if isinstance(e.value, str):
-                raise self.fail(e, "a string in a number")
-            return fmt(e.value)
-        if isinstance(e, isa.Real):
-            return self.ident(e.name)
-        if isinstance(e, isa.Fn):
-            if e.name in _NUM_FN:
-                return f"{_NUM_FN[e.name]}({', '.join(self.num(a) for a in e.args)})"
-            if e.name == "INT":
-                return f"Trunc({self.num(e.args[0])})"
-            if e.name == "PI":
-                return "pi"
-            raise self.fail(e, f"{e.name}() has no translation")
-        if isinstance(e, isa.Op):
-            if e.op == "NEG":
-                return f"-{self.atom(e.args[0])}"
-            if e.op in ("+", "-", "*", "/"):
-                return f"{self.atom(e.args[0])} {e.op} {self.atom(e.args[1])}"
-            if e.op == "^":
-                return f"Pow({self.num(e.args[0])}, {self.num(e.args[1])})"
-            raise self.fail(e, f"the operator {e.op} in a number has no translation")
-        raise self.fail(e, "this expression has no translation")
+    def num_fn(self, e: isa.Fn) -> str:
+        if e.name in _NUM_FN:
+            return f"{_NUM_FN[e.name]}({', '.join(self.num(a) for a in e.args)})"
+        if e.name == "INT":
+            return f"Trunc({self.num(e.args[0])})"
+        if e.name == "PI":
+            return "pi"
+        raise self.fail(e, f"{e.name}() has no translation")
 
     def neg(self, e: isa.Expr) -> str:
         if isinstance(e, isa.Const) and isinstance(e.value, (int, float)):
             return fmt(-float(e.value))
         return f"-({self.num(e)})"
-
-    def atom(self, e: isa.Expr) -> str:
-        s = self.num(e)
-        return f"({s})" if isinstance(e, isa.Op) and e.op != "NEG" else s
-
-    def truth(self, e: isa.Expr) -> str:
-        if isinstance(e, isa.Op) and e.op in _CMP:
-            return f"{self.atom(e.args[0])} {_CMP[e.op]} {self.atom(e.args[1])}"
-        if isinstance(e, isa.Op) and e.op in ("AND", "OR"):
-            return f"({self.truth(e.args[0])}) {e.op} ({self.truth(e.args[1])})"
-        if isinstance(e, isa.Op) and e.op == "NOT":
-            return self.not_(self.truth(e.args[0]))
-        if isinstance(e, isa.Fn) and e.name == "SIG":
-            return self.and_([self.sig_test(a, None) for a in e.args])
-        if isinstance(e, isa.Const) and isinstance(e.value, bool):
-            return "TRUE" if e.value else "FALSE"
-        return f"{self.atom(e)} <> 0"
-
-    def not_(self, s: str) -> str:
-        return f"NOT ({s})"
-
-    def and_(self, parts: list[str]) -> str:
-        return " AND ".join(f"({p})" for p in parts) if len(parts) > 1 else parts[0]
 
     def sig_test(self, e: isa.Expr, state: bool | None) -> str:
         port, on = self.const_signal(e, state)
@@ -122,7 +86,10 @@ class RapidWriter(Writer):
         return (f"[[{','.join(fmt(v) for v in p)}],[{','.join(fmt(v, 15) for v in qq)}],"
                 f"[{','.join(str(c) for c in cf)}],{_EXT}]")
 
-    def jointtarget(self, q: np.ndarray) -> str:
+    def pose_literal(self, T: np.ndarray, what: Any) -> str:
+        return self.robtarget(T, self.run_q(), what)
+
+    def joints_text(self, q: np.ndarray) -> str:
         v = self.joint_value(q)
         vals = [deg(x) if t == "R" else x * 1e3 for x, t in zip(v, self.robot.joint_types)]
         return f"[[{','.join(fmt(x) for x in vals)}],{_EXT}]"
@@ -137,65 +104,30 @@ class RapidWriter(Writer):
     def decl_target(self, line: str) -> None:
         self.decl.append(line)
 
-    def joint_name(self, name: str) -> str:
-        n = self.ident(name, "j")
-        if name not in self.used_targets:
-            self.used_targets.add(name)
-            self.decl.append(f"CONST jointtarget {n} := "
-                             f"{self.jointtarget(self.job.cell_joints[name])};")
-        return n
+    def joint_decl(self, ident: str, text: str) -> str:
+        return f"CONST jointtarget {ident} := {text};"
 
-    def loc(self, e: isa.Expr) -> tuple[str, str]:
-        """(text, kind "pose" | "joints") of a location expression."""
-        xyz = absolute_position(e)
-        if xyz is not None:                       # AML: a position, the present orientation
-            self.uses_ptmp = True
-            self.put("pTmp := CRobT(\\Tool:=tArmkit \\WObj:=wArmkit);")
-            for ax, v in zip("xyz", xyz):
-                self.put(f"pTmp.trans.{ax} := {self.num(v)};")
-            return "pTmp", "pose"
-        if isinstance(e, isa.Loc):
-            n = e.name
-            if n in self.loc_vars:
-                return self.ident(n, "j" if n.startswith("#") else ""), self.loc_vars[n]
-            if n in self.job.cell_joints:
-                return self.joint_name(n), "joints"
-            if n in self.job.cell_poses:
-                return self.target_name(n, e), "pose"
-            raise self.fail(e, f"location {n} is neither in the cell nor set by the program")
-        if isinstance(e, isa.Fn):
-            if e.name == "HERE":
-                return "CRobT(\\Tool:=tArmkit \\WObj:=wArmkit)", "pose"
-            if e.name == "SHIFT":
-                base, kind = self.loc(e.args[0])
-                if kind != "pose":
-                    raise self.fail(e, "SHIFT of a precision point has no translation")
-                d = self.world_offsets([self.num(a) for a in e.args[1:]])
-                return f"Offs({base}, {', '.join(d)})", "pose"
-            if e.name == "TRANS" and all(isinstance(a, isa.Const) for a in e.args):
-                T = L.trans(*[cval(a) for a in e.args])  # type: ignore[union-attr]
-                runs = self.runs_of()
-                if not runs and isinstance(self.current.instr, isa.SetLoc):
-                    q = self.conf_q(self.current.instr.name)
-                    runs = [] if q is None else [_Q(q)]  # type: ignore[list-item]
-                return self.robtarget(self.target_pose(T),
-                                      runs[0].q if runs else None, e), "pose"
-            if e.name == "PPOINT" and all(isinstance(a, isa.Const) for a in e.args):
-                q = L.ppoint([cval(a) for a in e.args],  # type: ignore[union-attr]
-                             self.robot.joint_types).q
-                return self.jointtarget(q), "joints"
-        if isinstance(e, isa.Op) and e.op == "COMPOSE":
-            base, kind = self.loc(e.args[0])
-            r = e.args[1]
-            if (kind == "pose" and isinstance(r, isa.Fn) and r.name == "TRANS"
-                    and all(isinstance(a, isa.Const) for a in r.args)
-                    and all(cval(a) == 0 for a in r.args[3:])):
-                d = [fmt(cval(a)) for a in r.args[:3]]
-                d += ["0"] * (3 - len(d))
-                return f"RelTool({base}, {', '.join(d)})", "pose"
-            raise self.fail(e, "a compound transformation other than A:TRANS(x, y, z) "
-                            "has no translation (RelTool offsets without rotation)")
-        raise self.fail(e, "this location expression has no translation")
+    def pose_tmp_axis(self, ax: str) -> str:
+        return f"pTmp.trans.{ax}"
+
+    def shift_text(self, base: str, offsets: tuple[isa.Expr, ...]) -> str:
+        d = self.world_offsets([self.num(a) for a in offsets])
+        return f"Offs({base}, {', '.join(d)})"
+
+    def tool_shift(self, base: str, distance: isa.Expr) -> str:
+        return f"RelTool({base}, 0, 0, {self.neg(distance)})"
+
+    def compose_text(self, e: isa.Op) -> tuple[str, str]:
+        base, kind = self.loc(e.args[0])
+        r = e.args[1]
+        if (kind == "pose" and isinstance(r, isa.Fn) and r.name == "TRANS"
+                and all(isinstance(a, isa.Const) for a in r.args)
+                and all(cval(a) == 0 for a in r.args[3:])):
+            d = [fmt(cval(a)) for a in r.args[:3]]
+            d += ["0"] * (3 - len(d))
+            return f"RelTool({base}, {', '.join(d)})", "pose"
+        raise self.fail(e, "a compound transformation other than A:TRANS(x, y, z) "
+                        "has no translation (RelTool offsets without rotation)")
 
     # ------------------------------------------------------------------- motion
     def move(self, straight: bool, target: str, kind: str, zone: str = "fine") -> None:
@@ -209,61 +141,17 @@ class RapidWriter(Writer):
             self.put(f"Move{'L' if straight else 'J'} {target}, "
                      f"{'vTool' if straight else 'vmax'}, {zone}, tArmkit \\WObj:=wArmkit;")
 
-    def i_MoveTo(self, i: isa.MoveTo) -> None:
-        self.put(f"! {i.text.strip()}")
-        if i.via is not None:
-            vq = (self.via_joints(i.via.name) if isinstance(i.via, isa.Loc)
-                  and i.via.name not in self.loc_vars else None)
-            if vq is not None:
-                vt, vk = self.target_name(i.via.name, i, vq), "pose"  # type: ignore
-            else:
-                vt, vk = self.loc(i.via)
-            self.move(False, vt, vk, "z10")
-        t, k = self.loc(i.target)
-        runs = self.runs_of()
-        if (isinstance(i.target, isa.Loc) and i.target.name in self.job.cell_poses
-                and i.target.name not in self.loc_vars and i.approach is None
-                and not i.straight and runs):
-            t = self.target_name(i.target.name, i, runs[0].q)
-        if i.approach is not None:
-            if k != "pose":
-                t, k = f"CalcRobT({t}, tArmkit \\WObj:=wArmkit)", "pose"
-            t = f"RelTool({t}, 0, 0, {self.neg(i.approach)})"
-        self.move(i.straight, t, k)
+    def via_move(self, target: str, kind: str) -> None:
+        self.move(False, target, kind, "z10")
 
-    def i_Depart(self, i: isa.Depart) -> None:
-        self.put(f"! {i.text.strip()}")
-        here = "CRobT(\\Tool:=tArmkit \\WObj:=wArmkit)"
-        self.move(i.straight, f"RelTool({here}, 0, 0, {self.neg(i.distance)})", "pose")
+    def approach_target(self, t: str, k: str, i: isa.MoveTo) -> tuple[str, str]:
+        assert i.approach is not None
+        if k != "pose":
+            t = f"CalcRobT({t}, tArmkit \\WObj:=wArmkit)"
+        return self.tool_shift(t, i.approach), "pose"
 
-    def i_Translate(self, i: isa.Translate) -> None:
-        self.put(f"! {i.text.strip()}")
-        d = self.world_offsets([self.num(o) for o in i.offsets])
-        self.move(True, f"Offs(CRobT(\\Tool:=tArmkit \\WObj:=wArmkit), {', '.join(d)})", "pose")
-
-    def joint_edit(self, joints: tuple[int, ...], vals: tuple[isa.Expr, ...],
-                   relative: bool, text: str) -> None:
-        self.put(f"! {text.strip()}")
-        self.put("jTmp := CJointT();")
-        vm = self.job.vendor
-        for j, e in zip(joints, vals):
-            if j < 1 or j > self.robot.n:
-                raise self.fail(e, f"joint {j} does not exist")
-            v = self.times(float(vm.sign[j - 1]), self.num(e))
-            ax = f"jTmp.robax.rax_{j}"
-            if relative:
-                self.put(f"{ax} := {ax} + {v};")
-            else:
-                off = (deg(vm.offset[j - 1]) if self.robot.joint_types[j - 1] == "R"
-                       else vm.offset[j - 1] * 1e3)
-                self.put(f"{ax} := {v}{f' + {fmt(off)}' if off else ''};")
-        self.put("MoveAbsJ jTmp, vmax, fine, tArmkit;")
-
-    def i_MoveJoints(self, i: isa.MoveJoints) -> None:
-        self.joint_edit(i.joints, i.deltas, True, i.text)
-
-    def i_MoveJointsTo(self, i: isa.MoveJointsTo) -> None:
-        self.joint_edit(i.joints, i.values, False, i.text)
+    def joint_tmp_axis(self, j: int) -> str:
+        return f"jTmp.robax.rax_{j}"
 
     def i_Drive(self, i: isa.Drive) -> None:
         if not isinstance(i.joint, isa.Const):
@@ -272,13 +160,8 @@ class RapidWriter(Writer):
         self.joint_edit((int(cval(i.joint)),), (i.change,), True, i.text)
         self.put("VelSet speedPct, 5000;")
 
-    def i_Ready(self, i: isa.Ready) -> None:
-        self.put(f"! {i.text.strip()}")
-        self.put(f"MoveAbsJ {self.jointtarget(np.asarray(self.robot.poses['ready']))}, "
-                 "vmax, fine, tArmkit;")
-
-    def i_Delay(self, i: isa.Delay) -> None:
-        self.put(f"WaitTime {self.num(i.seconds)};")
+    def sleep_line(self, seconds: str) -> str:
+        return f"WaitTime {seconds};"
 
     # --------------------------------------------------------------- settings
     def i_SetSpeed(self, i: isa.SetSpeed) -> None:
@@ -303,22 +186,8 @@ class RapidWriter(Writer):
         self.put(f"! {i.text.strip()}: the world frame in the robot's base frame")
         self.put(f"wArmkit.uframe := {self.pose_text(W)};")
 
-    def i_SetConfig(self, i: isa.SetConfig) -> None:
-        self.put(f"! {i.text.strip()}: held by the confdata of the next targets")
-
-    def i_SetTool(self, i: isa.SetTool) -> None:
-        T = self.const_pose(i.loc, i)
-        self.put(f"tArmkit.tframe := {self.pose_text(self.job.robot.tool @ T)};")
-
-    def const_pose(self, e: isa.Expr | None, i: isa.Instr) -> np.ndarray:
-        if e is None:
-            return np.eye(4)
-        if isinstance(e, isa.Loc) and e.name in self.job.cell_poses:
-            return self.job.cell_poses[e.name]
-        if isinstance(e, isa.Fn) and e.name == "TRANS" and all(isinstance(a, isa.Const)
-                                                               for a in e.args):
-            return L.trans(*[cval(a) for a in e.args])  # type: ignore[union-attr]
-        raise self.fail(i, "a TOOL computed at run time has no translation")
+    def set_tool(self, T_flange_tool: np.ndarray) -> str:
+        return f"tArmkit.tframe := {self.pose_text(T_flange_tool)};"
 
     def pose_text(self, T: np.ndarray) -> str:
         qq = r2q(T[:3, :3])
@@ -328,26 +197,8 @@ class RapidWriter(Writer):
                 f"[{','.join(fmt(v, 15) for v in qq)}]]")
 
     # ---------------------------------------------------------- gripper, signals
-    def i_Gripper(self, i: isa.Gripper) -> None:
-        o, c = self.gripper_ports(i)
-        if i.amount is not None or i.action == "CENTER":
-            raise self.fail(i, "a gripper opening or force has no translation to two "
-                            "output signals")
-        self.put(f"! {i.text.strip()}")
-        if i.action == "RELAX":
-            self.put(f"SetDO do{o}, 0;")
-            self.put(f"SetDO do{c}, 0;")
-            return
-        on, off = (o, c) if i.action == "OPEN" else (c, o)
-        self.put(f"SetDO do{off}, 0;")
-        self.put(f"SetDO do{on}, 1;")
-        if i.immediate:
-            self.put(f"WaitTime {fmt(self.gripper_seconds())};")
-
-    def i_SetSignals(self, i: isa.SetSignals) -> None:
-        for e, st in i.items:
-            port, on = self.const_signal(e, st)
-            self.put(f"SetDO do{port}, {1 if on else 0};")
+    def set_output(self, port: int, on: bool) -> str:
+        return f"SetDO do{port}, {1 if on else 0};"
 
     def i_WaitSignals(self, i: isa.WaitSignals) -> None:
         for e, st in i.items:
@@ -360,44 +211,17 @@ class RapidWriter(Writer):
     # ---------------------------------------------------------------- values
     def i_SetReal(self, i: isa.SetReal) -> None:
         v = self.num(i.expr)
-        self.put(f"{self.ident(i.name)} := {f'Trunc({v})' if i.integer else v};")
-
-    def i_SetLoc(self, i: isa.SetLoc) -> None:
-        t, k = self.loc(i.expr)
-        want = self.loc_vars[i.name]
-        if k != want:
-            raise self.fail(i, f"a {k} value assigned to a {want} location")
-        self.put(f"{self.ident(i.name, 'j' if i.name.startswith('#') else '')} := {t};")
-
-    def i_Here(self, i: isa.Here) -> None:
-        if i.name.startswith("#"):
-            self.put(f"{self.ident(i.name, 'j')} := CJointT();")
-        else:
-            self.put(f"{self.ident(i.name)} := CRobT(\\Tool:=tArmkit \\WObj:=wArmkit);")
+        self.put(self.assign(self.ident(i.name), f"Trunc({v})" if i.integer else v))
 
     def i_Type(self, i: isa.Type) -> None:
-        parts = []
-        for e in i.items:
-            if isinstance(e, isa.Const) and isinstance(e.value, str):
-                parts.append('"' + e.value.replace('"', "'") + '"')
-            else:
-                parts.append(f"NumToStr({self.num(e)}, 3)")
+        parts = self.type_parts(i, "NumToStr({}, 3)")
         self.put(f"TPWrite {' + '.join(parts) or chr(34) * 2};")
 
     def i_Pause(self, i: isa.Pause) -> None:
         self.put("Stop;")
 
-    def i_Stop(self, i: isa.Stop) -> None:
-        self.put("EXIT;")
-
-    def i_Halt(self, i: isa.Halt) -> None:
-        self.put("EXIT;")
-
-    def i_Return(self, i: isa.Return) -> None:
-        self.put("RETURN;")
-
-    def i_CallRoutine(self, i: isa.CallRoutine) -> None:
-        self.w_call_block(i.name, i.line)
+    def react_flag(self, port: int) -> str:
+        return f"bReact{port}"
 
     def i_React(self, i: isa.React) -> None:
         port, on, _ = self.react_of(i)
@@ -409,56 +233,20 @@ class RapidWriter(Writer):
     def i_Ignore(self, i: isa.Ignore) -> None:
         port, _, _ = self.react_of(i)
         self.put(f"IDelete irReact{port};")
-        self.put(f"bReact{port} := FALSE;")
-
-    def w_react_check(self) -> None:
-        for port, (routine, _) in sorted(self.reacts.items()):
-            self.put(f"IF bReact{port} THEN")
-            self.depth += 1
-            self.put(f"bReact{port} := FALSE;")
-            self.w_call_block(routine, 0)
-            self.depth -= 1
-            self.put("ENDIF")
+        self.put(self.assign(self.react_flag(port), "FALSE"))
 
     # ------------------------------------------------------------ constructs
-    def w_if(self, n: Any) -> None:
-        self.put(f"IF {self.test_text(n.test)} THEN")
-        self.depth += 1
-        self.body(n.then)
-        self.depth -= 1
-        if n.orelse:
-            self.put("ELSE")
-            self.depth += 1
-            self.body(n.orelse)
-            self.depth -= 1
-        self.put("ENDIF")
-
-    def w_while(self, n: Any) -> None:
-        self.put(f"WHILE {self.test_text(n.test)} DO")
-        self.depth += 1
-        self.body(n.body)
-        self.depth -= 1
-        self.put("ENDWHILE")
-
-    def w_repeat(self, n: Any) -> None:
+    def new_flag(self) -> str:
         self.n_flags += 1
         f = f"bLoop{self.n_flags}"
         self.flags.append(f)
-        self.put(f"{f} := TRUE;")
-        self.put(f"WHILE {f} DO")
-        self.depth += 1
-        self.body(n.body)
-        self.put(f"{f} := NOT ({self.test_text(n.until)});")
-        self.depth -= 1
-        self.put("ENDWHILE")
+        return f
 
     def w_for(self, n: Any) -> None:
         v = self.ident(n.var)
         self.put(f"FOR {v} FROM {self.num(n.start)} TO {self.num(n.stop)} "
                  f"STEP {self.num(n.step)} DO")
-        self.depth += 1
-        self.body(n.body)
-        self.depth -= 1
+        self.indented(n.body)
         self.put("ENDFOR")
 
     def w_call_block(self, name: str, line: int) -> None:
@@ -472,28 +260,9 @@ class RapidWriter(Writer):
         self.flags: list[str] = []
         self.n_flags = 0
         procs: list[list[str]] = []
-        order = [job.unit.main_name] + [n for n in job.unit.routines if n != job.unit.main_name]
-        done_blocks: set[str] = set()
-        for name in order:
-            r = job.unit.routines[name]
-            self.routine = r
-            self.lines, self.depth = [], 1
-            nodes = self.structured(r)
-            self.body(nodes)
-            head = "main" if name == job.unit.main_name else self.ident(name, kind="proc")
-            procs.append([f"PROC {head}()", *self.lines, "ENDPROC"])
-            while True:
-                todo = [b for b in self.blocks if b not in done_blocks]
-                if not todo:
-                    break
-                for b in todo:
-                    done_blocks.add(b)
-                    rname, body = self.blocks[b]
-                    self.routine = job.unit.routines[rname]
-                    self.lines, self.depth = [], 1
-                    self.body(body)
-                    procs.append([f"PROC {self.ident(b, kind='proc')}()", *self.lines,
-                                  "ENDPROC"])
+        for name, lines, is_main in self.routines():
+            head = "main" if is_main else self.ident(name, kind="proc")
+            procs.append([f"PROC {head}()", *lines, "ENDPROC"])
         top = [f"MODULE {self.ident(job.unit.main_name, 'm', kind='module')}",
                f"  ! Exported by armkit from {job.source_name} for {job.robot.name}.",
                ("  ! Checked by armkit's RAPID reader and simulator, not on an ABB "
@@ -515,7 +284,7 @@ class RapidWriter(Writer):
             top.append(f"  VAR num {self.ident(n)} := 0;")
         for n, kind in sorted(self.loc_vars.items()):
             t = "jointtarget" if kind == "joints" else "robtarget"
-            top.append(f"  VAR {t} {self.ident(n, 'j' if n.startswith('#') else '')};")
+            top.append(f"  VAR {t} {self.var_ident(n)};")
         for f in self.flags:
             top.append(f"  VAR bool {f} := TRUE;")
         for port in sorted(self.reacts):
