@@ -25,6 +25,8 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import ExportError
+from armkit.export.reader import Cursor, Tok, tokens
+from armkit.export.replay import Replay, Return, VendorController
 
 __all__ = ["KrlProgram", "parse_krl", "replay_krl"]
 
@@ -33,38 +35,15 @@ _TOKEN = re.compile(r"""
     (?P<num>\d+\.\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?|\d+(?:[eE][+-]?\d+)?) |
     (?P<id>[$A-Za-z_][A-Za-z0-9_]*) | (?P<op>==|<>|<=|>=|[-+*/=<>()\[\]{},.:])
 """, re.VERBOSE)
+_READER = "KRL reader"
 _KW = {"DEF", "END", "DEFDAT", "ENDDAT", "DECL", "IF", "THEN", "ELSE", "ENDIF", "WHILE",
        "ENDWHILE", "REPEAT", "UNTIL", "FOR", "TO", "STEP", "ENDFOR", "WAIT", "SEC", "PTP",
        "LIN", "C_PTP", "AND", "OR", "NOT", "EXOR", "TRUE", "FALSE", "RETURN", "HALT",
        "INTERRUPT", "WHEN", "ON", "OFF"}
 
 
-@dataclass
-class Tok:
-    kind: str
-    text: str
-    line: int
-
-
 def _tokens(text: str) -> list[Tok]:
-    out: list[Tok] = []
-    line, pos = 1, 0
-    while pos < len(text):
-        m = _TOKEN.match(text, pos)
-        if m is None:
-            raise ExportError(f"KRL reader: unexpected character {text[pos]!r}", line)
-        kind = m.lastgroup or ""
-        if kind == "nl":
-            out.append(Tok("nl", "\n", line))
-            line += 1
-        elif kind not in ("ws", "comment", "header"):
-            t = m.group()
-            if kind == "id" and t.upper() in _KW:
-                kind, t = "kw", t.upper()
-            out.append(Tok(kind, t, line))
-        pos = m.end()
-    out.append(Tok("eof", "", line))
-    return out
+    return tokens(text, _TOKEN, _KW, _READER)
 
 
 @dataclass
@@ -77,46 +56,9 @@ class KrlProgram:
     defs: dict[str, list[Any]] = field(default_factory=dict)
 
 
-class _Parser:
+class _Parser(Cursor):
     def __init__(self, text: str) -> None:
-        self.t = _tokens(text)
-        self.k = 0
-
-    def peek(self, off: int = 0) -> Tok:
-        return self.t[min(self.k + off, len(self.t) - 1)]
-
-    def next(self) -> Tok:
-        tok = self.t[self.k]
-        self.k += 1
-        return tok
-
-    def skip_nl(self) -> None:
-        while self.peek().kind == "nl":
-            self.k += 1
-
-    def expect(self, text: str) -> Tok:
-        tok = self.next()
-        if tok.text != text:
-            raise ExportError(f"KRL reader: expected {text!r}, got {tok.text!r}", tok.line)
-        return tok
-
-    def accept(self, text: str) -> bool:
-        if self.peek().text == text:
-            self.k += 1
-            return True
-        return False
-
-    def eol(self) -> None:
-        tok = self.next()
-        if tok.kind not in ("nl", "eof"):
-            raise ExportError(f"KRL reader: expected the end of the line, got {tok.text!r}",
-                              tok.line)
-
-    def ident(self) -> str:
-        tok = self.next()
-        if tok.kind != "id":
-            raise ExportError(f"KRL reader: expected a name, got {tok.text!r}", tok.line)
-        return tok.text
+        super().__init__(_tokens(text), _READER)
 
     def dat(self, prog: KrlProgram) -> None:
         self.skip_nl()
@@ -234,43 +176,22 @@ class _Parser:
 
     # -------------------------------------------------------------- expressions
     def expr(self) -> Any:
-        left = self.exor()
-        while self.accept("OR"):
-            left = ("op", "OR", left, self.exor())
-        return left
+        return self.binary(("OR",), self.exor)
 
     def exor(self) -> Any:
-        left = self.conj()
-        while self.accept("EXOR"):
-            left = ("op", "EXOR", left, self.conj())
-        return left
+        return self.binary(("EXOR",), self.conj)
 
     def conj(self) -> Any:
-        left = self.rel()
-        while self.accept("AND"):
-            left = ("op", "AND", left, self.rel())
-        return left
+        return self.binary(("AND",), self.rel)
 
     def rel(self) -> Any:
-        left = self.add()
-        while self.peek().text in ("==", "<>", "<", ">", "<=", ">="):
-            op = self.next().text
-            left = ("op", op, left, self.add())
-        return left
+        return self.binary(("==", "<>", "<", ">", "<=", ">="), self.add)
 
     def add(self) -> Any:
-        left = self.mul()
-        while self.peek().text in ("+", "-"):
-            op = self.next().text
-            left = ("op", op, left, self.mul())
-        return left
+        return self.binary(("+", "-"), self.mul)
 
     def mul(self) -> Any:
-        left = self.unary()
-        while self.peek().text in ("*", "/"):
-            op = self.next().text
-            left = ("op", op, left, self.unary())
-        return left
+        return self.binary(("*", "/"), self.unary)
 
     def unary(self) -> Any:
         if self.accept("NOT"):
@@ -408,27 +329,14 @@ def _areas(robot: Any, q: np.ndarray, robroot: np.ndarray) -> tuple[bool, bool]:
     return overhead, float((pts[2] - pts[1]) @ up) < 0
 
 
-class _Halt(Exception):
-    pass
-
-
-class _Return(Exception):
-    pass
-
-
-class _Replay:
-    def __init__(self, prog: KrlProgram, vc: Any) -> None:
-        self.prog = prog
-        self.vc = vc
-        self.robot = vc.robot
-        self.vars: dict[str, Any] = {}
+class _Replay(Replay):
+    def __init__(self, prog: KrlProgram, vc: VendorController) -> None:
+        super().__init__(prog, vc)
         self.sys: dict[str, Any] = {"$VEL_AXIS": {}, "$ACC_AXIS": {}, "$OUT": {},
                                     "$VEL": {"CP": 2.0}, "$APO": {"CPTP": 0.0},
                                     "$TOOL": {}, "$BASE": {}}
-        self.via: np.ndarray | None = None
         self.interrupts_decl: dict[int, tuple[int, bool, str]] = {}  # prio -> port, on, isr
         self.watching: dict[int, int] = {}                          # port -> prio
-        vc.on_interrupt = self.interrupts
         for name, (typ, init) in prog.data.items():
             self.vars[name] = self.eval(init) if init is not None else \
                 (0.0 if typ in ("REAL", "INT") else False if typ == "BOOL" else {})
@@ -539,26 +447,17 @@ class _Replay:
         holder[key] = value
 
     # ---------------------------------------------------------------- statements
-    def run(self, body: list[Any]) -> None:
-        for s in body:
-            self.stmt(s)
-            self.interrupts()
-
-    def interrupts(self) -> None:
-        """Run the interrupt routine of every switched-on interrupt whose condition (an
-        input's edge) the controller noticed."""
-        r = self.vc.ctl.pop_reaction()
-        while r is not None:
-            prio = self.watching.pop(r.port, None)
-            if prio is not None:
-                self.run(self.prog.defs[self.interrupts_decl[prio][2]])
-            r = self.vc.ctl.pop_reaction()
+    def reaction(self, port: int) -> None:
+        """Run the interrupt routine of the switched-on interrupt on input ``port``."""
+        prio = self.watching.pop(port, None)
+        if prio is not None:
+            self.run(self.prog.defs[self.interrupts_decl[prio][2]])
 
     def stmt(self, s: Any) -> None:
         k = s[0]
         self.vc.line = s[1]
         if k == "if":
-            self.run(s[3] if self.eval(s[2]) else s[4])
+            self.branch([(s[2], s[3])], s[4])
         elif k == "while":
             while self.eval(s[2]):
                 self.run(s[3])
@@ -584,12 +483,9 @@ class _Replay:
         elif k == "assign":
             self.assign(s[2], self.eval(s[3]))
         elif k == "call":
-            try:
-                self.run(self.prog.defs[s[2]])
-            except _Return:
-                pass
+            self.call_routine(self.prog.defs[s[2]])
         elif k == "return":
-            raise _Return
+            raise Return
         elif k == "halt":
             pass
         elif k == "int_decl":
@@ -616,8 +512,7 @@ class _Replay:
         if c[0] == "index" and c[1] == ("var", "$IN"):
             self.vc.wait(int(self.eval(c[2])), not neg)
             return
-        while not self.eval(cond):
-            self.vc.delay(0.01)
+        self.wait_until(cond)
 
     def motion(self, kind: str, target: Any, cont: bool) -> None:
         vc = self.vc
@@ -641,23 +536,11 @@ class _Replay:
             want = (int(t["S"]), int(t["T"]))
             q = vc.solve(self.base() @ _frame_T(t), lambda qq: self.status_turn(qq) == want,
                          f"S {want[0]} T {want[1]}")
-        if cont:
-            self.via = q
-            return
-        via, self.via = self.via, None
-        vc.move_joints(q, via=via)
+        self.move_joints(q, blend=cont)
 
 
 def replay_krl(files: dict[str, str], robot: Any, cell: Any = None) -> list[Any]:
     """Parse the KRL files and run the main DEF on a
     :class:`~armkit.export.replay.VendorController`; returns the recorded events."""
-    from armkit.export.replay import VendorController
-
     prog = parse_krl(files)
-    vc = VendorController(robot, cell)
-    r = _Replay(prog, vc)
-    try:
-        r.run(prog.defs[prog.main])
-    except (_Halt, _Return):
-        pass
-    return vc.events
+    return _Replay(prog, VendorController(robot, cell)).play(prog.defs[prog.main])

@@ -23,6 +23,8 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import ExportError
+from armkit.export.reader import Cursor, Tok, tokens
+from armkit.export.replay import End, Replay, Return, VendorController
 
 __all__ = ["RapidProgram", "parse_rapid", "replay_rapid"]
 
@@ -32,6 +34,7 @@ _TOKEN = re.compile(r"""
     (?P<str>"[^"\n]*") | (?P<id>[A-Za-z][A-Za-z0-9_]*) |
     (?P<op>:=|<>|<=|>=|[-+*/=<>()\[\],;.\\:])
 """, re.VERBOSE)
+_READER = "RAPID reader"
 _KEYWORDS = {"MODULE", "ENDMODULE", "PROC", "ENDPROC", "CONST", "VAR", "PERS", "IF", "THEN",
              "ELSE", "ELSEIF", "ENDIF", "WHILE", "DO", "ENDWHILE", "FOR", "FROM", "TO",
              "STEP", "ENDFOR", "AND", "OR", "NOT", "XOR", "TRUE", "FALSE", "DIV", "MOD",
@@ -49,31 +52,8 @@ _SUBTYPE = {("jointtarget", "robax"): "robjoint", ("tooldata", "tframe"): "pose"
             ("robtarget", "trans"): "pos"}
 
 
-@dataclass
-class Tok:
-    kind: str
-    text: str
-    line: int
-
-
 def _tokens(text: str) -> list[Tok]:
-    out: list[Tok] = []
-    line, pos = 1, 0
-    while pos < len(text):
-        m = _TOKEN.match(text, pos)
-        if m is None:
-            raise ExportError(f"RAPID reader: unexpected character {text[pos]!r}", line)
-        kind = m.lastgroup or ""
-        if kind == "nl":
-            line += 1
-        elif kind not in ("ws", "comment"):
-            t = m.group()
-            if kind == "id" and t.upper() in _KEYWORDS:
-                kind, t = "kw", t.upper()
-            out.append(Tok(kind, t, line))
-        pos = m.end()
-    out.append(Tok("eof", "", line))
-    return out
+    return tokens(text, _TOKEN, _KEYWORDS, _READER, newlines=False)
 
 
 @dataclass
@@ -87,36 +67,9 @@ class RapidProgram:
     traps: dict[str, list[Any]] = field(default_factory=dict)
 
 
-class _Parser:
+class _Parser(Cursor):
     def __init__(self, text: str) -> None:
-        self.t = _tokens(text)
-        self.k = 0
-
-    def peek(self, off: int = 0) -> Tok:
-        return self.t[min(self.k + off, len(self.t) - 1)]
-
-    def next(self) -> Tok:
-        tok = self.t[self.k]
-        self.k += 1
-        return tok
-
-    def expect(self, text: str) -> Tok:
-        tok = self.next()
-        if tok.text != text:
-            raise ExportError(f"RAPID reader: expected {text!r}, got {tok.text!r}", tok.line)
-        return tok
-
-    def accept(self, text: str) -> bool:
-        if self.peek().text == text:
-            self.k += 1
-            return True
-        return False
-
-    def ident(self) -> str:
-        tok = self.next()
-        if tok.kind != "id":
-            raise ExportError(f"RAPID reader: expected a name, got {tok.text!r}", tok.line)
-        return tok.text
+        super().__init__(_tokens(text), _READER)
 
     # ------------------------------------------------------------------ module
     def module(self) -> RapidProgram:
@@ -232,17 +185,10 @@ class _Parser:
 
     # -------------------------------------------------------------- expressions
     def expr(self) -> Any:
-        left = self.conj()
-        while self.peek().text in ("OR", "XOR"):
-            op = self.next().text
-            left = ("op", op, left, self.conj())
-        return left
+        return self.binary(("OR", "XOR"), self.conj)
 
     def conj(self) -> Any:
-        left = self.neg()
-        while self.accept("AND"):
-            left = ("op", "AND", left, self.neg())
-        return left
+        return self.binary(("AND",), self.neg)
 
     def neg(self) -> Any:
         if self.accept("NOT"):
@@ -250,25 +196,13 @@ class _Parser:
         return self.rel()
 
     def rel(self) -> Any:
-        left = self.add()
-        while self.peek().text in ("=", "<>", "<", ">", "<=", ">="):
-            op = self.next().text
-            left = ("op", op, left, self.add())
-        return left
+        return self.binary(("=", "<>", "<", ">", "<=", ">="), self.add)
 
     def add(self) -> Any:
-        left = self.mul()
-        while self.peek().text in ("+", "-"):
-            op = self.next().text
-            left = ("op", op, left, self.mul())
-        return left
+        return self.binary(("+", "-"), self.mul)
 
     def mul(self) -> Any:
-        left = self.unary()
-        while self.peek().text in ("*", "/", "DIV", "MOD"):
-            op = self.next().text
-            left = ("op", op, left, self.unary())
-        return left
+        return self.binary(("*", "/", "DIV", "MOD"), self.unary)
 
     def unary(self) -> Any:
         if self.accept("-"):
@@ -395,31 +329,22 @@ def _geometry(robot: Any, q: np.ndarray, base: np.ndarray) -> tuple[bool, bool]:
     return behind_axis1, float((o[2] - o[1]) @ up) < 0
 
 
-class _Exit(Exception):
-    pass
-
-
-class _Return(Exception):
-    pass
-
-
-class _Replay:
-    def __init__(self, prog: RapidProgram, vc: Any) -> None:
-        self.prog = prog
-        self.vc = vc
-        self.robot = vc.robot
-        self.vars: dict[str, Any] = {}
+class _Replay(Replay):
+    def __init__(self, prog: RapidProgram, vc: VendorController) -> None:
+        super().__init__(prog, vc)
         self.types: dict[str, str] = {}
         self.override = 100.0
         self.accel = 100.0
-        self.pending_via: np.ndarray | None = None
         self.connected: dict[str, str] = {}      # interrupt -> trap routine
         self.ordered: dict[int, str] = {}        # input port -> interrupt (ISignalDI)
-        vc.on_interrupt = self.interrupts
         for name, (_s, typ, init) in prog.data.items():
             self.types[name] = typ
             self.vars[name] = self.typed(typ, self.eval(init)) if init is not None else \
                 self.default(typ)
+        tool = self.vars.get("tArmkit")
+        frame = self.tframe(tool) if tool is not None else None
+        if frame is not None:
+            vc.set_tcp(frame)
 
     def default(self, typ: str) -> Any:
         if typ == "num":
@@ -556,31 +481,19 @@ class _Replay:
                          for x, t in zip(vals[:self.robot.n], self.robot.joint_types)])
 
     # ------------------------------------------------------------- statements
-    def run(self, body: list[Any]) -> None:
-        for s in body:
-            self.stmt(s)
-            self.interrupts()
-
-    def interrupts(self) -> None:
-        """Run the trap routine of every interrupt the controller noticed (ISignalDI
+    def reaction(self, port: int) -> None:
+        """Run the trap routine of the interrupt ordered on input ``port`` (ISignalDI
         \\Single: once, then the interrupt is no longer ordered)."""
-        r = self.vc.ctl.pop_reaction()
-        while r is not None:
-            irq = self.ordered.pop(r.port, None)
-            if irq is not None and irq in self.connected:
-                for s in self.prog.traps[self.connected[irq]]:
-                    self.stmt(s)
-            r = self.vc.ctl.pop_reaction()
+        irq = self.ordered.pop(port, None)
+        if irq is not None and irq in self.connected:
+            for s in self.prog.traps[self.connected[irq]]:
+                self.stmt(s)
 
     def stmt(self, s: Any) -> None:
         k = s[0]
         self.vc.line = s[1]
         if k == "if":
-            for cond, body in s[2]:
-                if self.eval(cond):
-                    self.run(body)
-                    return
-            self.run(s[3])
+            self.branch(s[2], s[3])
         elif k == "while":
             guard = 0
             while self.eval(s[2]):
@@ -616,9 +529,9 @@ class _Replay:
                 rec.items[_FIELDS[rec.type][path[-1]]] = _plain(value) if \
                     isinstance(value, _Rec) and rec.type == "tooldata" else value
         elif k == "return":
-            raise _Return
+            raise Return
         elif k == "exit":
-            raise _Exit
+            raise End
         elif k == "connect":
             self.connected[s[2]] = s[3]
         else:
@@ -627,10 +540,7 @@ class _Replay:
     def call(self, s: Any) -> None:
         _k, line, name, args, sw_exprs = s
         if name in self.prog.procs:
-            try:
-                self.run(self.prog.procs[name])
-            except _Return:
-                pass
+            self.call_routine(self.prog.procs[name])
             return
         a = [self.eval(x) for x in args]
         vc = self.vc
@@ -655,16 +565,13 @@ class _Replay:
             rt = _plain(target)
             T = wf @ _pose(rt)
             if name == "MoveL":
-                if self.pending_via is not None:
+                if self.via is not None:
                     raise ExportError("RAPID replay: a MoveL after a corner zone", line)
                 vc.move_line(T)
                 return
             cf = [int(c) for c in rt[2]]
             q = vc.solve(T, lambda qq: self.confdata(qq) == cf, f"confdata {cf}")
-            if zone != "fine":
-                self.pending_via = q
-                return
-            self.move_joints(q)
+            self.move_joints(q, blend=zone != "fine")
         elif name == "SetDO":
             vc.out(int(a[0][2:]), bool(a[1]))
         elif name == "WaitDI":
@@ -672,8 +579,7 @@ class _Replay:
         elif name == "WaitTime":
             vc.delay(a[0])
         elif name == "WaitUntil":
-            while not self.eval(args[0]):
-                vc.delay(0.01)
+            self.wait_until(args[0])
         elif name == "VelSet":
             self.override = float(a[0])
         elif name == "AccSet":
@@ -697,28 +603,12 @@ class _Replay:
         v = self.vars.get("vTool")
         return float(_plain(v)[0]) if v is not None else 500.0
 
-    def move_joints(self, q: np.ndarray) -> None:
-        via, self.pending_via = self.pending_via, None
-        self.vc.move_joints(q, via=via)
-
 
 def replay_rapid(text: str, robot: Any, cell: Any = None) -> list[Any]:
     """Parse RAPID ``text`` and run its ``main`` on a
     :class:`~armkit.export.replay.VendorController` of ``robot`` in ``cell``; returns
     the recorded events (:mod:`armkit.export.trace`)."""
-    from armkit.export.replay import VendorController
-
     prog = parse_rapid(text)
     if "main" not in prog.procs:
         raise ExportError("RAPID reader: the module has no PROC main()")
-    vc = VendorController(robot, cell)
-    r = _Replay(prog, vc)
-    tool = r.vars.get("tArmkit")
-    frame = r.tframe(tool) if tool is not None else None
-    if frame is not None:
-        vc.set_tcp(frame)
-    try:
-        r.run(prog.procs["main"])
-    except (_Exit, _Return):
-        pass
-    return vc.events
+    return _Replay(prog, VendorController(robot, cell)).play(prog.procs["main"])

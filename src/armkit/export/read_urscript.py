@@ -24,6 +24,8 @@ from typing import Any
 import numpy as np
 
 from armkit.errors import ExportError
+from armkit.export.reader import Cursor, Tok, tokens
+from armkit.export.replay import End, Replay, Return, VendorController
 
 __all__ = ["UrProgram", "parse_urscript", "replay_urscript"]
 
@@ -33,36 +35,13 @@ _TOKEN = re.compile(r"""
     (?P<str>"[^"\n]*") | (?P<id>[A-Za-z_][A-Za-z0-9_]*) |
     (?P<op>==|!=|<=|>=|[-+*/%=<>()\[\],:])
 """, re.VERBOSE)
+_READER = "URScript reader"
 _KW = {"def", "end", "if", "elif", "else", "while", "global", "and", "or", "not", "True",
        "False", "return", "None", "halt"}
 
 
-@dataclass
-class Tok:
-    kind: str
-    text: str
-    line: int
-
-
 def _tokens(text: str) -> list[Tok]:
-    out: list[Tok] = []
-    line, pos = 1, 0
-    while pos < len(text):
-        m = _TOKEN.match(text, pos)
-        if m is None:
-            raise ExportError(f"URScript reader: unexpected character {text[pos]!r}", line)
-        kind = m.lastgroup or ""
-        if kind == "nl":
-            out.append(Tok("nl", "\n", line))
-            line += 1
-        elif kind not in ("ws", "comment"):
-            t = m.group()
-            if kind == "id" and t in _KW:
-                kind = "kw"
-            out.append(Tok(kind, t, line))
-        pos = m.end()
-    out.append(Tok("eof", "", line))
-    return out
+    return tokens(text, _TOKEN, _KW, _READER, fold_case=False)
 
 
 @dataclass
@@ -71,42 +50,10 @@ class UrProgram:
     defs: dict[str, list[Any]] = field(default_factory=dict)
 
 
-class _Parser:
+class _Parser(Cursor):
     def __init__(self, text: str, prog: UrProgram) -> None:
-        self.t = _tokens(text)
-        self.k = 0
+        super().__init__(_tokens(text), _READER)
         self.prog = prog
-
-    def peek(self, off: int = 0) -> Tok:
-        return self.t[min(self.k + off, len(self.t) - 1)]
-
-    def next(self) -> Tok:
-        tok = self.t[self.k]
-        self.k += 1
-        return tok
-
-    def expect(self, text: str) -> Tok:
-        tok = self.next()
-        if tok.text != text:
-            raise ExportError(f"URScript reader: expected {text!r}, got {tok.text!r}",
-                              tok.line)
-        return tok
-
-    def accept(self, text: str) -> bool:
-        if self.peek().text == text:
-            self.k += 1
-            return True
-        return False
-
-    def skip_nl(self) -> None:
-        while self.peek().kind == "nl":
-            self.k += 1
-
-    def eol(self) -> None:
-        tok = self.next()
-        if tok.kind not in ("nl", "eof"):
-            raise ExportError(f"URScript reader: expected the end of the line, got "
-                              f"{tok.text!r}", tok.line)
 
     def program(self) -> None:
         self.skip_nl()
@@ -197,16 +144,10 @@ class _Parser:
 
     # -------------------------------------------------------------- expressions
     def expr(self) -> Any:
-        left = self.conj()
-        while self.accept("or"):
-            left = ("op", "or", left, self.conj())
-        return left
+        return self.binary(("or",), self.conj)
 
     def conj(self) -> Any:
-        left = self.neg()
-        while self.accept("and"):
-            left = ("op", "and", left, self.neg())
-        return left
+        return self.binary(("and",), self.neg)
 
     def neg(self) -> Any:
         if self.accept("not"):
@@ -214,25 +155,13 @@ class _Parser:
         return self.rel()
 
     def rel(self) -> Any:
-        left = self.add()
-        while self.peek().text in ("==", "!=", "<", ">", "<=", ">="):
-            op = self.next().text
-            left = ("op", op, left, self.add())
-        return left
+        return self.binary(("==", "!=", "<", ">", "<=", ">="), self.add)
 
     def add(self) -> Any:
-        left = self.mul()
-        while self.peek().text in ("+", "-"):
-            op = self.next().text
-            left = ("op", op, left, self.mul())
-        return left
+        return self.binary(("+", "-"), self.mul)
 
     def mul(self) -> Any:
-        left = self.unary()
-        while self.peek().text in ("*", "/", "%"):
-            op = self.next().text
-            left = ("op", op, left, self.unary())
-        return left
+        return self.binary(("*", "/", "%"), self.unary)
 
     def unary(self) -> Any:
         if self.accept("-"):
@@ -337,25 +266,14 @@ class _Pose:
         return _Pose([float(x) for x in T[:3, 3]] + _R_rotvec(T[:3, :3]))
 
 
-class _Return(Exception):
-    pass
-
-
-class _Halt(Exception):
-    """``halt``: the program ends."""
-
-
-class _Replay:
-    def __init__(self, prog: UrProgram, vc: Any) -> None:
+class _Replay(Replay):
+    def __init__(self, prog: UrProgram, vc: VendorController) -> None:
         from armkit.model.limits import motion_limits
 
-        self.prog = prog
-        self.vc = vc
-        self.vars: dict[str, Any] = {}
+        super().__init__(prog, vc)
         lim = motion_limits(vc.robot)
         self.w = float(np.min(lim.qd_max))
         self.acc = float(np.min(lim.qdd_max))
-        self.via: np.ndarray | None = None
 
     def eval(self, e: Any) -> Any:
         k = e[0]
@@ -393,10 +311,7 @@ class _Replay:
 
     def call(self, name: str, args: list[Any], kw: dict[str, Any]) -> Any:
         if name in self.prog.defs:
-            try:
-                self.run(self.prog.defs[name])
-            except _Return:
-                pass
+            self.call_routine(self.prog.defs[name])
             return None
         a = [self.eval(x) for x in args]
         k = {key: self.eval(v) for key, v in kw.items()}
@@ -460,11 +375,7 @@ class _Replay:
                 q = vc.solve(target.T(), None, "nearest")
             else:
                 q = vc.armkit_joints(np.asarray(target, dtype=float))
-            if r > 0:
-                self.via = q
-                return None
-            via, self.via = self.via, None
-            vc.move_joints(q, via=via)
+            self.move_joints(q, blend=r > 0)
             return None
         raise ExportError(f"URScript reader: unknown function {name}")
 
@@ -472,19 +383,11 @@ class _Replay:
     last_acc = 100.0
     last_line = 0.5
 
-    def run(self, body: list[Any]) -> None:
-        for s in body:
-            self.stmt(s)
-
     def stmt(self, s: Any) -> None:
         k = s[0]
         self.vc.line = s[1]
         if k == "if":
-            for cond, body in s[2]:
-                if self.eval(cond):
-                    self.run(body)
-                    return
-            self.run(s[3])
+            self.branch(s[2], s[3])
         elif k == "while":
             cond, body = s[2], s[3]
             port = self.wait_port(cond, body)
@@ -505,9 +408,9 @@ class _Replay:
         elif k == "expr":
             self.eval(s[2])
         elif k == "return":
-            raise _Return
+            raise Return
         elif k == "halt":
-            raise _Halt
+            raise End
 
     @staticmethod
     def wait_port(cond: Any, body: list[Any]) -> tuple[int, bool] | None:
@@ -524,13 +427,5 @@ class _Replay:
 def replay_urscript(text: str, robot: Any, cell: Any = None) -> list[Any]:
     """Parse URScript ``text`` and run its program on a
     :class:`~armkit.export.replay.VendorController`; returns the recorded events."""
-    from armkit.export.replay import VendorController
-
     prog = parse_urscript(text)
-    vc = VendorController(robot, cell)
-    r = _Replay(prog, vc)
-    try:
-        r.run(prog.defs[prog.main])
-    except (_Return, _Halt):
-        pass
-    return vc.events
+    return _Replay(prog, VendorController(robot, cell)).play(prog.defs[prog.main])

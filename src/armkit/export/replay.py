@@ -7,7 +7,9 @@ solved among all the arm's solutions (every closed-form branch, every turn of a 
 within its limits) for the one the file's configuration data accepts (the nearest to the
 present joints among those), the way a controller uses confdata or Status and Turn. A
 :class:`~armkit.export.trace.Recorder` writes the events that are compared with the
-original run. Nothing here is shared with the writers.
+original run. :class:`Replay` is what the readers' replays share (the statement loop,
+interrupts, calls, blends); each reader keeps its language. Nothing here is shared with
+the writers.
 
 >>> from armkit.models import get
 >>> vc = VendorController(get("puma560"))
@@ -28,7 +30,7 @@ from armkit.errors import ExportError, NoClosedFormError
 from armkit.export.trace import Recorder
 from armkit.export.vendor import vendor_model
 
-__all__ = ["NUMERIC_SEEDS", "VendorController"]
+__all__ = ["NUMERIC_SEEDS", "End", "Replay", "Return", "VendorController"]
 
 #: spread seeds of the numeric IK for a robot without a closed form (see
 #: :meth:`VendorController.candidates`)
@@ -186,3 +188,91 @@ class VendorController:
             if self.on_interrupt is not None:
                 self.on_interrupt()
             self.ctl.delay(end - self.ctl.time)
+
+
+# ---------------------------------------------------------------- the readers' glue
+class Return(Exception):
+    """A routine's RETURN: the routine ends (the program, when it is the main one)."""
+
+
+class End(Exception):
+    """The program ends (RAPID's EXIT, URScript's halt)."""
+
+
+class Replay:
+    """What a reader's replay of its parsed program shares with the others: statements
+    run one by one on a :class:`VendorController`, the routines of the interrupts the
+    controller noticed run between them (and during waits and delays), a call that a
+    RETURN ends, a joint move that blends into the next.
+
+    A reader subclasses it with its statements (:meth:`stmt`), its expressions and what an
+    interrupt runs (:meth:`reaction`).
+    """
+
+    def __init__(self, prog: Any, vc: VendorController) -> None:
+        self.prog = prog
+        self.vc = vc
+        self.robot = vc.robot
+        self.vars: dict[str, Any] = {}
+        #: the joints of a move that blends into the next (a via point), or None
+        self.via: np.ndarray | None = None
+        vc.on_interrupt = self.interrupts
+
+    def play(self, body: list[Any]) -> list[Any]:
+        """Run the main routine ``body`` to its end; the recorded events."""
+        try:
+            self.run(body)
+        except (Return, End):
+            pass
+        return self.vc.events
+
+    def run(self, body: list[Any]) -> None:
+        for s in body:
+            self.stmt(s)
+            self.interrupts()
+
+    def stmt(self, s: Any) -> None:
+        raise NotImplementedError
+
+    def eval(self, e: Any) -> Any:
+        raise NotImplementedError
+
+    def call_routine(self, body: list[Any]) -> None:
+        """Run a routine's ``body``; its RETURN ends it."""
+        try:
+            self.run(body)
+        except Return:
+            pass
+
+    def branch(self, arms: list[tuple[Any, list[Any]]], orelse: list[Any]) -> None:
+        """IF ... ELSEIF ... ELSE: run the body of the first true condition, else
+        ``orelse``."""
+        for cond, body in arms:
+            if self.eval(cond):
+                self.run(body)
+                return
+        self.run(orelse)
+
+    def wait_until(self, cond: Any) -> None:
+        """Wait until condition ``cond`` holds, checked every 10 ms."""
+        while not self.eval(cond):
+            self.vc.delay(0.01)
+
+    def interrupts(self) -> None:
+        """Take every reaction the controller noticed (an input's watched edge), in
+        order."""
+        r = self.vc.ctl.pop_reaction()
+        while r is not None:
+            self.reaction(r.port)
+            r = self.vc.ctl.pop_reaction()
+
+    def reaction(self, port: int) -> None:
+        """What the program does when watched input ``port`` made its transition."""
+
+    def move_joints(self, q: np.ndarray, blend: bool = False) -> None:
+        """A joint move to ``q``; ``blend``: it only passes there, on to the next move."""
+        if blend:
+            self.via = q
+            return
+        via, self.via = self.via, None
+        self.vc.move_joints(q, via=via)
