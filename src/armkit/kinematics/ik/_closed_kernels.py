@@ -90,6 +90,32 @@ def hold_tol(tol, sing):  # type: ignore
 
 
 @njit(inline="always")
+def wrist_centre(Tb, k, d6):  # type: ignore
+    """The wrist centre (x, y, z) of target k: its tool point moved back d6 along its z
+    axis."""
+    return (Tb[k, 0, 3] - d6 * Tb[k, 0, 2], Tb[k, 1, 3] - d6 * Tb[k, 1, 2],
+            Tb[k, 2, 3] - d6 * Tb[k, 2, 2])
+
+
+@njit(inline="always")
+def offset_reach(r, h, tol, k, nb, code, why, amount):  # type: ignore
+    """The reach sqrt(r^2 - h^2) (0 on the cylinder) past a lateral shoulder offset h of a
+    wrist centre at distance r from the z axis; why[k] and amount[k] written. A wrist
+    centre inside the offset's cylinder (r < |h| - tol) is out of reach (why 2, the nb
+    branches of target k code 2): -1."""
+    why[k] = 0
+    amount[k] = 0.0
+    if r < abs(h) - tol:
+        why[k] = 2
+        amount[k] = abs(h) - r
+        for b in range(nb):
+            code[k, b] = 2
+        return -1.0
+    e2 = r * r - h * h
+    return math.sqrt(e2) if e2 > 0.0 else 0.0
+
+
+@njit(inline="always")
 def _planar_reach(Tb, k, a1, a2, tol, why, amount):  # type: ignore
     """The position (x, y, z) of target k, its distance rho from the z axis and its
     two-link reach (w, D, S, E) as :func:`reach_check` gives them; why[k] and amount[k]
@@ -339,9 +365,7 @@ def puma(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
     codes = np.empty(4, dtype=np.int8)
     q3 = np.empty(3)
     for k in range(Tb.shape[0]):
-        x = Tb[k, 0, 3] - d6 * Tb[k, 0, 2]
-        y = Tb[k, 1, 3] - d6 * Tb[k, 1, 2]
-        z = Tb[k, 2, 3] - d6 * Tb[k, 2, 2]
+        x, y, z = wrist_centre(Tb, k, d6)
         w, am = elbow_position(x, y, z, ge, hold[0], hold[1], tol, sing, out, codes)
         why[k] = w
         amount[k] = am
@@ -374,20 +398,11 @@ def stanford(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
     P3 = g[11:]
     q3 = np.empty(3)
     for k in range(Tb.shape[0]):
-        x = Tb[k, 0, 3] - d6 * Tb[k, 0, 2]
-        y = Tb[k, 1, 3] - d6 * Tb[k, 1, 2]
-        z = Tb[k, 2, 3] - d6 * Tb[k, 2, 2]
+        x, y, z = wrist_centre(Tb, k, d6)
         r = math.hypot(x, y)
-        why[k] = 0
-        amount[k] = 0.0
-        if r < abs(h) - tol:
-            why[k] = 2
-            amount[k] = abs(h) - r
-            for b in range(4):
-                code[k, b] = 2
+        ext = offset_reach(r, h, tol, k, 4, code, why, amount)
+        if ext < 0.0:
             continue
-        e2 = r * r - h * h
-        ext = math.sqrt(e2) if e2 > 0.0 else 0.0
         s = z - d1
         heps = hold_tol(tol, sing)
         for arm in range(2):

@@ -6,9 +6,11 @@ is most of the cost of solving a single pose.
 
 numba's on-disk cache of this module is keyed by this file alone: it does not see a change
 in the kernels it calls, so a change there must come with a change here (or a cleared
-``__pycache__``). Last kernel change: issue 16 (the UR kernel, fid 8, its theta6 at a wrist
-singularity; finish retries a value put on a limit strictly inside; the elbow geometry
-gained a1 and eps2, so the PUMA's g moved by two).
+``__pycache__``). Last kernel change: the Stanford, PUMA and UR kernels share the wrist
+centre and the shoulder-offset reach (``_closed_kernels.wrist_centre``, ``offset_reach``);
+before that issue 16 (the UR kernel, fid 8, its theta6 at a wrist singularity; finish
+retries a value put on a limit strictly inside; the elbow geometry gained a1 and eps2, so
+the PUMA's g moved by two).
 """
 from __future__ import annotations
 

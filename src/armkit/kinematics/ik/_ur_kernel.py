@@ -38,7 +38,7 @@ from __future__ import annotations
 import math
 
 from armkit._accel import njit
-from armkit.kinematics.ik._closed_kernels import hold_tol, reach_check
+from armkit.kinematics.ik._closed_kernels import hold_tol, offset_reach, reach_check, wrist_centre
 
 TWO_PI = 2.0 * math.pi
 
@@ -117,20 +117,11 @@ def ur(Tb, g, hold, tol, sing, cand, code, why, amount):  # type: ignore
         x6x, x6y, x6z = Tb[kk, 0, 0], Tb[kk, 1, 0], Tb[kk, 2, 0]
         y6x, y6y, y6z = Tb[kk, 0, 1], Tb[kk, 1, 1], Tb[kk, 2, 1]
         z6x, z6y, z6z = Tb[kk, 0, 2], Tb[kk, 1, 2], Tb[kk, 2, 2]
-        ox = Tb[kk, 0, 3] - d6 * z6x
-        oy = Tb[kk, 1, 3] - d6 * z6y
-        oz = Tb[kk, 2, 3] - d6 * z6z
+        ox, oy, oz = wrist_centre(Tb, kk, d6)
         r = math.hypot(ox, oy)
-        why[kk] = 0
-        amount[kk] = 0.0
-        if r < abs(delta) - tol:
-            why[kk] = 2
-            amount[kk] = abs(delta) - r
-            for b in range(8):
-                code[kk, b] = 2
+        ext = offset_reach(r, delta, tol, kk, 8, code, why, amount)
+        if ext < 0.0:
             continue
-        e2s = r * r - delta * delta
-        ext = math.sqrt(e2s) if e2s > 0.0 else 0.0
         phi = math.atan2(oy, ox)
         fail_w = 0
         fail_a = math.inf
