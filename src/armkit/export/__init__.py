@@ -127,9 +127,9 @@ def export(program: Any, language: str, *, robot: Any = None, cell: Any = None,
         raise ExportError(f"{rob.name} has {rob.n} joints; armkit exports 6-axis arms "
                           f"({why})")
     session, unit, name = _compile(program, rob, c, dialect)
+    from armkit.export.job import Job
     from armkit.export.trace import compare, run_program
     from armkit.export.vendor import vendor_model
-    from armkit.export.writer import Job
 
     result, events = run_program(session)
     if not result.ok:

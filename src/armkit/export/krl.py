@@ -14,8 +14,9 @@ from typing import Any
 
 import numpy as np
 
+from armkit.export.job import Job, cval, deg, fmt
 from armkit.export.vendor import krl_status_turn
-from armkit.export.writer import Job, Writer, cval, deg, fmt
+from armkit.export.writer import Writer
 from armkit.program import isa
 from armkit.program import locations as L
 from armkit.spatial import r2rpy
@@ -90,7 +91,7 @@ class KrlWriter(Writer):
     def target_name(self, name: str, what: Any, q: np.ndarray | None = None) -> str:
         """The POS of cell location ``name`` with the configuration of joints ``q``
         (default: the run's first); one POS per configuration."""
-        q = self.conf_q(name) if q is None else q
+        q = self.job.conf_q(name) if q is None else q
         text = self.pos(self.pose_value(name), q, what)
         return self.variant(name, text, lambda n: f"DECL POS {n}={text}")
 

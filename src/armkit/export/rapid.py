@@ -15,8 +15,9 @@ from typing import Any
 
 import numpy as np
 
+from armkit.export.job import Job, cval, deg, fmt
 from armkit.export.vendor import rapid_confdata
-from armkit.export.writer import Job, Writer, cval, deg, fmt
+from armkit.export.writer import Writer
 from armkit.program import isa
 from armkit.spatial import r2q
 
@@ -96,8 +97,8 @@ class RapidWriter(Writer):
 
     def target_name(self, name: str, what: Any, q: np.ndarray | None = None) -> str:
         """The constant of cell location ``name`` with the configuration of joints ``q``
-        (default: the run's first, :meth:`conf_q`); one constant per configuration."""
-        q = self.conf_q(name) if q is None else q
+        (default: the run's first, :meth:`Job.conf_q`); one constant per configuration."""
+        q = self.job.conf_q(name) if q is None else q
         text = self.robtarget(self.pose_value(name), q, what)
         return self.variant(name, text, lambda n: f"CONST robtarget {n} := {text};")
 

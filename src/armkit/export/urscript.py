@@ -16,7 +16,8 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from armkit.export.writer import Job, Writer, cval, fmt
+from armkit.export.job import Job, cval, fmt
+from armkit.export.writer import Writer
 from armkit.program import isa
 from armkit.program import locations as L
 from armkit.spatial import r2angvec
