@@ -18,6 +18,7 @@ the writers.
 """
 from __future__ import annotations
 
+import abc
 import itertools
 import math
 from collections.abc import Callable
@@ -199,7 +200,7 @@ class End(Exception):
     """The program ends (RAPID's EXIT, URScript's halt)."""
 
 
-class Replay:
+class Replay(abc.ABC):
     """What a reader's replay of its parsed program shares with the others: statements
     run one by one on a :class:`VendorController`, the routines of the interrupts the
     controller noticed run between them (and during waits and delays), a call that a
@@ -231,11 +232,13 @@ class Replay:
             self.stmt(s)
             self.interrupts()
 
+    @abc.abstractmethod
     def stmt(self, s: Any) -> None:
-        raise NotImplementedError
+        """Run one statement."""
 
+    @abc.abstractmethod
     def eval(self, e: Any) -> Any:
-        raise NotImplementedError
+        """The value of an expression."""
 
     def call_routine(self, body: list[Any]) -> None:
         """Run a routine's ``body``; its RETURN ends it."""

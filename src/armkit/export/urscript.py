@@ -147,6 +147,9 @@ class UrscriptWriter(Writer):
         else:
             self.joint_move(target)
 
+    def via_move(self, target: str, kind: str) -> None:
+        self.joint_move(target, 0.001)
+
     def fixed_joints(self) -> np.ndarray | None:
         """The joints every run of this motion ended at, when they are the same."""
         runs = self.runs_of()
@@ -165,8 +168,7 @@ class UrscriptWriter(Writer):
             self.line_move(t)
             return
         if i.via is not None:
-            vt, _ = self.loc(i.via)
-            self.joint_move(vt, 0.001)
+            self.via_move(*self.loc(i.via))
         q = self.fixed_joints()
         if k == "pose" and q is not None:
             self.joint_move(self.joints_text(q))

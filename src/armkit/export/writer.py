@@ -239,7 +239,8 @@ class Writer(abc.ABC):
         self.put(self.while_close)
 
     def new_flag(self) -> str:
-        """A new boolean variable for :meth:`w_repeat`."""
+        """A new boolean variable for the default :meth:`w_repeat` (a language that
+        overrides it has none)."""
         raise NotImplementedError(f"{self.language} writes its own DO ... UNTIL")
 
     @abc.abstractmethod
@@ -387,8 +388,9 @@ class Writer(abc.ABC):
         return self.pose_tmp
 
     def pose_tmp_axis(self, ax: str) -> str:
-        """The coordinate ``ax`` ("x", "y", "z") of :attr:`pose_tmp`."""
-        raise NotImplementedError
+        """The coordinate ``ax`` ("x", "y", "z") of :attr:`pose_tmp`, for the default
+        :meth:`loc_position` (a language that overrides it has none)."""
+        raise NotImplementedError(f"{self.language} writes its own position moves")
 
     @abc.abstractmethod
     def shift_text(self, base: str, offsets: tuple[isa.Expr, ...]) -> str:
@@ -446,9 +448,9 @@ class Writer(abc.ABC):
     def move(self, straight: bool, target: str, kind: str) -> None:
         """A joint or a straight move to ``target`` of ``kind`` "pose" | "joints"."""
 
+    @abc.abstractmethod
     def via_move(self, target: str, kind: str) -> None:
         """The move to a VIA point (no stop there)."""
-        raise NotImplementedError
 
     def i_MoveTo(self, i: isa.MoveTo) -> None:
         self.note(i.text)
