@@ -43,7 +43,18 @@ def test_original_q_among_solutions(name):
                 hits = [s for s in sols if s.q is not None and s.residual[0] <= 1e-9
                         and np.allclose(np.angle(np.exp(1j * (s.q - q))), 0.0, atol=1e-3)]
         assert hits, f"{name}: q={q.tolist()} not among {sols}"
-        assert hits[0].ok
+        sv = np.linalg.svd(robot.jacobian(q)[:3], compute_uv=False)
+        if sv[-1] < 1e-3 * sv[0] and not hits[0].ok:
+            # q on a joint limit and within rounding of a singular surface (u = 0 puts the
+            # Stanford arm's wrist on its shoulder cylinder): the data fix the joints only
+            # to ~sqrt(rounding), so a branch may land 1e-8 outside the limit, reported
+            # honestly as JOINT_LIMITS; it must then be just outside, and reproduce T
+            lo, hi = robot.qlim[:, 0], robot.qlim[:, 1]
+            over = np.maximum(lo - hits[0].q, hits[0].q - hi).max()
+            assert hits[0].status == IKStatus.JOINT_LIMITS and over < 1e-6, hits[0]
+            assert hits[0].residual[0] <= 1e-9
+        else:
+            assert hits[0].ok
         for s in sols:
             # never a wrong answer: ok means within limits and reproduces T
             if s.ok:
