@@ -276,3 +276,12 @@ def test_plot_to_a_gif_points_to_animate(tmp_path, capsys):
     cell = str(EX / "cells" / "pick_and_place.yaml")
     assert main(["run", prog, "--cell", cell, "--plot", str(tmp_path / "p.gif")]) == 2
     assert "--animate" in capsys.readouterr().err
+
+
+def test_run_of_a_name_the_cell_does_not_hold_lists_its_programs(tmp_path, capsys):
+    db = str(tmp_path / "c.db")
+    assert main(["cell", "init", "--cell", db]) == 0
+    capsys.readouterr()
+    assert main(["run", "NOPE", "--cell", db]) == 2
+    err = capsys.readouterr().err
+    assert "no program of that name" in err and "unknown instruction" not in err

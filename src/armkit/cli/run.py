@@ -147,6 +147,21 @@ def _stored_program(store: Any, name: str) -> str | None:
         return None
 
 
+def _looks_like_a_name(program: str) -> bool:
+    """True for a bare word that is no file (``PNP``): meant as a stored program's name,
+    not as one line of VAL text.
+
+    >>> _looks_like_a_name("PNP"), _looks_like_a_name("DELAY 1"), _looks_like_a_name("a.val")
+    (True, False, False)
+    """
+    import os
+    import re
+
+    return (not os.path.exists(program)
+            and re.fullmatch(r"[A-Za-z][A-Za-z0-9_.-]*", program) is not None
+            and not program.lower().endswith((".val", ".aml")))
+
+
 def save_run(store: Any, s: Any, result: Any, program: str, text: str) -> int:
     """Save a run in the open SQLite cell ``store``; returns the run id. When the cell
     holds the program that ran with the same text (as the monitor's STORE keeps it), the
@@ -199,6 +214,10 @@ def _run(args: argparse.Namespace, st: Any) -> int:
         robot = resolve_robot(args.robot, cell)
         s = Session(robot, cell, speed=args.speed, max_instructions=args.max_instructions)
         stored = _stored_program(st, str(args.program))
+        if stored is None and st is not None and _looks_like_a_name(str(args.program)):
+            known = ", ".join(p.name for p in st.programs()) or "none"
+            raise ValError(f"no file {str(args.program)!r} and no program of that name in "
+                           f"{args.cell} (its programs: {known})")
         if str(args.program).lower().endswith(".aml"):      # AML: same engine, same result
             from armkit.aml import read_source as read_aml
             from armkit.aml import run_in
