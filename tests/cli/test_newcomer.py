@@ -285,3 +285,8 @@ def test_run_of_a_name_the_cell_does_not_hold_lists_its_programs(tmp_path, capsy
     assert main(["run", "NOPE", "--cell", db]) == 2
     err = capsys.readouterr().err
     assert "no program of that name" in err and "unknown instruction" not in err
+
+
+def test_run_of_a_missing_file_without_extension_says_there_is_no_such_file(capsys):
+    assert main(["run", "pick_and_place"]) == 2
+    assert "there is no file of that name" in capsys.readouterr().err

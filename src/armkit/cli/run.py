@@ -235,8 +235,10 @@ def _run(args: argparse.Namespace, st: Any) -> int:
     except ValError as e:
         if args.json:
             print_json({"ok": False, "status": "error", "error": _error_json(e)})
-        print(f"armkit: error: {args.program}: {e}{cell_hint(args.cell, str(e))}",
-              file=sys.stderr)
+        hint = cell_hint(args.cell, str(e))
+        if st is None and _looks_like_a_name(str(args.program)) and "unknown instruction" in str(e):
+            hint = " (read as one line of VAL: there is no file of that name)"
+        print(f"armkit: error: {args.program}: {e}{hint}", file=sys.stderr)
         return EXIT_BAD
     run_id = save_run(st, s, result, name, text) if st is not None else None
     if args.plot:
