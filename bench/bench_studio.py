@@ -20,6 +20,7 @@ and a chromium on PATH (the figures that need the page are skipped without them)
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import shutil
 import socket
@@ -37,13 +38,69 @@ CHROMIUM_ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swi
                  "--disable-background-networking", "--disable-component-update",
                  "--disable-sync", "--no-first-run"]
 
-#: in the page: the time of every keydown, and the time the readout's "update N" marker
-#: (sent by the server with each scene update) changes in the page's document (both
-#: Date.now(), ms: the same clock as the server's time.time(), so the delay splits into
-#: page to server, the server's work, and server to page). viser decodes its messages off the main thread, so the time the
-#: update reaches the document is the one the page can observe (it includes React's render).
+#: in the page's WebSocket worker (viser receives and decodes its messages in a dedicated
+#: worker, then posts each decoded batch to the main thread): the time each WebSocket
+#: message arrives (Date.now()), attached to the batch it becomes when posted
+WORKER_PRELUDE = r"""
+(() => {
+  const arrivals = [];
+  const OWS = self.WebSocket;
+  self.WebSocket = function (url, protocols) {
+    const ws = new OWS(url, protocols);
+    ws.addEventListener('message', () => arrivals.push(Date.now()));
+    return ws;
+  };
+  self.WebSocket.prototype = OWS.prototype;
+  Object.assign(self.WebSocket, {CONNECTING: 0, OPEN: 1, CLOSING: 2, CLOSED: 3});
+  const post = self.postMessage.bind(self);
+  self.postMessage = (data, transfer) => {
+    if (data && data.type === 'message_batch') data.__armkit_arrived = arrivals.shift();
+    return post(data, transfer);
+  };
+})();
+"""
+
+#: in the page (all times Date.now(), ms: the same clock as the server's time.time(), so a
+#: delay splits into page to server, the server's work and server to page):
+#: ``keys``: every keydown / pointerdown; ``batches``: each decoded batch of messages the
+#: worker posts to the main thread that carries a readout marker "update N" (the server
+#: sends the marker with each scene update, in the same batch after the scene's
+#: messages): [time the main thread got it, N, time its WebSocket message arrived in the
+#: worker]; ``msgs``: the time a marker changes the page's document (a MutationObserver:
+#: viser applies a batch that touches the scene in its next animation frame, and the
+#: marker with it, so this is "the update applied", after React's render).
+#: The worker is wrapped by reading its (same-origin blob) script and starting it with
+#: WORKER_PRELUDE in front; if that fails the page runs unwrapped (no "received" figures).
 PAGE_PROBE = r"""
-window.__studio = {msgs: [], keys: []};
+window.__studio = {msgs: [], keys: [], batches: []};
+(() => {
+  const OW = window.Worker;
+  const PRELUDE = %s;
+  window.Worker = function (url, opts) {
+    let src = url;
+    try {
+      const x = new XMLHttpRequest();
+      x.open('GET', url, false);
+      x.send();
+      src = URL.createObjectURL(new Blob([PRELUDE + '\n' + x.responseText],
+                                          {type: 'text/javascript'}));
+    } catch (e) { window.__studio.workerError = String(e); }
+    const w = new OW(src, opts);
+    w.addEventListener('message', (ev) => {
+      const d = ev.data;
+      if (!d || d.type !== 'message_batch') return;
+      const t = Date.now();
+      for (const m of d.messages) {
+        const c = m.updates && m.updates.content;
+        if (typeof c !== 'string') continue;
+        const k = c.lastIndexOf('update ');
+        if (k >= 0) { window.__studio.batches.push([t, parseInt(c.slice(k + 7)), d.__armkit_arrived]); break; }
+      }
+    });
+    return w;
+  };
+  window.Worker.prototype = OW.prototype;
+})();
 document.addEventListener('keydown', () => window.__studio.keys.push(Date.now()), true);
 document.addEventListener('pointerdown', () => window.__studio.keys.push(Date.now()), true);
 new MutationObserver((muts) => {
@@ -57,7 +114,7 @@ new MutationObserver((muts) => {
     if (j >= 0) { window.__studio.msgs.push([t, 2, text.slice(j, j + 12)]); break; }
   }
 }).observe(document, {subtree: true, childList: true, characterData: true});
-"""
+""" % json.dumps(WORKER_PRELUDE)
 
 
 def _free_port() -> int:
@@ -138,7 +195,8 @@ def main(argv: list[str] | None = None) -> None:
 
 
 def _latency(page, session, rows) -> None:
-    """Slider keydown to the server's update arriving, in the page."""
+    """Slider keydown to the server's update for it, in the page: received (its WebSocket
+    message in the page's worker), on the page's main thread, applied (in the document)."""
     marks: list[tuple[float, float]] = []
     orig = session.set_joint
 
@@ -151,33 +209,48 @@ def _latency(page, session, rows) -> None:
     session.set_joint = timed
     slider = page.get_by_role("slider").first
     slider.focus()
-    lat, up, work, down = [], [], [], []
+    lat, recv, main, up, work, down = [], [], [], [], [], []
+    js_new = "n => window.__studio.msgs.slice(n).find(m => m[1] === 1)"
     for k in range(20):
         n_msgs = page.evaluate("window.__studio.msgs.length")
         before = session.q[0]
         slider.press("ArrowRight" if k % 2 == 0 else "ArrowLeft")
-        page.wait_for_function(
-            "n => window.__studio.msgs.slice(n).some(m => m[1] === 1)", arg=n_msgs,
-            timeout=60_000)
+        page.wait_for_function(js_new, arg=n_msgs, timeout=60_000)
         t_key = page.evaluate("window.__studio.keys[window.__studio.keys.length - 1]")
-        t_msg = page.evaluate(
-            "n => window.__studio.msgs.slice(n).find(m => m[1] === 1)[0]", n_msgs)
+        t_msg, _, text = page.evaluate(js_new, n_msgs)
+        number = int(text.split()[1])
+        batch = page.evaluate("n => window.__studio.batches.find(b => b[1] === n) || null",
+                              number)
         lat.append(t_msg - t_key)
+        if batch is not None:
+            main.append(batch[0] - t_key)
+            if batch[2] is not None:
+                recv.append(batch[2] - t_key)
         a, b = marks[-1]
         up.append(a - t_key)
         work.append(b - a)
         down.append(t_msg - b)
         assert session.q[0] != before
     session.set_joint = orig
-    med, worst = statistics.median(lat), max(lat)
-    rows.append(("slider to scene, median (20 steps)", f"{med:.1f} ms", "< 50 ms",
-                 "yes" if med < 50 else "NO"))
-    rows.append(("slider to scene, worst", f"{worst:.1f} ms", "", ""))
+
+    def row(name: str, xs: list[float], target: bool = False) -> None:
+        if not xs:
+            rows.append((name, "n/a", "< 50 ms" if target else "", ""))
+            return
+        med = statistics.median(xs)
+        rows.append((name, f"{med:.1f} ms", "< 50 ms" if target else "",
+                     ("yes" if med < 50 else "NO") if target else ""))
+
+    row("slider to scene, received: WebSocket message in the page, median (20 steps)",
+        recv, True)
+    row("slider to scene, decoded batch on the page's main thread, median", main)
+    row("slider to scene, applied: its marker in the page's document, median", lat, True)
+    rows.append(("slider to scene, applied, worst", f"{max(lat):.1f} ms", "", ""))
     rows.append(("  page to server (keydown to the server's handler), median",
                  f"{statistics.median(up):.1f} ms", "", ""))
     rows.append(("  server's work (controller move, scene, readout), median",
                  f"{statistics.median(work):.1f} ms", "", ""))
-    rows.append(("  server to page (update sent to the page's document), median",
+    rows.append(("  server to page (work done to the marker in the document), median",
                  f"{statistics.median(down):.1f} ms", "", ""))
 
 

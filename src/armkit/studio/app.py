@@ -669,6 +669,9 @@ class StudioApp:
         # loop through a socket: about half a millisecond apiece on a busy machine)
         with self.server.atomic():
             self._change(what)
+        # and out now: viser otherwise holds a window of messages up to 1/60 s after the
+        # last one it sent (measured: ~10 ms of the slider's round trip)
+        self.server.flush()
 
     def _change(self, what: str) -> None:
         try:
