@@ -25,6 +25,7 @@ import os
 import shutil
 import socket
 import statistics
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -132,7 +133,25 @@ def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="one pallet row only")
     ap.add_argument("--rate", type=float, default=1.0, help="playback pace (default x1)")
+    ap.add_argument("--busy", type=int, default=0, metavar="N",
+                    help="run N competing busy processes (a Python spin loop each) while "
+                         "measuring, to see the figures on a loaded machine")
+    ap.add_argument("--browser-arg", action="append", default=[], metavar="FLAG",
+                    help="one more chromium flag (repeatable), for experiments; the figures "
+                         "quoted in docs/studio.md use none")
     args = ap.parse_args(argv)
+    args.load0 = os.getloadavg()[0]
+    spinners = [subprocess.Popen([sys.executable, "-c", "while 1: pass"])
+                for _ in range(max(args.busy, 0))]
+    try:
+        _main(args)
+    finally:
+        for sp in spinners:
+            sp.kill()
+            sp.wait()
+
+
+def _main(args: argparse.Namespace) -> None:
     try:
         import viser  # noqa: F401
     except ImportError:
@@ -168,7 +187,7 @@ def main(argv: list[str] | None = None) -> None:
     else:
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=exe, headless=True,
-                                        args=CHROMIUM_ARGS)
+                                        args=CHROMIUM_ARGS + list(args.browser_arg))
             page = browser.new_page(viewport={"width": 1400, "height": 900})
             page.add_init_script(PAGE_PROBE)
             t0 = time.monotonic()
@@ -187,8 +206,11 @@ def main(argv: list[str] | None = None) -> None:
     app.close()
     session.close()
     w = max(len(r[0]) for r in rows)
+    load = f"{args.load0:.2f} at start, {os.getloadavg()[0]:.2f} at end"
     print(f"\nstudio benchmark ({'quick: one row' if args.quick else 'palletise.val'}, "
-          f"x{args.rate:g}, PUMA 560, {os.cpu_count()} cores)")
+          f"x{args.rate:g}, PUMA 560, {os.cpu_count()} cores, load average {load}"
+          f"{f', {args.busy} busy processes' if args.busy else ''}"
+          f"{', chromium ' + ' '.join(args.browser_arg) if args.browser_arg else ''})")
     print(f"{'figure':<{w}}  {'measured':>14}  {'target':>10}  met")
     for name, val, target, met in rows:
         print(f"{name:<{w}}  {val:>14}  {target:>10}  {met}")

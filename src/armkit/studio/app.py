@@ -43,7 +43,11 @@ OBSTACLE_COLOR = (200, 60, 60)
 FINGER_COLOR = (90, 90, 90)
 JOINT_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
                 "#e377c2")
-NO_SHADOW = {"cast_shadow": False, "receive_shadow": False}
+#: every shape: no shadows, and one shading (viser draws a box flat-shaded by default: a
+#: second variant of the standard material, whose shader program compiles for a further
+#: 0.3-0.7 s under software rendering before the page draws; a box's faces have their own
+#: normals anyway, so it looks the same smooth-shaded)
+NO_SHADOW = {"cast_shadow": False, "receive_shadow": False, "flat_shading": False}
 
 
 def port_in_use(host: str, port: int) -> bool:
