@@ -1,20 +1,30 @@
 """The studio, measured (issue 17): live playback, slider-to-scene latency, page ready.
 
-    .venv/bin/python bench/bench_studio.py [--quick] [--rate 1]
+    .venv/bin/python bench/bench_studio.py [--quick] [--rate 1] [--busy N] [--viewport WxH]
 
 * live playback of examples/val/palletise.val at x1 on the PUMA 560 with its cell, served
   on viser with a headless chromium page watching: scene updates per second of wall time
   (target >= 30), the server's work per update (the machine's advance plus moving the
   scene's nodes and the panels; target < 5 ms), and the run's wall time against its
   simulated duration (target within 1 %);
-* slider to scene: from the keydown on a joint slider in the page to the page receiving
-  the server's update for it, measured in the page (Date.now() in a keydown
-  listener and in a MutationObserver that sees the update's marker arrive in the
-  document; target < 50 ms);
+* slider to scene: from the keydown on a joint slider in the page (Date.now() in a keydown
+  listener) to the page having the server's scene update for it, with three end points,
+  all taken in the page on the same clock: **received**, the WebSocket message that
+  carries the update arriving in the page (viser's client receives and decodes its
+  messages in a web worker; the bench starts that worker with a few lines in front that
+  note each message's arrival); **main thread**, the decoded batch reaching the page's main
+  thread; **applied**, the update's marker ("update N" in the readout, sent by the server
+  in the same batch right after the scene's messages) changing the page's document (a
+  MutationObserver). viser applies a batch that touches the scene in the page's next
+  animation frame, so "applied" waits for a frame; target < 50 ms, reported against both
+  "received" (the issue's words: "the page receiving the server's scene update") and
+  "applied". The split rows use the server's clock (time.time(), same machine);
 * page ready: from navigation to the page connected, drawn and answering a click (target
   < 10 s) in headless chromium with software rendering.
 
-``--quick`` plays the first pallet row only (a shorter program). Needs viser, playwright
+``--quick`` plays the first pallet row only (a shorter program); ``--busy N`` runs N
+competing spin loops while measuring; ``--browser-arg FLAG`` passes a chromium flag (for
+experiments such as ``--disable-features=DeferRendererTasksAfterInput``). Needs viser, playwright
 and a chromium on PATH (the figures that need the page are skipped without them).
 """
 from __future__ import annotations
@@ -139,6 +149,8 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--browser-arg", action="append", default=[], metavar="FLAG",
                     help="one more chromium flag (repeatable), for experiments; the figures "
                          "quoted in docs/studio.md use none")
+    ap.add_argument("--viewport", default="1400x900", metavar="WxH",
+                    help="the page's size in CSS pixels (default 1400x900, as the tests)")
     args = ap.parse_args(argv)
     args.load0 = os.getloadavg()[0]
     spinners = [subprocess.Popen([sys.executable, "-c", "while 1: pass"])
@@ -188,7 +200,8 @@ def _main(args: argparse.Namespace) -> None:
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=exe, headless=True,
                                         args=CHROMIUM_ARGS + list(args.browser_arg))
-            page = browser.new_page(viewport={"width": 1400, "height": 900})
+            vw, vh = (int(x) for x in args.viewport.lower().split("x"))
+            page = browser.new_page(viewport={"width": vw, "height": vh})
             page.add_init_script(PAGE_PROBE)
             t0 = time.monotonic()
             page.goto(app.url)
@@ -210,7 +223,8 @@ def _main(args: argparse.Namespace) -> None:
     print(f"\nstudio benchmark ({'quick: one row' if args.quick else 'palletise.val'}, "
           f"x{args.rate:g}, PUMA 560, {os.cpu_count()} cores, load average {load}"
           f"{f', {args.busy} busy processes' if args.busy else ''}"
-          f"{', chromium ' + ' '.join(args.browser_arg) if args.browser_arg else ''})")
+          f"{', chromium ' + ' '.join(args.browser_arg) if args.browser_arg else ''}"
+          f", page {args.viewport})")
     print(f"{'figure':<{w}}  {'measured':>14}  {'target':>10}  met")
     for name, val, target, met in rows:
         print(f"{name:<{w}}  {val:>14}  {target:>10}  {met}")
