@@ -50,22 +50,25 @@ CHROMIUM_ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swi
                  "--disable-sync", "--no-first-run"]
 
 #: in the page's WebSocket worker (viser receives and decodes its messages in a dedicated
-#: worker, then posts each decoded batch to the main thread): the time each WebSocket
-#: message arrives (Date.now()), attached to the batch it becomes when posted
+#: worker, then posts each decoded batch to the main thread, transferring the message's
+#: own ArrayBuffer with it): the time each WebSocket message arrives (Date.now()), noted
+#: on its ArrayBuffer and copied onto the batch that posts that same buffer
 WORKER_PRELUDE = r"""
 (() => {
-  const arrivals = [];
   const OWS = self.WebSocket;
   self.WebSocket = function (url, protocols) {
     const ws = new OWS(url, protocols);
-    ws.addEventListener('message', () => arrivals.push(Date.now()));
+    ws.addEventListener('message', (ev) => {
+      if (ev.data && typeof ev.data === 'object') ev.data.__armkit_t = Date.now();
+    });
     return ws;
   };
   self.WebSocket.prototype = OWS.prototype;
   Object.assign(self.WebSocket, {CONNECTING: 0, OPEN: 1, CLOSING: 2, CLOSED: 3});
   const post = self.postMessage.bind(self);
   self.postMessage = (data, transfer) => {
-    if (data && data.type === 'message_batch') data.__armkit_arrived = arrivals.shift();
+    if (data && data.type === 'message_batch' && transfer && transfer[0])
+      data.__armkit_arrived = transfer[0].__armkit_t;
     return post(data, transfer);
   };
 })();
@@ -105,7 +108,7 @@ window.__studio = {msgs: [], keys: [], batches: []};
         const c = m.updates && m.updates.content;
         if (typeof c !== 'string') continue;
         const k = c.lastIndexOf('update ');
-        if (k >= 0) { window.__studio.batches.push([t, parseInt(c.slice(k + 7)), d.__armkit_arrived]); break; }
+        if (k >= 0) { window.__studio.batches.push([t, parseInt(c.slice(k + 7)), d.__armkit_arrived ?? null]); break; }
       }
     });
     return w;
