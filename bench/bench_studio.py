@@ -189,6 +189,7 @@ def _main(args: argparse.Namespace) -> None:
     def _(event):
         probe_n[0] += 1
         probe_md.content = f"probe {probe_n[0]}"
+        app.server.flush()          # as the studio does after each scene update
 
     exe = shutil.which("chromium") or shutil.which("chromium-browser")
     rows: list[tuple[str, str, str, str]] = []
