@@ -154,6 +154,11 @@ class StudioApp:
                                  "choose another with --port")
         self.server.gui.configure_theme(show_share_button=False, control_width="large",
                                         dark_mode=False, show_logo=False)
+        # the panel docked at the right edge, beside the scene rather than floating over
+        # it: the scene is not hidden behind it, and under software rendering every frame
+        # costs less (the slider's update reached the page's document in 105 ms instead of
+        # 160 ms, alternating the two in one page on this machine)
+        self.server.gui.main_panel.dock_right()
         self.updates = 0               # scene updates sent
         self.update_work: list[float] = []
         self._sync = threading.local()
