@@ -89,7 +89,7 @@ PAGE_PROBE = r"""
 window.__studio = {msgs: [], keys: [], batches: []};
 (() => {
   const OW = window.Worker;
-  const PRELUDE = %s;
+  const PRELUDE = __PRELUDE__;
   window.Worker = function (url, opts) {
     let src = url;
     try {
@@ -128,7 +128,7 @@ new MutationObserver((muts) => {
     if (j >= 0) { window.__studio.msgs.push([t, 2, text.slice(j, j + 12)]); break; }
   }
 }).observe(document, {subtree: true, childList: true, characterData: true});
-""" % json.dumps(WORKER_PRELUDE)
+""".replace("__PRELUDE__", json.dumps(WORKER_PRELUDE))
 
 
 def _free_port() -> int:
