@@ -24,7 +24,9 @@
 
 ``--quick`` plays the first pallet row only (a shorter program); ``--busy N`` runs N
 competing spin loops while measuring; ``--browser-arg FLAG`` passes a chromium flag (for
-experiments such as ``--disable-features=DeferRendererTasksAfterInput``). Needs viser, playwright
+experiments such as ``--disable-features=DeferRendererTasksAfterInput``); ``--close-notice``
+closes viser's "Software WebGL rendering detected" notice, which otherwise stays over the
+scene (and makes each frame dearer), before the slider is measured. Needs viser, playwright
 and a chromium on PATH (the figures that need the page are skipped without them).
 """
 from __future__ import annotations
@@ -152,6 +154,9 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--browser-arg", action="append", default=[], metavar="FLAG",
                     help="one more chromium flag (repeatable), for experiments; the figures "
                          "quoted in docs/studio.md use none")
+    ap.add_argument("--close-notice", action="store_true",
+                    help="close viser's 'Software WebGL rendering detected' notice (it stays "
+                         "over the scene until closed) before measuring the slider")
     ap.add_argument("--viewport", default="1400x900", metavar="WxH",
                     help="the page's size in CSS pixels (default 1400x900, as the tests)")
     args = ap.parse_args(argv)
@@ -216,6 +221,11 @@ def _main(args: argparse.Namespace) -> None:
             rows.append(("page connected", f"{t_conn:.1f} s", "", ""))
             rows.append(("page ready (connected, drawn, answers a click)", f"{t_ready:.1f} s",
                          "< 10 s", "yes" if t_ready < 10 else "NO"))
+            if args.close_notice:
+                notice = page.get_by_text("Software WebGL rendering detected")
+                if notice.is_visible():
+                    page.locator(".mantine-Notification-closeButton").first.click()
+                    notice.wait_for(state="hidden", timeout=60_000)
             _latency(page, session, rows)
             _gui_only(page, rows)
             _playback(session, app, rows, args)
@@ -228,7 +238,7 @@ def _main(args: argparse.Namespace) -> None:
           f"x{args.rate:g}, PUMA 560, {os.cpu_count()} cores, load average {load}"
           f"{f', {args.busy} busy processes' if args.busy else ''}"
           f"{', chromium ' + ' '.join(args.browser_arg) if args.browser_arg else ''}"
-          f", page {args.viewport})")
+          f", page {args.viewport}{', notice closed' if args.close_notice else ''})")
     print(f"{'figure':<{w}}  {'measured':>14}  {'target':>10}  met")
     for name, val, target, met in rows:
         print(f"{name:<{w}}  {val:>14}  {target:>10}  {met}")
