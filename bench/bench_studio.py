@@ -226,7 +226,12 @@ def _main(args: argparse.Namespace) -> None:
                 if notice.is_visible():
                     page.locator(".mantine-Notification-closeButton").first.click()
                     notice.wait_for(state="hidden", timeout=60_000)
-            _latency(page, session, rows)
+            _latency(page, session, app, rows)
+            app.show_handle.value = False              # the Pendant's "Tool handle" box
+            app._on_change("state")
+            _latency(page, session, app, rows, variant="tool handle hidden", warmup=1)
+            app.show_handle.value = True
+            app._on_change("state")
             _gui_only(page, rows)
             _playback(session, app, rows, args)
             browser.close()
@@ -244,31 +249,42 @@ def _main(args: argparse.Namespace) -> None:
         print(f"{name:<{w}}  {val:>14}  {target:>10}  {met}")
 
 
-def _latency(page, session, rows) -> None:
+def _latency(page, session, app, rows, variant: str = "", warmup: int = 0) -> None:
     """Slider keydown to the server's update for it, in the page: received (its WebSocket
-    message in the page's worker), on the page's main thread, applied (in the document)."""
-    marks: list[tuple[float, float]] = []
+    message in the page's worker), on the page's main thread, applied (in the document).
+    With ``variant`` only the received and applied medians, so labelled; ``warmup`` steps
+    first, not counted. Each step waits for the marker of the very update the server made
+    for that keydown (its number, read on the server), not for any new marker."""
+    marks: list[tuple[float, float, int]] = []
     orig = session.set_joint
 
     def timed(*a, **k):
         t0 = time.time()
         r = orig(*a, **k)
-        marks.append((t0 * 1e3, time.time() * 1e3))
+        marks.append((t0 * 1e3, time.time() * 1e3, app.updates))
         return r
 
     session.set_joint = timed
     slider = page.get_by_role("slider").first
     slider.focus()
     lat, recv, main, up, work, down = [], [], [], [], [], []
-    js_new = "n => window.__studio.msgs.slice(n).find(m => m[1] === 1)"
-    for k in range(20):
-        n_msgs = page.evaluate("window.__studio.msgs.length")
+    js_mark = ("n => window.__studio.msgs.find(m => m[1] === 1 && "
+               "parseInt(m[2].split(' ')[1]) === n) || null")
+    for k in range(-warmup, 20):
+        n_marks = len(marks)
         before = session.q[0]
         slider.press("ArrowRight" if k % 2 == 0 else "ArrowLeft")
-        page.wait_for_function(js_new, arg=n_msgs, timeout=60_000)
+        t_end = time.monotonic() + 60
+        while len(marks) == n_marks:               # the server's handler for this key
+            if time.monotonic() > t_end:
+                raise TimeoutError("the server did not answer the slider's key")
+            time.sleep(0.002)
+        number = marks[-1][2]
+        page.wait_for_function(js_mark, arg=number, timeout=60_000)
         t_key = page.evaluate("window.__studio.keys[window.__studio.keys.length - 1]")
-        t_msg, _, text = page.evaluate(js_new, n_msgs)
-        number = int(text.split()[1])
+        t_msg = page.evaluate(js_mark, number)[0]
+        if k < 0:
+            continue
         batch = page.evaluate("n => window.__studio.batches.find(b => b[1] === n) || null",
                               number)
         lat.append(t_msg - t_key)
@@ -276,7 +292,7 @@ def _latency(page, session, rows) -> None:
             main.append(batch[0] - t_key)
             if batch[2] is not None:
                 recv.append(batch[2] - t_key)
-        a, b = marks[-1]
+        a, b, _ = marks[-1]
         up.append(a - t_key)
         work.append(b - a)
         down.append(t_msg - b)
@@ -291,6 +307,10 @@ def _latency(page, session, rows) -> None:
         rows.append((name, f"{med:.1f} ms", "< 50 ms" if target else "",
                      ("yes" if med < 50 else "NO") if target else ""))
 
+    if variant:
+        row(f"slider to scene, {variant}, received, median", recv)
+        row(f"slider to scene, {variant}, applied, median", lat)
+        return
     row("slider to scene, received: WebSocket message in the page, median (20 steps)",
         recv, True)
     row("slider to scene, decoded batch on the page's main thread, median", main)

@@ -44,6 +44,27 @@ def test_scene_nodes_move_and_obstacles_and_surfaces_are_drawn():
         s.close()
 
 
+def test_the_tool_handle_follows_the_tool_and_the_checkbox_hides_it():
+    s = StudioSession(cell="examples/cells/pick_and_place.yaml")
+    app = StudioApp(s, port=_free_port())
+    try:
+        assert app.handle.visible and app.show_handle.value
+        assert s.set_joint(1, 20.0).ok
+        np.testing.assert_allclose(app.handle.position, s.tool_pose()[:3, 3], atol=1e-12)
+        app.show_handle.value = False
+        app.update_scene()
+        assert not app.handle.visible
+        assert s.set_joint(1, 25.0).ok            # hidden, it is not moved either
+        assert not app.handle.visible
+        app.show_handle.value = True
+        app.update_scene()                         # shown again, at the tool
+        assert app.handle.visible
+        np.testing.assert_allclose(app.handle.position, s.tool_pose()[:3, 3], atol=1e-12)
+    finally:
+        app.close()
+        s.close()
+
+
 def test_cli_refuses_a_port_in_use_and_a_bad_cell(capsys):
     with socket.socket() as held:
         held.bind(("127.0.0.1", 0))

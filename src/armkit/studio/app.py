@@ -409,6 +409,11 @@ class StudioApp:
         h.position = T[:3, 3]
         h.wxyz = _wxyz(T)
 
+    def _handle_wanted(self) -> bool:
+        """True when the page's "Tool handle" checkbox asks for the tool handle."""
+        box = getattr(self, "show_handle", None)
+        return True if box is None else bool(box.value)
+
     def update_scene(self) -> None:
         """Move the scene's nodes to the session's state (poses only; nothing re-added,
         and only the nodes that moved)."""
@@ -424,10 +429,11 @@ class StudioApp:
                 self._last_gap = st.gap
                 for k, f in enumerate(self.fingers):
                     f.position = (0.0, (1 if k else -1) * (st.gap / 2 + 0.005), 0.0)
-            running = self.session.running
-            if self.handle.visible == running:       # no handle while a program runs
-                self.handle.visible = not running
-            if not running:
+            # no handle while a program runs, nor when the page's checkbox hides it
+            shown = not self.session.running and self._handle_wanted()
+            if self.handle.visible != shown:
+                self.handle.visible = shown
+            if shown:
                 self._pose(self.handle, st.tool)
             for name, (T, held, arrived) in st.parts.items():
                 h = self.part_nodes.get(name)
@@ -507,6 +513,13 @@ class StudioApp:
 
                 mk(grp, sign)
             self.show_frames = gui.add_checkbox("Show DH link frames", False)
+            # the handle is the dearest thing in the scene to draw under software rendering
+            # (hidden, the slider's update reached the page's document 30-40 ms sooner)
+            self.show_handle = gui.add_checkbox("Tool handle (drag to jog)", True)
+
+            @self.show_handle.on_update
+            def _(event: Any) -> None:
+                self._on_change("state")
 
             @self.show_frames.on_update
             def _(event: Any) -> None:
