@@ -115,6 +115,7 @@ def test_here_goes_to_the_store_that_armkit_cell_lists(tmp_path, capsys):
     store.open(db).close()
     s = StudioSession("puma560", cell=str(db), q0=Q_WORK)
     try:
+        assert Path(s.store_path).resolve() == db.resolve()   # the file taught points go to
         assert s.here("P1").ok
         assert s.set_joint(1, 20).ok
         assert s.here("P2").ok

@@ -77,7 +77,7 @@ def cmd_studio(args: argparse.Namespace) -> int:
     try:
         print(f"armkit studio: {session.robot.name} at {app.url}  (Ctrl-C ends)")
         if session.temporary_store:
-            where = getattr(session.store, "filename", session.store_path)
+            where = session.store_path
             print(f"armkit studio: taught points go to a temporary cell ({where}); give "
                   "--cell cell.db or --store cell.db to keep them")
         sys.stdout.flush()

@@ -114,7 +114,7 @@ class StudioSession(Jogging, Teaching, RunControl, Replay):
             self._own_store = True
             if cell is not None and new:
                 self._import(cell)
-        self.store_path = str(getattr(self.store, "path", store))
+        self.store_path = str(self.store.filename)
         self.cell = self.store.to_cell()
         self.robot = resolve_robot(robot, self.cell)
         self.pendant = Pendant(self.robot, self.store, by=by)
