@@ -47,12 +47,13 @@ def test_val_draw_to_a_target_2m_out():
 
 
 @pytest.mark.parametrize("name", ["panda", "puma560"])
-def test_numeric_not_converged_says_how_far_out(name):
+def test_numeric_out_of_reach_says_how_far_out(name):
+    """Since review s22 a target beyond the reach ball is OUT_OF_REACH at once."""
     robot = get(name)
     T = robot.fk(robot.poses["ready"])
     T[0, 3] += 2.0
     r = robot.ik(T, method="numeric", restarts=2)
-    assert r.status.name == "NOT_CONVERGED"
+    assert r.status.name == "OUT_OF_REACH" and r.iterations == 0
     far = _metres(r.message)
     assert far == pytest.approx(beyond_reach(robot, T), abs=1e-3) and far > 0.5
     assert "at least" in r.message

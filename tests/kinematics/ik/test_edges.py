@@ -166,10 +166,18 @@ def test_numeric_is_deterministic():
 
 
 def test_numeric_unreachable_reports_not_converged():
+    """A task without z is not refused by the reach ball: the caps are used up."""
     panda = get("panda")
-    r = ik(panda, transl([2.0, 0, 0.5]), restarts=3, max_iter=20)
+    r = ik(panda, transl([2.0, 0, 0.5]), restarts=3, max_iter=20, weights=[1, 1, 0, 0, 0, 0])
     assert not r.ok and r.status == IKStatus.NOT_CONVERGED
     assert r.iterations == 80 and "after 4 attempts" in r.message
+
+
+def test_numeric_beyond_the_reach_ball_is_out_of_reach_without_iterating():
+    panda = get("panda")
+    r = ik(panda, transl([2.0, 0, 0.5]), restarts=3, max_iter=20)
+    assert not r.ok and r.status == IKStatus.OUT_OF_REACH
+    assert r.iterations == 0 and "at least 0.974 m beyond the reach of panda" in r.message
 
 
 def test_caps_and_tolerances_are_used():

@@ -191,10 +191,11 @@ def lm_solve(Tt, q0, P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts,  
 
 @njit
 def lm_many(Tt, q0, P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts, seed, lam,  # type: ignore
-            mu, warm):
+            mu, warm, skip):
     """lm_solve for N targets Tt (N, 4, 4) from q0 (N, n); target k uses seed + k. With
     warm, target k > 0 starts from the solution of target k - 1 when that one was solved
-    (a path of nearby targets stays on one branch)."""
+    (a path of nearby targets stays on one branch). A target with ``skip[k]`` (N,) is not
+    attempted: q NaN, not ok, no iterations or attempts, errors inf."""
     N, n = q0.shape
     q = np.empty((N, n))
     ok = np.empty(N, dtype=np.bool_)
@@ -203,6 +204,14 @@ def lm_many(Tt, q0, P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts, se
     ep = np.empty(N)
     er = np.empty(N)
     for k in range(N):
+        if skip[k]:
+            q[k] = np.nan
+            ok[k] = False
+            it[k] = 0
+            att[k] = 0
+            ep[k] = np.inf
+            er[k] = np.inf
+            continue
         start = q[k - 1] if (warm and k > 0 and ok[k - 1]) else q0[k]
         qk, ok[k], it[k], att[k], ep[k], er[k] = lm_solve(
             Tt[k], start, P, BT, PF, modified, w, tol_p, tol_r, max_iter, restarts, seed + k,

@@ -30,6 +30,7 @@ import numpy as np
 
 from armkit.errors import ParameterError, ShapeError
 from armkit.kinematics.ik import _lm_kernel as K
+from armkit.kinematics.ik.reach import beyond_reach
 
 if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
@@ -87,6 +88,28 @@ def check_caps(max_iter: object, restarts: object, seed: object, lam: object,
     return int(max_iter), int(restarts), int(seed), float(lam), float(mu)  # type: ignore
 
 
+def refused(robot: Robot, T: np.ndarray, w: np.ndarray, tol: float) -> tuple[Any, Any]:
+    """(far, refuse) for validated targets T (4, 4) or (N, 4, 4) and weights w (6,): far
+    (m, a float or (N,)) is :func:`.reach.beyond_reach`, a lower bound on the distance
+    from T's position to any position the robot can put its tool at; refuse says the
+    numeric solver need not try, because no joint vector can bring the position within
+    ``tol`` of T (only when the task weighs x, y and z: a task without one of them may
+    still be met farther away). A margin of 1e-9 m covers rounding in the bound.
+
+    >>> from armkit.models import get
+    >>> from armkit.spatial import transl
+    >>> puma = get("puma560")
+    >>> far, no = refused(puma, transl([3.0, 0.0, 0.0]), _POS_W, 1e-9)
+    >>> round(float(far), 3), bool(no)
+    (2.059, True)
+    >>> bool(refused(puma, transl([3.0, 0.0, 0.0]), np.array([1.0, 1, 0, 0, 0, 0]), 1e-9)[1])
+    False
+    """
+    far = beyond_reach(robot, T)
+    every = bool(w[0] > 0.0 and w[1] > 0.0 and w[2] > 0.0)
+    return far, (far > tol + 1e-9) & every
+
+
 def solve_one(robot: Robot, T: np.ndarray, q0: np.ndarray, w: np.ndarray, tol: float,
               rot_tol: float, *, max_iter: int = DEFAULTS["max_iter"],  # type: ignore
               restarts: int = DEFAULTS["restarts"],  # type: ignore[assignment]
@@ -106,7 +129,8 @@ def solve_numeric(robot: Robot, T: np.ndarray, q0: np.ndarray, *, weights: objec
                   max_iter: int = DEFAULTS["max_iter"],  # type: ignore[assignment]
                   restarts: int = DEFAULTS["restarts"],  # type: ignore[assignment]
                   seed: int = 0, lam: float = 0.1, mu: float = 1e-10,
-                  warm_start: bool = False) -> tuple[np.ndarray, ...]:
+                  warm_start: bool = False,
+                  skip: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
     """Solve validated targets T (N, 4, 4) from starts q0 (N, n).
 
     Returns
@@ -115,12 +139,19 @@ def solve_numeric(robot: Robot, T: np.ndarray, q0: np.ndarray, *, weights: objec
     rotation error (N,) (the errors on the task components, verified by fk when ok).
     Target k uses the seed ``seed + k``. ``warm_start``: target k > 0 starts from the
     solution of target k - 1 when that was solved (for a path of nearby poses).
+    ``skip`` (N,) bool: targets not to attempt (see :func:`refused`): q NaN, not ok, 0
+    iterations and attempts, errors inf.
     """
     w = weights_of(weights, position_only)
     max_iter, restarts, seed, lam, mu = check_caps(max_iter, restarts, seed, lam, mu)
     c = robot.compiled
-    return K.lm_many(T, q0, c.joint_table, c.base_tool, c.fk_packed, c.modified, w, float(tol), float(rot_tol), max_iter,
-                     restarts, seed, lam, mu, bool(warm_start))
+    N = T.shape[0]
+    sk = np.zeros(N, dtype=np.bool_) if skip is None else np.asarray(skip, dtype=np.bool_)
+    if sk.shape != (N,):
+        raise ShapeError(f"skip: expected ({N},) flags, got shape {sk.shape}")
+    return K.lm_many(T, q0, c.joint_table, c.base_tool, c.fk_packed, c.modified, w,
+                     float(tol), float(rot_tol), max_iter, restarts, seed, lam, mu,
+                     bool(warm_start), sk)
 
 
-__all__ = ["DEFAULTS", "pack", "solve_numeric", "solve_one", "task_of", "weights_of"]
+__all__ = ["DEFAULTS", "pack", "refused", "solve_numeric", "solve_one", "task_of", "weights_of"]

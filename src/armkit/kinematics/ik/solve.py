@@ -26,7 +26,6 @@ from armkit.kinematics.ik import _verify as V
 from armkit.kinematics.ik import numeric as NUM
 from armkit.kinematics.ik.closed import ClosedForm, closed_form, closed_form_or_none
 from armkit.kinematics.ik.labels import parse_config
-from armkit.kinematics.ik.reach import beyond_reach
 from armkit.kinematics.ik.result import IKBatchResult, IKResult, IKStatus
 from armkit.spatial import real_array
 
@@ -196,6 +195,9 @@ def _message(robot: Robot, status: int, why: int, amount: float, q: np.ndarray |
         if why == 4:
             return (f"target orientation is {_fmt(amount)} rad from any {name} can take "
                     f"(its tool axis must stay vertical)")
+        if why == 5:    # the numeric solver's bound (armkit.kinematics.ik.reach)
+            return (f"target is at least {_fmt(amount)} m beyond the reach of {name} "
+                    f"(farther from its shoulder than its links reach)")
         return f"target is out of reach of {name}"
     if status == V.JOINT_LIMITS and q is not None:
         if bad < 0:
@@ -443,10 +445,18 @@ def _ik_numeric(robot: Robot, A: np.ndarray, single: bool, q0: np.ndarray, tol: 
     N = A.shape[0]
     w = NUM.weights_of(weights, bool(position_only))
     task = NUM.task_of(w)
+    far_all, skip = NUM.refused(robot, A, w, tol)     # provably out of reach: not tried
     if single:
+        if skip[0]:
+            NUM.check_caps(*(opts[k] for k in ("max_iter", "restarts", "seed", "lam", "mu")))
+            far = float(far_all[0])
+            return IKResult(False, None, IKStatus.OUT_OF_REACH,
+                            (math.inf, math.inf if w[3:].any() else 0.0), task, frozenset(),
+                            0, _message(robot, V.OUT_OF_REACH, 5, far, None, math.inf, 0.0,
+                                        tol, rot_tol), "numeric:lm")
         qk, okk, itk, attk, epk, erk = NUM.solve_one(robot, A[0], q0, w, tol, rot_tol, **opts)
         st1 = V.SOLVED if okk else V.NOT_CONVERGED
-        far = 0.0 if okk else beyond_reach(robot, A[0])
+        far = 0.0 if okk else float(far_all[0])
         msg = "" if okk else _message(robot, V.NOT_CONVERGED, 1 if far > 0 else 0, far, qk, epk,
                                       erk, tol, rot_tol,
                                       f" after {attk} attempts and {itk} iterations"
@@ -455,10 +465,12 @@ def _ik_numeric(robot: Robot, A: np.ndarray, single: bool, q0: np.ndarray, tol: 
                         "numeric:lm")
     q, ok, it, _att, ep, er = NUM.solve_numeric(robot, A, np.ascontiguousarray(
         np.broadcast_to(q0, (N, robot.n))), weights=w, tol=tol, rot_tol=rot_tol,
-        warm_start=warm_start, **opts)  # type: ignore[arg-type]
-    st = np.where(ok, V.SOLVED, V.NOT_CONVERGED).astype(np.int8)
-    far = np.where(ok, 0.0, beyond_reach(robot, A))
-    why = (far > 0).astype(np.int8)
+        warm_start=warm_start, skip=skip, **opts)  # type: ignore[arg-type]
+    st = np.where(ok, V.SOLVED, np.where(skip, V.OUT_OF_REACH, V.NOT_CONVERGED)).astype(np.int8)
+    far = np.where(ok, 0.0, far_all)
+    why = np.where(skip, 5, far > 0).astype(np.int8)
+    if skip.any() and not w[3:].any():
+        er = np.where(skip, 0.0, er)       # no rotation in the task: no rotation error
     return _batch(robot, task, "numeric:lm", q, ep, er, st, why, far,
                   [frozenset()] * N, it, tol, rot_tol)
 
