@@ -42,8 +42,9 @@ def test_val_draw_to_a_target_2m_out():
     import armkit.val
 
     r = armkit.val.run("SET P = TRANS(300, 400, 300, 0, 180, 0)\nMOVE P\nDRAW 2000, 0, 0")
-    assert not r.ok
-    assert _metres(str(r.error)) > 1.0, r.error
+    assert not r.ok       # the controller writes lengths in mm, as the program's positions
+    m = re.search(r"([0-9.]+) mm beyond the reach", str(r.error))
+    assert m and float(m.group(1)) > 1000.0, r.error
 
 
 @pytest.mark.parametrize("name", ["panda", "puma560"])

@@ -25,7 +25,7 @@ from armkit.controller._checks import (
     _transform,
 )
 from armkit.controller.collide import CollisionModel, MotionClearance, describe_hit
-from armkit.controller.faults import ik_fault_kind
+from armkit.controller.faults import ik_fault_kind, in_mm
 from armkit.controller.gripper import Gripper, GripperAction, GripperState
 from armkit.controller.io import Signals
 from armkit.controller.motion import (
@@ -945,7 +945,7 @@ class Controller:
             status = getattr(res.status, "name", str(res.status))
             cfg = f" in configuration {' '.join(sorted(request))}" if request else ""
             raise self._fault(f"{what}: {self._where(T)} cannot be reached{cfg}: "
-                              f"{res.message or status}", ik_fault_kind(res.status))
+                              f"{in_mm(res.message) or status}", ik_fault_kind(res.status))
         return np.asarray(res.q, dtype=np.float64), bool(request)
 
     def _brake(self) -> np.ndarray:

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from armkit.controller.faults import plan_fault_kind
+from armkit.controller.faults import in_mm, plan_fault_kind
 from armkit.errors import ControllerFault, FaultKind
 from armkit.trajectory import Trajectory, trapezoid, trapezoid_time, via
 from armkit.units import joints_to_display
@@ -262,7 +262,7 @@ def line_motion(arm: Any, T0: np.ndarray, T1: np.ndarray, q0: np.ndarray, *, dur
             break
     if not plan.ok or plan.trajectory is None:
         failure = plan.failure
-        reason = getattr(failure, "reason", None) or str(failure)
+        reason = in_mm(getattr(failure, "reason", None) or str(failure))
         kind = plan_fault_kind(plan.status)
         if kind != FaultKind.SINGULAR:
             current = frozenset(arm.config_of(q0))
