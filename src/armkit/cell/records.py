@@ -154,6 +154,11 @@ class CellPath:
     points: tuple[str, ...] = ()
 
 
+#: below this (m), in every coordinate of every pose location, a cell looks as if written
+#: in metres with the default mm (see :meth:`Cell.units_hint`)
+TINY_LOCATION = 5e-3
+
+
 @dataclass(frozen=True)
 class Cell:
     """A work cell in SI units (build it with :func:`armkit.cell.load_cell`).
@@ -227,6 +232,30 @@ class Cell:
         except KeyError:
             raise CellError(f"the cell has no location {name!r}; known: "
                             f"{sorted(self.locations)}") from None
+
+    def units_hint(self, reach: float) -> str:
+        """A hint for a target out of reach when the cell's units look wrong, else ``""``:
+        every coordinate of every pose location is below :data:`TINY_LOCATION` (5 mm)
+        while the robot reaches ``reach`` m (at least 20 times that): most likely a cell
+        written in metres without a ``units:`` key (the default is mm, deg).
+
+        >>> from armkit.cell import load_cell
+        >>> hint = load_cell({"locations": {"p": [0.5, 0, 0.5, 0, 180, 0]}}).units_hint(0.9)
+        >>> for part in hint.split("; "):
+        ...     print(part)
+        the cell's units are mm, deg (the default)
+        a cell in metres needs `units: {length: m, angle: deg}`
+        >>> load_cell({"locations": {"p": [500, 0, 500, 0, 180, 0]}}).units_hint(0.9)
+        ''
+        """
+        poses = [loc.value[:3, 3] for loc in self.locations.values() if loc.kind == "pose"]
+        length, angle = self.units
+        if not poses or length == "m" or not reach >= 20 * TINY_LOCATION or \
+                float(np.abs(np.array(poses)).max()) >= TINY_LOCATION:
+            return ""
+        default = " (the default)" if self.units == ("mm", "deg") else ""
+        return (f"the cell's units are {length}, {angle}{default}; a cell in metres needs "
+                f"`units: {{length: m, angle: {angle}}}`")
 
     def values(self, joint_types: str) -> dict[str, np.ndarray]:
         """Every location in SI: name -> (4, 4) pose or (n,) joints for ``joint_types``.

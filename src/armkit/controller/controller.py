@@ -124,6 +124,7 @@ class Controller:
         self.plan_dt = float(plan_dt)
         self.cell: Cell = (Cell() if cell is None else cell if isinstance(cell, Cell)
                            else cells.load_cell(cell))
+        self._hint_text: str | None = None       # see _units_hint
         self._monitor = _percent(speed, "monitor speed")
         try:
             dt = float(sample_dt)
@@ -468,9 +469,15 @@ class Controller:
         # cartesian_line's LSPB profile cruises at 1.5 x the mean speed (blends of T/3)
         duration = 1.5 * max(dist / v, ang / (NOMINAL_TURN_SPEED * frac), 0.0)
         vmax, amax = self._limits()
-        m = line_motion(self._arm, T0, T1, self._q, duration=duration, dt=self._dt,
-                        plan_dt=self.plan_dt, tolerance=self.line_tolerance, vmax=vmax,
-                        amax=amax, max_duration=self._left(), where=self._where(T1))
+        try:
+            m = line_motion(self._arm, T0, T1, self._q, duration=duration, dt=self._dt,
+                            plan_dt=self.plan_dt, tolerance=self.line_tolerance, vmax=vmax,
+                            amax=amax, max_duration=self._left(), where=self._where(T1))
+        except ControllerFault as f:
+            hint = self._units_hint() if f.kind == FaultKind.UNREACHABLE else ""
+            if not hint:
+                raise
+            raise self._fault(f.reason + hint, f.kind) from None
         self._run(m, "line")
 
     @_logs_faults
@@ -913,6 +920,17 @@ class Controller:
         self._pose = None
         self._parts.retool(old, self.pose)
 
+    def _units_hint(self) -> str:
+        """"; the cell's units are mm, deg ..." for an unreachable target when every location
+        of the cell is within a few mm of the origin (:meth:`Cell.units_hint`), else ""."""
+        if self._hint_text is None:
+            from armkit.kinematics.ik.reach import reach_ball
+
+            text = self.cell.units_hint(reach_ball(self._arm)[1]) if self.cell.locations \
+                else ""
+            self._hint_text = f"; {text}" if text else ""
+        return self._hint_text
+
     def _where(self, T: np.ndarray) -> str:
         x, y, z = T[:3, 3] * 1e3
         return f"({x:.1f}, {y:.1f}, {z:.1f}) mm"
@@ -945,7 +963,8 @@ class Controller:
             status = getattr(res.status, "name", str(res.status))
             cfg = f" in configuration {' '.join(sorted(request))}" if request else ""
             raise self._fault(f"{what}: {self._where(T)} cannot be reached{cfg}: "
-                              f"{in_mm(res.message) or status}", ik_fault_kind(res.status))
+                              f"{in_mm(res.message) or status}{self._units_hint()}",
+                              ik_fault_kind(res.status))
         return np.asarray(res.q, dtype=np.float64), bool(request)
 
     def _brake(self) -> np.ndarray:
