@@ -48,8 +48,8 @@ def test_draw_out_of_reach_says_mm():
     ("tol 1e-09 m, 1e-09 rad", "tol 1e-06 mm, 1e-09 rad"),
     ("-0.25 m below", "-250 mm below"),
     ("12 mm stays; 0.5 m/s", "12 mm stays; 500 mm/s"),
-    ("joint 3 is outside its limits [-0.1, 0.2] m", "joint 3 is outside its limits "
-     "[-100, 200] mm"),
+    ("joint 3 is outside its limits [-0.1, 0.2] m",
+     "joint 3 is outside its limits [-100, 200] mm"),
     ("puma560 m", "puma560 m"),
 ])
 def test_in_mm(text, want):

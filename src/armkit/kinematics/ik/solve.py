@@ -467,11 +467,11 @@ def _ik_numeric(robot: Robot, A: np.ndarray, single: bool, q0: np.ndarray, tol: 
         np.broadcast_to(q0, (N, robot.n))), weights=w, tol=tol, rot_tol=rot_tol,
         warm_start=warm_start, skip=skip, **opts)  # type: ignore[arg-type]
     st = np.where(ok, V.SOLVED, np.where(skip, V.OUT_OF_REACH, V.NOT_CONVERGED)).astype(np.int8)
-    far = np.where(ok, 0.0, far_all)
-    why = np.where(skip, 5, far > 0).astype(np.int8)
+    farb = np.where(ok, 0.0, far_all)
+    why = np.where(skip, 5, farb > 0).astype(np.int8)
     if skip.any() and not w[3:].any():
         er = np.where(skip, 0.0, er)       # no rotation in the task: no rotation error
-    return _batch(robot, task, "numeric:lm", q, ep, er, st, why, far,
+    return _batch(robot, task, "numeric:lm", q, ep, er, st, why, farb,
                   [frozenset()] * N, it, tol, rot_tol)
 
 
