@@ -46,3 +46,39 @@ def test_bad_q_keeps_its_error(bad: np.ndarray, err: type) -> None:
                  lambda q: r.inverse_dynamics(q, z, z), lambda q: r.inverse_dynamics(z, q, z)):
         with pytest.raises(err):
             call(bad)
+
+
+@pytest.mark.parametrize("n, convention", [(16, "standard"), (17, "standard"),
+                                           (31, "modified")])
+def test_long_chains_use_the_heap_twins(n: int, convention: str) -> None:
+    """One-state kernels keep their scratch on the stack up to 16 links; longer chains
+    (status TOO_LONG) run the heap twins: the same numbers as the batch kernels."""
+    from armkit.model.robot import Robot
+
+    rows = [{"joint": "P" if i % 5 == 3 else "R", "a": 0.1 + 0.01 * i,
+             "alpha": (-1) ** i * np.pi / 2 if i % 3 else 0.3, "d": 0.05 * (i % 4),
+             "theta": 0.0, "mass": 1.0 + 0.1 * i, "com": (0.01, -0.02, 0.03 * (i % 2)),
+             "inertia": ((0.02, 0.001, 0.0), (0.001, 0.03, -0.002), (0.0, -0.002, 0.04)), "Jm": 1e-4, "G": 10.0,
+             "B": 1e-3, "Tc": (0.01, -0.01)} for i in range(n)]
+    r = Robot.from_dh(rows, convention=convention, name=f"chain{n}")
+    rng = np.random.default_rng(n)
+    Q, QD, QDD = (rng.uniform(-1, 1, (3, n)) for _ in range(3))
+    M, tau, g = r.mass_matrix(Q), r.inverse_dynamics(Q, QD, QDD), r.gravity_torque(Q)
+    acc = r.forward_dynamics(Q, QD, tau)
+    for k in range(3):
+        np.testing.assert_array_equal(r.mass_matrix(Q[k]), M[k])
+        np.testing.assert_array_equal(r.inverse_dynamics(Q[k], QD[k], QDD[k]), tau[k])
+        np.testing.assert_array_equal(r.gravity_torque(Q[k]), g[k])
+        np.testing.assert_array_equal(r.forward_dynamics(Q[k], QD[k], tau[k]), acc[k])
+        np.testing.assert_array_equal(r.jacobian(Q[k]), r.jacobian(Q)[k])
+    from armkit.dynamics import _kernels as K
+    from armkit.dynamics.rne import _P
+
+    P = _P(r, True, True, None, None)
+    stack = (K.mass_one(Q[0], P, np.empty((n, n))), K.grav_one(Q[0], P, np.empty(n)))
+    assert stack == (K.DONE if n * K.SC <= K.STACK else K.TOO_LONG,
+                     K.DONE if n * K.NS <= K.STACK else K.TOO_LONG)
+    with pytest.raises(NonFiniteError):
+        r.mass_matrix(np.full(n, np.nan))
+    with pytest.raises(ShapeError):
+        r.gravity_torque(np.zeros(n + 1))

@@ -546,73 +546,152 @@ if ENABLED:
     from numba import types as _nt
     from numba.core import cgutils as _cgutils
     from numba.extending import intrinsic as _intrinsic
-    from numba.np.numpy_support import carray as _carray
+    from numba.np.arrayobj import populate_array as _populate_array
+
+    _A2 = _nt.Array(_nt.float64, 2, "C")
 
     @_intrinsic
-    def _stack_f8(typingctx):  # type: ignore[no-untyped-def]
-        """A pointer to STACK float64 in the calling compiled function's frame."""
+    def _stack_2d(typingctx, n, cols):  # type: ignore[no-untyped-def]
+        """An (n, cols) C-contiguous float64 array over STACK values of the calling
+        compiled function's own frame (n cols <= STACK; no reference count: it needs no
+        NRT, and lives as long as that call)."""
         def impl(context, builder, signature, args):  # type: ignore[no-untyped-def]
-            return _cgutils.alloca_once(builder, context.get_value_type(_nt.float64),
-                                        size=STACK)
-        return _nt.CPointer(_nt.float64)(), impl
-
-    @njit(inline="always")
-    def _scratch_on_stack(n, cols):  # type: ignore[no-untyped-def]
-        """An (n, cols) C-contiguous scratch array on the caller's stack, n cols <= STACK
-        (inlined at numba's IR level, so the frame is the calling kernel's)."""
-        return _carray(_stack_f8(), (n, cols))
+            rows, width = args
+            ptr = _cgutils.alloca_once(builder, context.get_value_type(_nt.float64),
+                                       size=STACK)
+            ary = context.make_array(_A2)(context, builder)
+            item = context.get_constant(_nt.intp, 8)
+            _populate_array(ary, data=ptr, shape=_cgutils.pack_array(builder, [rows, width]),
+                            strides=_cgutils.pack_array(builder,
+                                                        [builder.mul(width, item), item]),
+                            itemsize=item, meminfo=None)
+            return ary._getvalue()
+        return _A2(_nt.intp, _nt.intp), impl
 else:
-    def _scratch_on_stack(n: int, cols: int) -> np.ndarray:
+    def _stack_2d(n: int, cols: int) -> np.ndarray:
         return np.empty((n, cols))
+
+
+def _one(sig: str) -> Any:
+    """Decorator for a one-state entry point: compiled without numba's reference-counted
+    memory (NRT), so that each array argument enters as a bare pointer (the entry wraps
+    each one in a counted record otherwise: ~0.03 us per array of a ~1 us call). Such a
+    kernel allocates nothing: its scratch is on its stack (:func:`_stack_2d`), and a
+    robot too long for that returns status TOO_LONG for the caller to use the heap twin."""
+    return njit(sig, fastmath=_FM, error_model="numpy", _nrt=False)
+
+
+#: status of the one-state kernels: done, or too many links for the stack scratch (the
+#: ``*_heap`` twin then serves the call); bad input raises
+DONE, TOO_LONG = 0, 1
 
 # P is (n + 1, NCOL): the link rows, then gravity (base frame) in row n, columns 0..2.
 # Single-state kernels write into an output array the caller allocates: returning a
 # freshly allocated array from a compiled function costs more than np.empty in Python.
-@_entry(f"void({_V}, {_V}, {_V}, {_M}, {_V})")
+# The checks of the input (lengths, strides: a direct entry lets a strided array in;
+# finiteness) are the same in each entry and its heap twin.
+@_one(f"int64({_V}, {_V}, {_V}, {_M}, {_V})")
 def rne_one(q, qd, qdd, P, out):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
     if q.shape[0] != n or qd.shape[0] != n or qdd.shape[0] != n or out.shape[0] != n:
         raise ShapeError("q, qd, qdd: wrong length")
     if q.strides[0] != 8 or qd.strides[0] != 8 or qdd.strides[0] != 8:
-        raise TypeError("q, qd, qdd: not contiguous")   # (the direct entry lets them in)
-    S = _scratch_on_stack(n, NS) if n * NS <= STACK else np.empty((n, NS))
-    if not _rne(q, qd, qdd, P, P[n, :3], True, out, S):
+        raise TypeError("q, qd, qdd: not contiguous")
+    if n * NS > STACK:
+        return TOO_LONG
+    if not _rne(q, qd, qdd, P, P[n, :3], True, out, _stack_2d(n, NS)):
+        raise NonFiniteError("q, qd, qdd: not finite")
+    return DONE
+
+
+@_entry(f"void({_V}, {_V}, {_V}, {_M}, {_V})")
+def rne_heap(q, qd, qdd, P, out):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[0] != n or qd.shape[0] != n or qdd.shape[0] != n or out.shape[0] != n:
+        raise ShapeError("q, qd, qdd: wrong length")
+    if q.strides[0] != 8 or qd.strides[0] != 8 or qdd.strides[0] != 8:
+        raise TypeError("q, qd, qdd: not contiguous")
+    if not _rne(q, qd, qdd, P, P[n, :3], True, out, np.empty((n, NS))):
         raise NonFiniteError("q, qd, qdd: not finite")
 
 
-@_entry(f"void({_V}, {_M}, {_V})")
+@_one(f"int64({_V}, {_M}, {_V})")
 def grav_one(q, P, out):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
     if q.shape[0] != n or out.shape[0] != n:
         raise ShapeError("q: wrong length")
-    if q.strides[0] != 8:            # a strided q (the direct entry lets it through)
+    if q.strides[0] != 8:
         raise TypeError("q: not contiguous")
-    S = _scratch_on_stack(n, NS) if n * NS <= STACK else np.empty((n, NS))
-    if not _grav(q, P, P[n, :3], out, S):
+    if n * NS > STACK:
+        return TOO_LONG
+    if not _grav(q, P, P[n, :3], out, _stack_2d(n, NS)):
+        raise NonFiniteError("q: not finite")
+    return DONE
+
+
+@_entry(f"void({_V}, {_M}, {_V})")
+def grav_heap(q, P, out):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[0] != n or out.shape[0] != n:
+        raise ShapeError("q: wrong length")
+    if q.strides[0] != 8:
+        raise TypeError("q: not contiguous")
+    if not _grav(q, P, P[n, :3], out, np.empty((n, NS))):
         raise NonFiniteError("q: not finite")
 
 
-@_entry(f"void({_V}, {_M}, {_M})")
+@_one(f"int64({_V}, {_M}, {_M})")
 def mass_one(q, P, M):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
     if q.shape[0] != n or M.shape[0] != n or M.shape[1] != n:
         raise ShapeError("q: wrong length")
-    if q.strides[0] != 8:            # as grav_one's
+    if q.strides[0] != 8:
         raise TypeError("q: not contiguous")
-    S = _scratch_on_stack(n, SC) if n * SC <= STACK else np.empty((n, SC))
-    if not _crba(q, P, M, S):
+    if n * SC > STACK:
+        return TOO_LONG
+    if not _crba(q, P, M, _stack_2d(n, SC)):
+        raise NonFiniteError("q: not finite")
+    return DONE
+
+
+@_entry(f"void({_V}, {_M}, {_M})")
+def mass_heap(q, P, M):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[0] != n or M.shape[0] != n or M.shape[1] != n:
+        raise ShapeError("q: wrong length")
+    if q.strides[0] != 8:
+        raise TypeError("q: not contiguous")
+    if not _crba(q, P, M, np.empty((n, SC))):
         raise NonFiniteError("q: not finite")
 
 
-@_entry(f"void({_V}, {_V}, {_V}, {_M}, {_V})")
+@_one(f"int64({_V}, {_V}, {_V}, {_M}, {_V})")
 def fd_one(q, qd, tau, P, out):  # type: ignore[no-untyped-def]
     n = P.shape[0] - 1
     if q.shape[0] != n or qd.shape[0] != n or tau.shape[0] != n or out.shape[0] != n:
         raise ShapeError("q, qd, tau: wrong length")
-    S = np.empty((n, SC))
-    M = np.empty((n, n))
-    h = np.empty(n)
-    st = _fd(q, qd, tau, P, P[n, :3], out, S, M, h)
+    if q.strides[0] != 8 or qd.strides[0] != 8 or tau.strides[0] != 8:
+        raise TypeError("q, qd, tau: not contiguous")
+    if n * SC > STACK or n * (n + 1) > STACK:
+        return TOO_LONG
+    Mh = _stack_2d(n + 1, n)     # M in rows 0..n-1, h in row n
+    st = _fd(q, qd, tau, P, P[n, :3], out, _stack_2d(n, SC), Mh[:n], Mh[n])
+    if st == 1:
+        raise NonFiniteError("q, qd, tau: not finite")
+    if st == 2:
+        raise ValueError("mass matrix is not positive definite")
+    return DONE
+
+
+@_entry(f"void({_V}, {_V}, {_V}, {_M}, {_V})")
+def fd_heap(q, qd, tau, P, out):  # type: ignore[no-untyped-def]
+    n = P.shape[0] - 1
+    if q.shape[0] != n or qd.shape[0] != n or tau.shape[0] != n or out.shape[0] != n:
+        raise ShapeError("q, qd, tau: wrong length")
+    if q.strides[0] != 8 or qd.strides[0] != 8 or tau.strides[0] != 8:
+        raise TypeError("q, qd, tau: not contiguous")
+    st = _fd(q, qd, tau, P, P[n, :3], out, np.empty((n, SC)), np.empty((n, n)),
+             np.empty(n))
     if st == 1:
         raise NonFiniteError("q, qd, tau: not finite")
     if st == 2:

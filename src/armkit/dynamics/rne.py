@@ -81,10 +81,32 @@ def _states(robot: Robot, names: Sequence[str], values: Sequence[object]) -> lis
 _empty = np.empty
 _NDARRAY, _F64 = np.ndarray, np.dtype(np.float64)
 # the one-state kernels called without numba's type dispatch (armkit._accel.direct): the
-# hot paths pass them only float64 1-D ndarrays (the kernels check lengths and strides)
+# hot paths pass them only float64 1-D ndarrays (the kernels check lengths and strides);
+# a true status (K.TOO_LONG: too many links for their stack scratch) sends the call to
+# the kernel's heap twin
 _GRAV_ONE = _accel.direct(K.grav_one)
 _MASS_ONE = _accel.direct(K.mass_one)
 _RNE_ONE = _accel.direct(K.rne_one)
+
+
+def _rne1(q: object, qd: object, qdd: object, P: np.ndarray, out: np.ndarray) -> None:
+    if K.rne_one(q, qd, qdd, P, out):
+        K.rne_heap(q, qd, qdd, P, out)
+
+
+def _grav1(q: object, P: np.ndarray, out: np.ndarray) -> None:
+    if K.grav_one(q, P, out):
+        K.grav_heap(q, P, out)
+
+
+def _mass1(q: object, P: np.ndarray, out: np.ndarray) -> None:
+    if K.mass_one(q, P, out):
+        K.mass_heap(q, P, out)
+
+
+def _fd1(q: object, qd: object, tau: object, P: np.ndarray, out: np.ndarray) -> None:
+    if K.fd_one(q, qd, tau, P, out):
+        K.fd_heap(q, qd, tau, P, out)
 
 
 def _P(robot: Robot, friction: bool, motor_inertia: bool, payload: object,
@@ -128,19 +150,20 @@ def inverse_dynamics(robot: Robot, q: object, qd: object, qdd: object, *,
                 q.dtype is qd.dtype is qdd.dtype is _F64 and \
                 q.ndim == qd.ndim == qdd.ndim == 1:  # type: ignore[attr-defined]
             out = _empty(robot.compiled.n)
-            _RNE_ONE(q, qd, qdd, P, out)     # the direct entry: only such arrays reach it
+            if _RNE_ONE(q, qd, qdd, P, out):  # the direct entry: only such arrays reach it
+                K.rne_heap(q, qd, qdd, P, out)
             return out
         if getattr(q, "ndim", 1) == 2:
             return K.rne_many(q, qd, qdd, P)  # type: ignore[no-any-return]
         out = _empty(robot.n)
-        K.rne_one(q, qd, qdd, P, out)
+        _rne1(q, qd, qdd, P, out)
         return out
     except _SLOW:
         pass
     a, b, c = _states(robot, ("q", "qd", "qdd"), (q, qd, qdd))
     if a.ndim == 1:
         out = _empty(robot.n)
-        K.rne_one(a, b, c, P, out)
+        _rne1(a, b, c, P, out)
         return out
     return K.rne_many(a, b, c, P)  # type: ignore[no-any-return]
 
@@ -169,7 +192,8 @@ def gravity_torque(robot: Robot, q: object, *, gravity: object = None,
             P = c.derived.dynamics.P
             if type(q) is _NDARRAY and q.dtype is _F64 and q.ndim == 1:  # type: ignore[attr-defined]
                 out = _empty(c.n)
-                _GRAV_ONE(q, P, out)     # the direct entry: only such a q may reach it
+                if _GRAV_ONE(q, P, out):   # the direct entry: only such a q may reach it
+                    K.grav_heap(q, P, out)
                 return out
             if q.ndim == 2:  # type: ignore[attr-defined]
                 return K.grav_many(q, P)  # type: ignore[no-any-return]
@@ -180,14 +204,14 @@ def gravity_torque(robot: Robot, q: object, *, gravity: object = None,
         if getattr(q, "ndim", 1) == 2:
             return K.grav_many(q, P)  # type: ignore[no-any-return]
         out = _empty(robot.n)
-        K.grav_one(q, P, out)
+        _grav1(q, P, out)
         return out
     except _SLOW:
         pass
     (a,) = _states(robot, ("q",), (q,))
     if a.ndim == 1:
         out = _empty(robot.n)
-        K.grav_one(a, P, out)
+        _grav1(a, P, out)
         return out
     return K.grav_many(a, P)  # type: ignore[no-any-return]
 
@@ -218,7 +242,8 @@ def mass_matrix(robot: Robot, q: object, *, payload: object = None,
             P = c.derived.dynamics.P
             if type(q) is _NDARRAY and q.dtype is _F64 and q.ndim == 1:  # type: ignore[attr-defined]
                 out = _empty(c.mass_shape)
-                _MASS_ONE(q, P, out)     # as gravity_torque's
+                if _MASS_ONE(q, P, out):   # as gravity_torque's
+                    K.mass_heap(q, P, out)
                 return out
             if q.ndim == 2:  # type: ignore[attr-defined]
                 return K.mass_many(q, P)  # type: ignore[no-any-return]
@@ -230,14 +255,14 @@ def mass_matrix(robot: Robot, q: object, *, payload: object = None,
         if getattr(q, "ndim", 1) == 2:
             return K.mass_many(q, P)  # type: ignore[no-any-return]
         out = _empty((n, n))
-        K.mass_one(q, P, out)
+        _mass1(q, P, out)
         return out
     except _SLOW:
         pass
     (a,) = _states(robot, ("q",), (q,))
     if a.ndim == 1:
         out = _empty((n, n))
-        K.mass_one(a, P, out)
+        _mass1(a, P, out)
         return out
     return K.mass_many(a, P)  # type: ignore[no-any-return]
 
@@ -315,7 +340,7 @@ def forward_dynamics(robot: Robot, q: object, qd: object, tau: object, *,
         if getattr(q, "ndim", 1) == 2:
             return K.fd_many(q, qd, tau, P)  # type: ignore[no-any-return]
         out = _empty(robot.n)
-        K.fd_one(q, qd, tau, P, out)
+        _fd1(q, qd, tau, P, out)
         return out
     except _SLOW as exc:
         if isinstance(exc, ValueError) and "positive definite" in str(exc):
@@ -324,7 +349,7 @@ def forward_dynamics(robot: Robot, q: object, qd: object, tau: object, *,
     try:
         if a.ndim == 1:
             out = _empty(robot.n)
-            K.fd_one(a, b, c, P, out)
+            _fd1(a, b, c, P, out)
             return out
         return K.fd_many(a, b, c, P)  # type: ignore[no-any-return]
     except ValueError as exc:

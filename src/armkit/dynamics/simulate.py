@@ -392,7 +392,8 @@ class _Dyn:
     def acc(self, q: np.ndarray, v: np.ndarray, tau: np.ndarray) -> np.ndarray:
         out = np.empty(self.n)
         if self.st is None:
-            K.fd_one(q, v, tau, self.P, out)
+            if K.fd_one(q, v, tau, self.P, out):    # too many links for its stack
+                K.fd_heap(q, v, tau, self.P, out)
         else:
             _status(K.fric_fd(q, v, tau, self.P, self.mode, out, self.f))
         return out

@@ -141,7 +141,10 @@ def _signature() -> list[Any]:
 
 
 def _eager(sigs: list[Any]) -> Callable[[Callable[..., Any]], Any]:
-    return njit(sigs, nogil=False) if sigs else njit(nogil=False)
+    """Compiled eagerly, without numba's reference-counted memory (NRT: jac_one
+    allocates nothing), so that each array argument enters the direct entry as a bare
+    pointer instead of a counted record (~0.03 us per array of a ~1 us call)."""
+    return njit(sigs, nogil=False, _nrt=False) if sigs else njit(nogil=False)
 
 
 @_eager(_signature())
