@@ -82,3 +82,42 @@ def test_long_chains_use_the_heap_twins(n: int, convention: str) -> None:
         r.mass_matrix(np.full(n, np.nan))
     with pytest.raises(ShapeError):
         r.gravity_torque(np.zeros(n + 1))
+
+
+class _LooksLikeAnArray:
+    """Not an ndarray, but with the attributes the hot paths test (dtype, ndim)."""
+
+    def __init__(self, q: np.ndarray) -> None:
+        self.q = q
+        self.dtype = q.dtype
+        self.ndim = q.ndim
+        self.shape = q.shape
+
+    def __array__(self, dtype: object = None, copy: object = None) -> np.ndarray:
+        return self.q if dtype is None else self.q.astype(dtype)
+
+    def __len__(self) -> int:
+        return len(self.q)
+
+    def __getitem__(self, k: int) -> float:
+        return float(self.q[k])
+
+
+@pytest.mark.parametrize("name", ["puma560", "panda"])
+def test_array_likes_and_subclasses_reach_the_same_numbers(name: str) -> None:
+    r = get(name)
+    q = np.linspace(-0.7, 0.6, r.n)
+    qd, qdd = q[::-1].copy(), 0.5 * q
+
+    class Sub(np.ndarray):
+        pass
+
+    for qq in (_LooksLikeAnArray(q), q.view(Sub), np.ma.masked_array(q)):
+        np.testing.assert_array_equal(r.jacobian(qq), r.jacobian(q))
+        np.testing.assert_array_equal(r.mass_matrix(qq), r.mass_matrix(q))
+        np.testing.assert_array_equal(r.gravity_torque(qq), r.gravity_torque(q))
+        np.testing.assert_array_equal(r.inverse_dynamics(qq, qd, qdd),
+                                      r.inverse_dynamics(q, qd, qdd))
+        np.testing.assert_array_equal(r.inverse_dynamics(q, qq, qdd),
+                                      r.inverse_dynamics(q, q, qdd))
+    assert type(r.mass_matrix(q.view(Sub))) is np.ndarray

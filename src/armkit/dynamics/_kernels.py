@@ -38,6 +38,16 @@ _M = "float64[:, ::1]"
 #: FMA contraction and reassociation only: no "nnan"/"ninf", the finiteness checks must stay
 _FM = {"contract", "reassoc", "nsz", "arcp"}
 _inner = njit(fastmath=_FM, error_model="numpy")
+#: inlined into its caller at numba's IR level: a call passes each array as ~9 scalars
+#: through the stack (~0.035 us of a ~0.3 us mass matrix)
+_walk = njit(fastmath=_FM, error_model="numpy", inline="always")
+
+
+def _inlined(kernel: Any) -> Any:
+    """An inlined twin of an ``_inner`` kernel (same code), for the one-state and batch
+    entries of the public calls; the others (forward dynamics, friction, Coriolis) call
+    the kernel, which keeps their compile time down."""
+    return _walk(getattr(kernel, "py_func", kernel))
 SC = 17  # scratch columns per link for _crba (and _fd)
 NS = 9  # scratch columns per link for _rne: ct, st, d, F (3), N (3)
 
@@ -248,7 +258,7 @@ def _rne(q, qd, qdd, P, g, fric, out, S, acc=True, pre=False):  # type: ignore[n
     return fin == 0.0
 
 
-@_inner
+@_walk
 def _inward(qd, qdd, P, fric, out, S, acc, n, modified):  # type: ignore[no-untyped-def]
     """The inward recursion of :func:`_rne` (and :func:`_grav`): link forces and moments
     from S[:, 3:9] (and the cos/sin, d of S[:, 0:3]) into the joint torques out."""
@@ -537,6 +547,11 @@ def _fd(q, qd, tau, P, g, out, S, M, h):  # type: ignore[no-untyped-def]
     return 0
 
 
+_grav_w = _inlined(_grav)
+_rne_w = _inlined(_rne)
+_crba_w = _inlined(_crba)
+
+
 # ----------------------------------------------------------------------------- one state
 #: float64 scratch values a one-state kernel takes from its own stack frame (a heap
 #: allocation costs ~0.04 us of a ~1 us call): 16 links of the widest scratch
@@ -599,7 +614,7 @@ def rne_one(q, qd, qdd, P, out):  # type: ignore[no-untyped-def]
         raise TypeError("q, qd, qdd: not contiguous")
     if n * NS > STACK:
         return TOO_LONG
-    if not _rne(q, qd, qdd, P, P[n, :3], True, out, _stack_2d(n, NS)):
+    if not _rne_w(q, qd, qdd, P, P[n, :3], True, out, _stack_2d(n, NS)):
         raise NonFiniteError("q, qd, qdd: not finite")
     return DONE
 
@@ -611,7 +626,7 @@ def rne_heap(q, qd, qdd, P, out):  # type: ignore[no-untyped-def]
         raise ShapeError("q, qd, qdd: wrong length")
     if q.strides[0] != 8 or qd.strides[0] != 8 or qdd.strides[0] != 8:
         raise TypeError("q, qd, qdd: not contiguous")
-    if not _rne(q, qd, qdd, P, P[n, :3], True, out, np.empty((n, NS))):
+    if not _rne_w(q, qd, qdd, P, P[n, :3], True, out, np.empty((n, NS))):
         raise NonFiniteError("q, qd, qdd: not finite")
 
 
@@ -624,7 +639,7 @@ def grav_one(q, P, out):  # type: ignore[no-untyped-def]
         raise TypeError("q: not contiguous")
     if n * NS > STACK:
         return TOO_LONG
-    if not _grav(q, P, P[n, :3], out, _stack_2d(n, NS)):
+    if not _grav_w(q, P, P[n, :3], out, _stack_2d(n, NS)):
         raise NonFiniteError("q: not finite")
     return DONE
 
@@ -636,7 +651,7 @@ def grav_heap(q, P, out):  # type: ignore[no-untyped-def]
         raise ShapeError("q: wrong length")
     if q.strides[0] != 8:
         raise TypeError("q: not contiguous")
-    if not _grav(q, P, P[n, :3], out, np.empty((n, NS))):
+    if not _grav_w(q, P, P[n, :3], out, np.empty((n, NS))):
         raise NonFiniteError("q: not finite")
 
 
@@ -649,7 +664,7 @@ def mass_one(q, P, M):  # type: ignore[no-untyped-def]
         raise TypeError("q: not contiguous")
     if n * SC > STACK:
         return TOO_LONG
-    if not _crba(q, P, M, _stack_2d(n, SC)):
+    if not _crba_w(q, P, M, _stack_2d(n, SC)):
         raise NonFiniteError("q: not finite")
     return DONE
 
@@ -661,7 +676,7 @@ def mass_heap(q, P, M):  # type: ignore[no-untyped-def]
         raise ShapeError("q: wrong length")
     if q.strides[0] != 8:
         raise TypeError("q: not contiguous")
-    if not _crba(q, P, M, np.empty((n, SC))):
+    if not _crba_w(q, P, M, np.empty((n, SC))):
         raise NonFiniteError("q: not finite")
 
 
@@ -751,7 +766,7 @@ def _rne_rows(q, qd, qdd, P, out, k0, k1):  # type: ignore[no-untyped-def]
     g = P[n, :3]
     ok = True
     for k in range(k0, k1):
-        ok &= _rne(q[k], qd[k], qdd[k], P, g, True, out[k], S)
+        ok &= _rne_w(q[k], qd[k], qdd[k], P, g, True, out[k], S)
     return ok
 
 
@@ -762,7 +777,7 @@ def _grav_rows(q, P, out, k0, k1):  # type: ignore[no-untyped-def]
     g = P[n, :3]
     ok = True
     for k in range(k0, k1):
-        ok &= _grav(q[k], P, g, out[k], S)
+        ok &= _grav_w(q[k], P, g, out[k], S)
     return ok
 
 
@@ -772,7 +787,7 @@ def _mass_rows(q, P, out, k0, k1):  # type: ignore[no-untyped-def]
     S = np.empty((n, SC))
     ok = True
     for k in range(k0, k1):
-        ok &= _crba(q[k], P, out[k], S)
+        ok &= _crba_w(q[k], P, out[k], S)
     return ok
 
 

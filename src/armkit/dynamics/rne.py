@@ -79,7 +79,7 @@ def _states(robot: Robot, names: Sequence[str], values: Sequence[object]) -> lis
 
 
 _empty = np.empty
-_NDARRAY, _F64 = np.ndarray, np.dtype(np.float64)
+_F64 = np.dtype(np.float64)
 # the one-state kernels called without numba's type dispatch (armkit._accel.direct): the
 # hot paths pass them only float64 1-D ndarrays (the kernels check lengths and strides);
 # a true status (K.TOO_LONG: too many links for their stack scratch) sends the call to
@@ -146,8 +146,9 @@ def inverse_dynamics(robot: Robot, q: object, qd: object, qdd: object, *,
     else:
         P = _P(robot, friction, motor_inertia, payload, gravity)
     try:
-        if type(q) is type(qd) is type(qdd) is _NDARRAY and \
-                q.dtype is qd.dtype is qdd.dtype is _F64 and \
+        # float64 and one axis each (anything else with a dtype and an ndim that reaches
+        # the direct entry is refused there with a TypeError: not an ndarray)
+        if q.dtype is qd.dtype is qdd.dtype is _F64 and \
                 q.ndim == qd.ndim == qdd.ndim == 1:  # type: ignore[attr-defined]
             out = _empty(robot.compiled.n)
             if _RNE_ONE(q, qd, qdd, P, out):  # the direct entry: only such arrays reach it
@@ -190,7 +191,7 @@ def gravity_torque(robot: Robot, q: object, *, gravity: object = None,
         try:
             c = robot.compiled
             P = c.derived.dynamics.P
-            if type(q) is _NDARRAY and q.dtype is _F64 and q.ndim == 1:  # type: ignore[attr-defined]
+            if q.dtype is _F64 and q.ndim == 1:  # type: ignore[attr-defined]
                 out = _empty(c.n)
                 if _GRAV_ONE(q, P, out):   # the direct entry: only such a q may reach it
                     K.grav_heap(q, P, out)
@@ -240,7 +241,7 @@ def mass_matrix(robot: Robot, q: object, *, payload: object = None,
         try:
             c = robot.compiled
             P = c.derived.dynamics.P
-            if type(q) is _NDARRAY and q.dtype is _F64 and q.ndim == 1:  # type: ignore[attr-defined]
+            if q.dtype is _F64 and q.ndim == 1:  # type: ignore[attr-defined]
                 out = _empty(c.mass_shape)
                 if _MASS_ONE(q, P, out):   # as gravity_torque's
                     K.mass_heap(q, P, out)

@@ -28,7 +28,7 @@ from armkit.model.compiled import JAC_MOD, JAC_N, JAC_TABLE
 OK, NONFINITE, BAD_LENGTH = 0, 1, 2
 
 
-@njit
+@njit(inline="always")   # (a call passes each array as ~9 scalars through the stack)
 def _chain(q, P, BT, modified, J):  # type: ignore
     """The running pose (R, p) through the chain, base included (12 scalars, tool not
     applied); each joint's axis z and origin o left in J's columns (z in rows 3..5, o in
@@ -74,7 +74,7 @@ def _tool_point(r00, r01, r02, p0, r10, r11, r12, p1, r20, r21, r22, p2,
     return tx, ty, tz
 
 
-@njit
+@njit(inline="always")
 def _columns(P, J, n, tx, ty, tz):  # type: ignore
     """J's columns from the axes and origins _chain left there and the tool point."""
     for i in range(n):

@@ -55,19 +55,20 @@ def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
     -------
     ndarray, shape (6, n) or (N, 6, n)
     """
-    # hot path: a few type tests (the compiled entry is called directly, without numba's
-    # dispatch: only a float64 1-D ndarray may reach it), one allocation, one compiled call
+    # hot path: two attribute tests (the compiled entry is called directly, without numba's
+    # dispatch: only float64 with one axis may reach it; anything but an ndarray is refused
+    # there with a TypeError), one allocation, one compiled call
     # whose status code says whether q was valid (length, strides, finiteness: checked
     # inside); anything else (including the path without numba, whose stand-in returns
     # NO_KERNEL) takes the checking path below
-    if type(q) is _NDARRAY and q.dtype is _F64 and q.ndim == 1 and frame == "base":
-        c = robot.compiled
-        J = _EMPTY(c.jac_shape)
-        try:
+    try:
+        if q.dtype is _F64 and q.ndim == 1 and frame == "base":  # type: ignore[attr-defined]
+            c = robot.compiled
+            J = _EMPTY(c.jac_shape)
             if not _ONE(q, c.jac_packed, J):
                 return J
-        except TypeError:
-            pass
+    except (AttributeError, TypeError):   # no dtype (a list), not an ndarray, not a Robot
+        pass
     if frame not in ("base", "tool"):
         raise ParameterError(f"frame must be 'base' or 'tool', got {frame!r}")
     qa = check_q(robot, q)
@@ -103,7 +104,7 @@ def _no_kernel(q: np.ndarray, X: np.ndarray, J: np.ndarray) -> int:
     return NO_KERNEL
 
 
-_NDARRAY, _EMPTY, _F64 = np.ndarray, np.empty, np.dtype(np.float64)
+_EMPTY, _F64 = np.empty, np.dtype(np.float64)
 _ONE: Any = _load_kernel
 
 
