@@ -244,7 +244,9 @@ OK, NONFINITE, BAD_LENGTH = 0, 1, 2
 CHUNK = 2048
 
 
-@_eager(*_signatures(1), nogil=False)
+# without numba's reference-counted memory (NRT: fk_one allocates nothing), so that each
+# array argument enters as a bare pointer instead of a counted record (~0.03 us each)
+@_eager(*_signatures(1), nogil=False, _nrt=False)
 def fk_one(q, P, out):  # type: ignore[no-untyped-def]
     """T (4, 4) for q (n,) into out; returns a status code."""
     if q.shape[0] != int(P[_N]):
