@@ -583,7 +583,7 @@ if ENABLED:
             return ary._getvalue()
         return _A2(_nt.intp, _nt.intp), impl
 else:
-    def _stack_2d(n: int, cols: int) -> np.ndarray:
+    def _stack_2d(n: int, cols: int) -> np.ndarray:  # type: ignore[misc]
         return np.empty((n, cols))
 
 

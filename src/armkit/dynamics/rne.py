@@ -148,8 +148,8 @@ def inverse_dynamics(robot: Robot, q: object, qd: object, qdd: object, *,
     try:
         # float64 and one axis each (anything else with a dtype and an ndim that reaches
         # the direct entry is refused there with a TypeError: not an ndarray)
-        if q.dtype is qd.dtype is qdd.dtype is _F64 and \
-                q.ndim == qd.ndim == qdd.ndim == 1:  # type: ignore[attr-defined]
+        if (q.dtype is qd.dtype is qdd.dtype is _F64  # type: ignore[attr-defined]
+                and q.ndim == qd.ndim == qdd.ndim == 1):  # type: ignore[attr-defined]
             out = _empty(robot.compiled.n)
             if _RNE_ONE(q, qd, qdd, P, out):  # the direct entry: only such arrays reach it
                 K.rne_heap(q, qd, qdd, P, out)

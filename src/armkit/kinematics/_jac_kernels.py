@@ -16,8 +16,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-import numpy as np
-
 from armkit._accel import ENABLED, njit
 from armkit.kinematics.dh_kernels import dh_row as _dh_row
 from armkit.kinematics.dh_kernels import sincos as _sincos

@@ -27,7 +27,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
 
 
-def joint_axes(robot: "Robot", q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def joint_axes(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Joint axes z (..., n, 3), their origins o (..., n, 3) and the tool pose (..., 4, 4),
     all in the world frame, for validated q (..., n)."""
     A = link_matrices(robot, q)
@@ -41,7 +41,7 @@ def joint_axes(robot: "Robot", q: np.ndarray) -> tuple[np.ndarray, np.ndarray, n
     return sel[..., :3, 2], sel[..., :3, 3], T
 
 
-def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
+def jacobian(robot: Robot, q: object, frame: str = "base") -> np.ndarray:
     """Geometric Jacobian of the tool point.
 
     Parameters
@@ -108,7 +108,7 @@ _EMPTY, _F64 = np.empty, np.dtype(np.float64)
 _ONE: Any = _load_kernel
 
 
-def _compiled(robot: "Robot", qa: np.ndarray, frame: str) -> np.ndarray:
+def _compiled(robot: Robot, qa: np.ndarray, frame: str) -> np.ndarray:
     """The Jacobian from the compiled fk + Jacobian kernel (same maths as the numpy path)."""
     from armkit.kinematics import _jac_kernels as K
 
