@@ -37,9 +37,14 @@ def direct(kernel: Any) -> Any:
     """The compiled entry of a kernel with one eager signature, called without numba's
     type dispatch (~0.2 us of a ~1 us single call); the kernel itself without numba.
 
-    The entry converts its arguments without checking their types: a caller passes only
-    float64 ndarrays of the signature's dimensions (the kernel checks the lengths and the
-    strides), else memory is misread. Any other kernel comes back unchanged.
+    The entry converts its arguments without checking their types: an object that is not
+    an ndarray (or a subclass) is refused with a TypeError, but an ndarray is taken as it
+    is, so a caller passes only float64 arrays of the signature's number of dimensions
+    (tests ``a.dtype is float64`` and ``a.ndim``; the kernel checks the lengths and the
+    strides): another dtype of the same item size would be misread, another number of
+    dimensions would overwrite memory. Any other kernel comes back unchanged. A kernel
+    compiled without NRT (``njit(..., _nrt=False)``: it allocates nothing) takes each
+    array as a bare pointer, ~0.03 us less per array than a counted record.
     """
     overloads = getattr(kernel, "overloads", None)
     if not overloads or len(overloads) != 1:
