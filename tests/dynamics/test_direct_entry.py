@@ -22,11 +22,14 @@ def test_odd_arrays_take_the_checking_path(name: str) -> None:
     wide[::2] = q
     ro = q.copy()
     ro.setflags(write=False)
+    tau = want[3]
+    acc = r.forward_dynamics(q, qd, tau)
     for qq in (wide[::2], ro, q.tolist(), q.astype(np.longdouble)):
         got = (r.jacobian(qq), r.mass_matrix(qq), r.gravity_torque(qq),
                r.inverse_dynamics(qq, qd, qdd))
         for g, w in zip(got, want):
             np.testing.assert_allclose(g, w, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(r.forward_dynamics(qq, qd, tau), acc, rtol=0, atol=1e-9)
     ones = np.ones(n)
     for f in (r.jacobian, r.mass_matrix, r.gravity_torque):
         np.testing.assert_array_equal(f(np.ones(n, dtype=int)), f(ones))
@@ -43,7 +46,8 @@ def test_bad_q_keeps_its_error(bad: np.ndarray, err: type) -> None:
     r = get("puma560")
     z = np.zeros(6)
     for call in (r.jacobian, r.mass_matrix, r.gravity_torque,
-                 lambda q: r.inverse_dynamics(q, z, z), lambda q: r.inverse_dynamics(z, q, z)):
+                 lambda q: r.inverse_dynamics(q, z, z), lambda q: r.inverse_dynamics(z, q, z),
+                 lambda q: r.forward_dynamics(q, z, z), lambda q: r.forward_dynamics(z, z, q)):
         with pytest.raises(err):
             call(bad)
 
@@ -120,4 +124,9 @@ def test_array_likes_and_subclasses_reach_the_same_numbers(name: str) -> None:
                                       r.inverse_dynamics(q, qd, qdd))
         np.testing.assert_array_equal(r.inverse_dynamics(q, qq, qdd),
                                       r.inverse_dynamics(q, q, qdd))
+        tau = r.inverse_dynamics(q, qd, qdd)
+        np.testing.assert_array_equal(r.forward_dynamics(qq, qd, tau),
+                                      r.forward_dynamics(q, qd, tau))
+        np.testing.assert_array_equal(r.forward_dynamics(q, qd, qq),
+                                      r.forward_dynamics(q, qd, q))
     assert type(r.mass_matrix(q.view(Sub))) is np.ndarray

@@ -87,6 +87,7 @@ _F64 = np.dtype(np.float64)
 _GRAV_ONE = _accel.direct(K.grav_one)
 _MASS_ONE = _accel.direct(K.mass_one)
 _RNE_ONE = _accel.direct(K.rne_one)
+_FD_ONE = _accel.direct(K.fd_one)
 
 
 def _rne1(q: object, qd: object, qdd: object, P: np.ndarray, out: np.ndarray) -> None:
@@ -338,6 +339,12 @@ def forward_dynamics(robot: Robot, q: object, qd: object, tau: object, *,
     else:
         P = _P(robot, friction, motor_inertia, payload, gravity)
     try:
+        if (q.dtype is qd.dtype is tau.dtype is _F64  # type: ignore[attr-defined]
+                and q.ndim == qd.ndim == tau.ndim == 1):  # type: ignore[attr-defined]
+            out = _empty(robot.compiled.n)
+            if _FD_ONE(q, qd, tau, P, out):  # the direct entry, as inverse_dynamics'
+                K.fd_heap(q, qd, tau, P, out)
+            return out
         if getattr(q, "ndim", 1) == 2:
             return K.fd_many(q, qd, tau, P)  # type: ignore[no-any-return]
         out = _empty(robot.n)
