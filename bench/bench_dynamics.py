@@ -18,6 +18,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+# the armkit of this checkout (the bench venv's own armkit may be another tree's)
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
 
 from peers import (
     alternate_us,
