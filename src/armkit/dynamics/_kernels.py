@@ -45,8 +45,8 @@ _walk = njit(fastmath=_FM, error_model="numpy", inline="always")
 
 def _inlined(kernel: Any) -> Any:
     """An inlined twin of an ``_inner`` kernel (same code), for the one-state and batch
-    entries of the public calls; the others (forward dynamics, friction, Coriolis) call
-    the kernel, which keeps their compile time down."""
+    entries of the public calls; the others (heap twins, forward dynamics, friction,
+    Coriolis) call the kernel, which keeps the compile time down."""
     return _walk(getattr(kernel, "py_func", kernel))
 SC = 17  # scratch columns per link for _crba (and _fd)
 NS = 9  # scratch columns per link for _rne: ct, st, d, F (3), N (3)
@@ -626,7 +626,7 @@ def rne_heap(q, qd, qdd, P, out):  # type: ignore[no-untyped-def]
         raise ShapeError("q, qd, qdd: wrong length")
     if q.strides[0] != 8 or qd.strides[0] != 8 or qdd.strides[0] != 8:
         raise TypeError("q, qd, qdd: not contiguous")
-    if not _rne_w(q, qd, qdd, P, P[n, :3], True, out, np.empty((n, NS))):
+    if not _rne(q, qd, qdd, P, P[n, :3], True, out, np.empty((n, NS))):
         raise NonFiniteError("q, qd, qdd: not finite")
 
 
@@ -651,7 +651,7 @@ def grav_heap(q, P, out):  # type: ignore[no-untyped-def]
         raise ShapeError("q: wrong length")
     if q.strides[0] != 8:
         raise TypeError("q: not contiguous")
-    if not _grav_w(q, P, P[n, :3], out, np.empty((n, NS))):
+    if not _grav(q, P, P[n, :3], out, np.empty((n, NS))):
         raise NonFiniteError("q: not finite")
 
 
@@ -676,7 +676,7 @@ def mass_heap(q, P, M):  # type: ignore[no-untyped-def]
         raise ShapeError("q: wrong length")
     if q.strides[0] != 8:
         raise TypeError("q: not contiguous")
-    if not _crba_w(q, P, M, np.empty((n, SC))):
+    if not _crba(q, P, M, np.empty((n, SC))):
         raise NonFiniteError("q: not finite")
 
 
