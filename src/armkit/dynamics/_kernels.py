@@ -21,6 +21,14 @@ else is refused at dispatch and the public wrappers take their checking path. In
 checked inside (lengths, finiteness): a bad call raises ShapeError or NonFiniteError with a
 short message, which the wrappers replace by a full one. Sine and cosine come from
 :func:`armkit.kinematics.dh_kernels.sincos` (armkit's one compiled sincos).
+
+The one-state entries (``rne_one``, ``grav_one``, ``mass_one``, ``fd_one``), which the
+public calls enter directly (:func:`armkit._accel.direct`), are compiled without numba's
+reference-counted memory (each array then enters as a bare pointer), take their scratch
+from their own stack frame, and inline the chain walk (``_rne_w``, ``_grav_w``,
+``_crba_w``: the batch kernels inline the same twins, so a single state and a batch row
+give the same numbers); a chain too long for the stack scratch returns ``TOO_LONG`` and
+the caller runs the heap twin (``rne_heap``, ...).
 """
 from __future__ import annotations
 
