@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from armkit.cli._common import print_json
+from armkit.cli._common import cell_hint, help_text, print_json
 from armkit.errors import ValError
 
 EXIT_OK, EXIT_FAULT, EXIT_BAD = 0, 1, 2
@@ -147,6 +147,21 @@ def _stored_program(store: Any, name: str) -> str | None:
         return None
 
 
+def _looks_like_a_name(program: str) -> bool:
+    """True for a bare word that is no file (``PNP``): meant as a stored program's name,
+    not as one line of VAL text.
+
+    >>> _looks_like_a_name("PNP"), _looks_like_a_name("DELAY 1"), _looks_like_a_name("a.val")
+    (True, False, False)
+    """
+    import os
+    import re
+
+    return (not os.path.exists(program)
+            and re.fullmatch(r"[A-Za-z][A-Za-z0-9_.-]*", program) is not None
+            and not program.lower().endswith((".val", ".aml")))
+
+
 def save_run(store: Any, s: Any, result: Any, program: str, text: str) -> int:
     """Save a run in the open SQLite cell ``store``; returns the run id. When the cell
     holds the program that ran with the same text (as the monitor's STORE keeps it), the
@@ -199,6 +214,10 @@ def _run(args: argparse.Namespace, st: Any) -> int:
         robot = resolve_robot(args.robot, cell)
         s = Session(robot, cell, speed=args.speed, max_instructions=args.max_instructions)
         stored = _stored_program(st, str(args.program))
+        if stored is None and st is not None and _looks_like_a_name(str(args.program)):
+            known = ", ".join(p.name for p in st.programs()) or "none"
+            raise ValError(f"no file {str(args.program)!r} and no program of that name in "
+                           f"{args.cell} (its programs: {known})")
         if str(args.program).lower().endswith(".aml"):      # AML: same engine, same result
             from armkit.aml import read_source as read_aml
             from armkit.aml import run_in
@@ -216,7 +235,10 @@ def _run(args: argparse.Namespace, st: Any) -> int:
     except ValError as e:
         if args.json:
             print_json({"ok": False, "status": "error", "error": _error_json(e)})
-        print(f"armkit: error: {args.program}: {e}", file=sys.stderr)
+        hint = cell_hint(args.cell, str(e))
+        if st is None and _looks_like_a_name(str(args.program)) and "unknown instruction" in str(e):
+            hint = " (read as one line of VAL: there is no file of that name)"
+        print(f"armkit: error: {args.program}: {e}{hint}", file=sys.stderr)
         return EXIT_BAD
     run_id = save_run(st, s, result, name, text) if st is not None else None
     if args.plot:
@@ -235,7 +257,9 @@ def _run(args: argparse.Namespace, st: Any) -> int:
     else:
         for t, ln, typed in result.typed:
             print(f"{t:8.2f} s  line {ln}: {typed}")
-        print(result.summary())
+        # a fault is said once, on standard error below, not also in the summary
+        said = f"error: {result.error}" if result.error is not None else None
+        print("\n".join(x for x in result.summary().splitlines() if x != said))
         if run_id is not None:
             print(f"saved as run {run_id} of {name} in {args.cell}")
     if not result.ok:
@@ -253,7 +277,7 @@ COMMANDS = ("run",)
 def register(subparsers: Any) -> None:
     """Add the ``run`` sub-command."""
     p = subparsers.add_parser("run", help="run a VAL program on the simulated controller",
-                              description=__doc__,
+                              description=help_text(__doc__),
                               formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("program", help="VAL program file (.val) or AML program file (.aml), or "
                    "the name of a program stored in the SQLite --cell")

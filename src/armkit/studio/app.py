@@ -43,7 +43,11 @@ OBSTACLE_COLOR = (200, 60, 60)
 FINGER_COLOR = (90, 90, 90)
 JOINT_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
                 "#e377c2")
-NO_SHADOW = {"cast_shadow": False, "receive_shadow": False}
+#: every shape: no shadows, and one shading (viser draws a box flat-shaded by default: a
+#: second variant of the standard material, whose shader program compiles for a further
+#: 0.3-0.7 s under software rendering before the page draws; a box's faces have their own
+#: normals anyway, so it looks the same smooth-shaded)
+NO_SHADOW = {"cast_shadow": False, "receive_shadow": False, "flat_shading": False}
 
 
 def port_in_use(host: str, port: int) -> bool:
@@ -150,6 +154,11 @@ class StudioApp:
                                  "choose another with --port")
         self.server.gui.configure_theme(show_share_button=False, control_width="large",
                                         dark_mode=False, show_logo=False)
+        # the panel docked at the right edge, beside the scene rather than floating over
+        # it: the scene is not hidden behind it, and under software rendering every frame
+        # costs less (the slider's update reached the page's document in 105 ms instead of
+        # 160 ms, alternating the two in one page on this machine)
+        self.server.gui.main_panel.dock_right()
         self.updates = 0               # scene updates sent
         self.update_work: list[float] = []
         self._sync = threading.local()
@@ -400,6 +409,11 @@ class StudioApp:
         h.position = T[:3, 3]
         h.wxyz = _wxyz(T)
 
+    def _handle_wanted(self) -> bool:
+        """True when the page's "Tool handle" checkbox asks for the tool handle."""
+        box = getattr(self, "show_handle", None)
+        return True if box is None else bool(box.value)
+
     def update_scene(self) -> None:
         """Move the scene's nodes to the session's state (poses only; nothing re-added,
         and only the nodes that moved)."""
@@ -415,10 +429,11 @@ class StudioApp:
                 self._last_gap = st.gap
                 for k, f in enumerate(self.fingers):
                     f.position = (0.0, (1 if k else -1) * (st.gap / 2 + 0.005), 0.0)
-            running = self.session.running
-            if self.handle.visible == running:       # no handle while a program runs
-                self.handle.visible = not running
-            if not running:
+            # no handle while a program runs, nor when the page's checkbox hides it
+            shown = not self.session.running and self._handle_wanted()
+            if self.handle.visible != shown:
+                self.handle.visible = shown
+            if shown:
                 self._pose(self.handle, st.tool)
             for name, (T, held, arrived) in st.parts.items():
                 h = self.part_nodes.get(name)
@@ -498,6 +513,13 @@ class StudioApp:
 
                 mk(grp, sign)
             self.show_frames = gui.add_checkbox("Show DH link frames", False)
+            # the handle is the dearest thing in the scene to draw under software rendering
+            # (hidden, the slider's update reached the page's document 30-40 ms sooner)
+            self.show_handle = gui.add_checkbox("Tool handle (drag to jog)", True)
+
+            @self.show_handle.on_update
+            def _(event: Any) -> None:
+                self._on_change("state")
 
             @self.show_frames.on_update
             def _(event: Any) -> None:
@@ -669,6 +691,9 @@ class StudioApp:
         # loop through a socket: about half a millisecond apiece on a busy machine)
         with self.server.atomic():
             self._change(what)
+        # and out now: viser otherwise holds a window of messages up to 1/60 s after the
+        # last one it sent (measured: ~10 ms of the slider's round trip)
+        self.server.flush()
 
     def _change(self, what: str) -> None:
         try:
