@@ -16,8 +16,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-import numpy as np
-
 from armkit._accel import ENABLED, njit
 from armkit.kinematics.dh_kernels import dh_row as _dh_row
 from armkit.kinematics.dh_kernels import sincos as _sincos
@@ -28,7 +26,7 @@ from armkit.model.compiled import JAC_MOD, JAC_N, JAC_TABLE
 OK, NONFINITE, BAD_LENGTH = 0, 1, 2
 
 
-@njit
+@njit(inline="always")   # (a call passes each array as ~9 scalars through the stack)
 def _chain(q, P, BT, modified, J):  # type: ignore
     """The running pose (R, p) through the chain, base included (12 scalars, tool not
     applied); each joint's axis z and origin o left in J's columns (z in rows 3..5, o in
@@ -74,7 +72,7 @@ def _tool_point(r00, r01, r02, p0, r10, r11, r12, p1, r20, r21, r22, p2,
     return tx, ty, tz
 
 
-@njit
+@njit(inline="always")
 def _columns(P, J, n, tx, ty, tz):  # type: ignore
     """J's columns from the axes and origins _chain left there and the tool point."""
     for i in range(n):
@@ -141,7 +139,10 @@ def _signature() -> list[Any]:
 
 
 def _eager(sigs: list[Any]) -> Callable[[Callable[..., Any]], Any]:
-    return njit(sigs, nogil=False) if sigs else njit(nogil=False)
+    """Compiled eagerly, without numba's reference-counted memory (NRT: jac_one
+    allocates nothing), so that each array argument enters the direct entry as a bare
+    pointer instead of a counted record (~0.03 us per array of a ~1 us call)."""
+    return njit(sigs, nogil=False, _nrt=False) if sigs else njit(nogil=False)
 
 
 @_eager(_signature())

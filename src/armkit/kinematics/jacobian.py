@@ -27,7 +27,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from armkit.model.robot import Robot
 
 
-def joint_axes(robot: "Robot", q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def joint_axes(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Joint axes z (..., n, 3), their origins o (..., n, 3) and the tool pose (..., 4, 4),
     all in the world frame, for validated q (..., n)."""
     A = link_matrices(robot, q)
@@ -41,7 +41,7 @@ def joint_axes(robot: "Robot", q: np.ndarray) -> tuple[np.ndarray, np.ndarray, n
     return sel[..., :3, 2], sel[..., :3, 3], T
 
 
-def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
+def jacobian(robot: Robot, q: object, frame: str = "base") -> np.ndarray:
     """Geometric Jacobian of the tool point.
 
     Parameters
@@ -55,19 +55,20 @@ def jacobian(robot: "Robot", q: object, frame: str = "base") -> np.ndarray:
     -------
     ndarray, shape (6, n) or (N, 6, n)
     """
-    # hot path: a few type tests (the compiled entry is called directly, without numba's
-    # dispatch: only a float64 1-D ndarray may reach it), one allocation, one compiled call
+    # hot path: two attribute tests (the compiled entry is called directly, without numba's
+    # dispatch: only float64 with one axis may reach it; anything but an ndarray is refused
+    # there with a TypeError), one allocation, one compiled call
     # whose status code says whether q was valid (length, strides, finiteness: checked
     # inside); anything else (including the path without numba, whose stand-in returns
     # NO_KERNEL) takes the checking path below
-    if type(q) is _NDARRAY and q.dtype is _F64 and q.ndim == 1 and frame == "base":
-        c = robot.compiled
-        J = _EMPTY(c.jac_shape)
-        try:
+    try:
+        if q.dtype is _F64 and q.ndim == 1 and frame == "base":  # type: ignore[attr-defined]
+            c = robot.compiled
+            J = _EMPTY(c.jac_shape)
             if not _ONE(q, c.jac_packed, J):
                 return J
-        except TypeError:
-            pass
+    except (AttributeError, TypeError):   # no dtype (a list), not an ndarray, not a Robot
+        pass
     if frame not in ("base", "tool"):
         raise ParameterError(f"frame must be 'base' or 'tool', got {frame!r}")
     qa = check_q(robot, q)
@@ -103,11 +104,11 @@ def _no_kernel(q: np.ndarray, X: np.ndarray, J: np.ndarray) -> int:
     return NO_KERNEL
 
 
-_NDARRAY, _EMPTY, _F64 = np.ndarray, np.empty, np.dtype(np.float64)
+_EMPTY, _F64 = np.empty, np.dtype(np.float64)
 _ONE: Any = _load_kernel
 
 
-def _compiled(robot: "Robot", qa: np.ndarray, frame: str) -> np.ndarray:
+def _compiled(robot: Robot, qa: np.ndarray, frame: str) -> np.ndarray:
     """The Jacobian from the compiled fk + Jacobian kernel (same maths as the numpy path)."""
     from armkit.kinematics import _jac_kernels as K
 
