@@ -53,6 +53,11 @@ def run(paths: list[Path], argv: list[str]) -> list[tuple[str, str, float]]:
             assert spec is not None and spec.loader is not None
             mod = importlib.util.module_from_spec(spec)
             sys.modules[spec.name] = mod
+            try:  # Dask's workers cannot import this synthetic module: its functions go by value
+                import cloudpickle
+                cloudpickle.register_pickle_by_value(mod)
+            except ImportError:
+                pass
             spec.loader.exec_module(mod)
             _call_main(mod, argv)
         except SystemExit as exc:  # argparse or an explicit exit inside a bench
