@@ -274,7 +274,6 @@ def ik_all(robot: Robot, T: object, *, q0: object = None, tol: float = DEFAULT_T
 
 
 _NEW = object.__new__
-_PUT = object.__setattr__
 #: status code as the float solve_one packs it -> IKStatus
 _FSTATUS = {float(s): s for s in IKStatus}
 
@@ -315,31 +314,30 @@ def _all_one(robot: Robot, cf: ClosedForm, T: np.ndarray, qref: np.ndarray, tol:
                                   PF, T, rotmode, rot_tol, dup_tol)
     if badT >= 0:
         bad_transform(T.reshape(1, 4, 4), badT, True)
-    new, put, stat, cls = _NEW, _PUT, _FSTATUS, IKResult
-    ip, ir, ist, imask, ikeep = 0, 1, 2, 3, 4    # columns of F[:, n:]
+    new, stat, cls = _NEW, _FSTATUS, IKResult
     out = []
-    for qb, r, rec in zip(F[:, :n], F[:, n:].tolist(), labels):
-        if not r[ikeep]:
+    # F's columns after q: rp, rr, status, limit mask, keep
+    for qb, (rp, rr, s, mask, keep), rec in zip(F[:, :n], F[:, n:].tolist(), labels):
+        if not keep:
             continue
-        d = rec.copy()      # the branch's SOLVED record; q, residual (and the rest) set here
+        o = new(cls)
+        d = o.__dict__      # filled in place (frozen to users; same record as IKResult())
+        d.update(rec)       # the branch's SOLVED record; q, residual (and the rest) set here
         d["q"] = qb
-        d["residual"] = (r[ip], r[ir])
-        s = r[ist]
+        d["residual"] = (rp, rr)
         if s != 0.0:
             if s == 3.0:    # JOINT_LIMITS: the message kept by joint bit mask
-                msg = texts.get(r[imask])
+                msg = texts.get(mask)
                 if msg is None:
-                    msg = _limits_text(robot, int(r[imask]))
+                    msg = _limits_text(robot, int(mask))
             else:
                 si = int(s)
-                msg = _message(robot, si, w0, a0, qb, r[ip], r[ir], tol, rot_tol)
+                msg = _message(robot, si, w0, a0, qb, rp, rr, tol, rot_tol)
                 if si == V.OUT_OF_REACH and qb[0] != qb[0]:
                     d["q"] = None
             d["ok"] = s <= 1.0
             d["status"] = stat[s]
             d["message"] = msg
-        o = new(cls)
-        put(o, "__dict__", d)
         out.append(o)
     return out
 
