@@ -142,9 +142,9 @@ def export(program: Any, language: str, *, robot: Any = None, cell: Any = None,
     job = Job(unit, session.robot, c, vendor_model(session.robot), events, name)
     files = _write(lang, job)
     if verify:
-        why = compare(events, _replay(lang, files, session.robot, c))
-        if why is not None:
-            raise ExportError(f"the {lang} export does not reproduce the run: {why}")
+        mismatch = compare(events, _replay(lang, files, session.robot, c))
+        if mismatch is not None:
+            raise ExportError(f"the {lang} export does not reproduce the run: {mismatch}")
     written = _save(files, out, lang) if out is not None else ()
     return ExportResult(lang, files, session.robot.name, verify, written)
 

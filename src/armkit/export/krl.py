@@ -16,7 +16,7 @@ import numpy as np
 
 from armkit.export.job import Job, cval, deg, fmt
 from armkit.export.vendor import krl_status_turn
-from armkit.export.writer import Writer
+from armkit.export.writer import AxisPosition
 from armkit.program import isa
 from armkit.program import locations as L
 from armkit.spatial import r2rpy
@@ -33,7 +33,7 @@ _NUM_FN = {"SIN": "SIN", "COS": "COS", "TAN": "TAN", "ATAN2": "ATAN2", "SQRT": "
 _CMP = {"==": "==", "<>": "<>", "<": "<", ">": ">", "<=": "<=", ">=": ">="}
 
 
-class KrlWriter(Writer):
+class KrlWriter(AxisPosition):
     language = "KRL"
     targets_in_world = True
     comment = ";"

@@ -17,7 +17,7 @@ import numpy as np
 
 from armkit.export.job import Job, cval, deg, fmt
 from armkit.export.vendor import rapid_confdata
-from armkit.export.writer import Writer
+from armkit.export.writer import AxisPosition, FlagRepeat
 from armkit.program import isa
 from armkit.spatial import r2q
 
@@ -32,7 +32,7 @@ _CMP = {"==": "=", "<>": "<>", "<": "<", ">": ">", "<=": "<=", ">=": ">="}
 _EXT = "[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]"
 
 
-class RapidWriter(Writer):
+class RapidWriter(FlagRepeat, AxisPosition):
     language = "RAPID"
     targets_in_world = True
     comment = "!"

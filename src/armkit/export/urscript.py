@@ -17,7 +17,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from armkit.export.job import Job, cval, fmt
-from armkit.export.writer import Writer
+from armkit.export.writer import FlagRepeat
 from armkit.program import isa
 from armkit.program import locations as L
 from armkit.spatial import r2angvec
@@ -33,7 +33,7 @@ LINE_ACCEL = 1.2
 _CMP = {"==": "==", "<>": "!=", "<": "<", ">": ">", "<=": "<=", ">=": ">="}
 
 
-class UrscriptWriter(Writer):
+class UrscriptWriter(FlagRepeat):
     language = "URScript"
     comment = "#"
     joint_prefix = "j_"

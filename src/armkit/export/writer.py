@@ -27,7 +27,7 @@ from armkit.export.trace import Move
 from armkit.program import isa
 from armkit.program import locations as L
 
-__all__ = ["Job", "Writer", "absolute_position", "consts", "cval", "deg", "fmt"]
+__all__ = ["AxisPosition", "FlagRepeat", "Job", "Writer", "absolute_position", "consts", "cval", "deg", "fmt"]
 
 
 class Writer(abc.ABC):
@@ -227,21 +227,9 @@ class Writer(abc.ABC):
         self.indented(n.body)
         self.put(self.while_close)
 
+    @abc.abstractmethod
     def w_repeat(self, n: Repeat) -> None:
-        """DO ... UNTIL as a WHILE on a flag (:meth:`new_flag`)."""
-        f = self.new_flag()
-        self.put(self.assign(f, self.words["TRUE"]))
-        self.put(self.while_open.format(f))
-        self.depth += 1
-        self.body(n.body)
-        self.put(self.assign(f, self.not_(self.test_text(n.until))))
-        self.depth -= 1
-        self.put(self.while_close)
-
-    def new_flag(self) -> str:
-        """A new boolean variable for the default :meth:`w_repeat` (a language that
-        overrides it has none)."""
-        raise NotImplementedError(f"{self.language} writes its own DO ... UNTIL")
+        """DO ... UNTIL: a language's own loop, or :class:`FlagRepeat`'s WHILE on a flag."""
 
     @abc.abstractmethod
     def w_for(self, n: For) -> None:
@@ -379,18 +367,10 @@ class Writer(abc.ABC):
             return self.compose_text(e)
         raise self.fail(e, "this location expression has no translation")
 
+    @abc.abstractmethod
     def loc_position(self, xyz: tuple[isa.Expr, isa.Expr, isa.Expr]) -> str:
-        """The present pose with its position set to ``xyz`` (mm), in :attr:`pose_tmp`."""
-        self.uses_ptmp = True
-        self.put(self.assign(self.pose_tmp, self.here_pose))
-        for ax, v in zip("xyz", xyz):
-            self.put(self.assign(self.pose_tmp_axis(ax), self.num(v)))
-        return self.pose_tmp
-
-    def pose_tmp_axis(self, ax: str) -> str:
-        """The coordinate ``ax`` ("x", "y", "z") of :attr:`pose_tmp`, for the default
-        :meth:`loc_position` (a language that overrides it has none)."""
-        raise NotImplementedError(f"{self.language} writes its own position moves")
+        """The present pose with its position set to ``xyz`` (mm): a language's own, or
+        :class:`AxisPosition`'s assignments to :attr:`pose_tmp`."""
 
     @abc.abstractmethod
     def shift_text(self, base: str, offsets: tuple[isa.Expr, ...]) -> str:
@@ -743,3 +723,40 @@ class Writer(abc.ABC):
 _TAKES_TIME = (isa.MoveTo, isa.Depart, isa.Translate, isa.MoveJoints, isa.MoveJointsTo,
                isa.Drive, isa.Ready, isa.Align, isa.Delay, isa.Gripper, isa.SetSignals,
                isa.WaitSignals, isa.WaitUntil)
+
+
+class FlagRepeat(Writer):
+    """DO ... UNTIL written as a WHILE on a boolean flag, for a language without a
+    loop that tests at its end (RAPID, URScript)."""
+
+    def w_repeat(self, n: Repeat) -> None:
+        """DO ... UNTIL as a WHILE on a flag (:meth:`new_flag`)."""
+        f = self.new_flag()
+        self.put(self.assign(f, self.words["TRUE"]))
+        self.put(self.while_open.format(f))
+        self.depth += 1
+        self.body(n.body)
+        self.put(self.assign(f, self.not_(self.test_text(n.until))))
+        self.depth -= 1
+        self.put(self.while_close)
+
+    @abc.abstractmethod
+    def new_flag(self) -> str:
+        """A new boolean variable, the loop's flag."""
+
+
+class AxisPosition(Writer):
+    """A position move written as assignments to the coordinates of :attr:`pose_tmp`,
+    for a language whose pose has settable x, y, z (RAPID, KRL)."""
+
+    def loc_position(self, xyz: tuple[isa.Expr, isa.Expr, isa.Expr]) -> str:
+        """The present pose with its position set to ``xyz`` (mm), in :attr:`pose_tmp`."""
+        self.uses_ptmp = True
+        self.put(self.assign(self.pose_tmp, self.here_pose))
+        for ax, v in zip("xyz", xyz):
+            self.put(self.assign(self.pose_tmp_axis(ax), self.num(v)))
+        return self.pose_tmp
+
+    @abc.abstractmethod
+    def pose_tmp_axis(self, ax: str) -> str:
+        """The coordinate ``ax`` ("x", "y", "z") of :attr:`pose_tmp`."""
